@@ -1,0 +1,7 @@
+#include "app/cli/commands.h"
+
+namespace cli {
+
+void addCommands(CLI::App& app) { (void)app; }
+
+}  // namespace cli

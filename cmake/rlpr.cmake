@@ -1,0 +1,31 @@
+# Shared compile settings and helpers for every rlpr-lab target.
+add_library(rlpr_warnings INTERFACE)
+target_compile_options(rlpr_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+  -Wno-sign-conversion $<$<BOOL:${RLPR_WERROR}>:-Werror>)
+if(RLPR_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# rlpr_library(NAME SOURCES ... DEPS ...): a static library with the repo root on the include path.
+function(rlpr_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(${name} STATIC ${ARG_SOURCES})
+  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${name} PUBLIC ${ARG_DEPS} PRIVATE rlpr_warnings)
+endfunction()
+
+# rlpr_test(NAME SOURCES ... DEPS ... [LABELS ...]): a GoogleTest binary, discovered by CTest.
+function(rlpr_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest_main rlpr_warnings)
+  target_compile_definitions(${name} PRIVATE RLPR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    RLPR_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  set(labels ${ARG_LABELS})
+  if(NOT labels)
+    set(labels unit)
+  endif()
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
+endfunction()

@@ -1,0 +1,7 @@
+# engine: the world. Sub-libraries keep physics, formats, rendering and video apart.
+add_subdirectory(map)
+add_subdirectory(sim)
+add_subdirectory(render)
+add_subdirectory(video)
+add_library(engine INTERFACE)
+target_link_libraries(engine INTERFACE engine_map engine_sim engine_render engine_video)

@@ -1,0 +1,11 @@
+# rl: learning and representations. Depends on the standard library and Eigen only.
+# Representation sources (observations, abstraction, observers):
+set(RL_REPR_SOURCES
+  rl/empty.cpp
+)
+# Learning sources (value functions, learners, policies, TSTC, APSST, SITSA):
+set(RL_LEARN_SOURCES
+)
+list(TRANSFORM RL_REPR_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/)
+list(TRANSFORM RL_LEARN_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/)
+rlpr_library(rl SOURCES ${RL_REPR_SOURCES} ${RL_LEARN_SOURCES} DEPS Eigen3::Eigen)

@@ -1,0 +1,1 @@
+// Keeps the rl library non-empty while its sources land.

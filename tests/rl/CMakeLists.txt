@@ -1,0 +1,12 @@
+# Representation tests (observers, RLPR, abstraction):
+set(RL_REPR_TESTS
+)
+# Learning tests (Q(lambda), TSTC, APSST, SITSA):
+set(RL_LEARN_TESTS
+)
+if(RL_REPR_TESTS)
+  rlpr_test(rl_repr_tests SOURCES ${RL_REPR_TESTS} DEPS rl)
+endif()
+if(RL_LEARN_TESTS)
+  rlpr_test(rl_learn_tests SOURCES ${RL_LEARN_TESTS} DEPS rl)
+endif()
