@@ -1,7 +1,9 @@
 # rl: learning and representations. Depends on the standard library and Eigen only.
 # Representation sources (observations, abstraction, observers):
 set(RL_REPR_SOURCES
-  rl/empty.cpp
+  rl/abstraction.cpp
+  rl/observers.cpp
+  rl/rlpr.cpp
 )
 # Learning sources (value functions, learners, policies, TSTC, APSST, SITSA):
 set(RL_LEARN_SOURCES

@@ -1,5 +1,9 @@
 # Representation tests (observers, RLPR, abstraction):
 set(RL_REPR_TESTS
+  abstraction_test.cpp
+  alloc_counter.cpp
+  observers_test.cpp
+  rlpr_test.cpp
 )
 # Learning tests (Q(lambda), TSTC, APSST, SITSA):
 set(RL_LEARN_TESTS

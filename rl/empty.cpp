@@ -1,1 +1,0 @@
-// Keeps the rl library non-empty while its sources land.
