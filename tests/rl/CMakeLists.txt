@@ -2,6 +2,7 @@
 set(RL_REPR_TESTS
   abstraction_test.cpp
   alloc_counter.cpp
+  observer_sensing_test.cpp
   observers_test.cpp
   rlpr_test.cpp
 )
