@@ -1,4 +1,9 @@
-# engine_sim
-add_library(engine_sim INTERFACE)
-target_include_directories(engine_sim INTERFACE ${PROJECT_SOURCE_DIR})
-target_link_libraries(engine_sim INTERFACE Eigen3::Eigen)
+# engine_sim: Box2D world, motion model, episodes and sensors.
+set(SIM_SOURCES
+  spatial_grid.cpp
+  world.cpp
+  sensors.cpp
+  line_extraction.cpp
+)
+rlpr_library(engine_sim SOURCES ${SIM_SOURCES} DEPS engine_map Eigen3::Eigen)
+target_link_libraries(engine_sim PRIVATE box2d::box2d)

@@ -30,12 +30,14 @@ struct Percept {
   std::vector<int> colors;                  ///< colour views c_1..c_n (0 = plain or nothing)
   std::vector<LandmarkSighting> landmarks;  ///< point landmarks seen
   std::vector<float> laser;                 ///< laser ranges (metres) when laser mode is on
+  std::vector<Vec2> laserPoints;            ///< laser returns in the robot frame (NaN: none)
 
   void clear() {
     segments.clear();
     colors.clear();
     landmarks.clear();
     laser.clear();
+    laserPoints.clear();
   }
 };
 

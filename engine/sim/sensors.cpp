@@ -1,0 +1,245 @@
+// Sensing (SPEC §2). Everything is computed in the robot frame with the robot centre at the
+// origin. Visibility: a point p of wall s is hidden by wall o iff p lies in o's angular wedge seen
+// from the origin and beyond o's line; all three conditions are linear along s, so the hidden
+// part of s behind o is one interval, and the visible parts are s minus those intervals. Only
+// walls within the segment range can hide anything within it (the disc is convex).
+#include "engine/sim/sensors.h"
+
+#include <cassert>
+#include <cmath>
+#include <limits>
+
+#include "engine/sim/line_extraction.h"
+
+namespace engine {
+
+namespace {
+
+// Numerical slack for "strictly behind a wall", metres.
+constexpr double kBehindSlack = 1e-9;
+
+// Clips segment [a, b] to the disc of radius r around the origin; false if nothing is left.
+bool clipToDisc(Vec2& a, Vec2& b, double r) {
+  Vec2 d = b - a;
+  double qa = d.squaredNorm(), qb = a.dot(d), qc = a.squaredNorm() - r * r;
+  if (qa <= 0.0) return qc <= 0.0;
+  double disc = qb * qb - qa * qc;
+  if (disc < 0.0) return false;
+  double s = std::sqrt(disc);
+  double t0 = (-qb - s) / qa, t1 = (-qb + s) / qa;
+  if (t0 >= 1.0 || t1 <= 0.0 || t1 <= t0) return false;
+  Vec2 a0 = a;
+  if (t0 > 0.0) a = a0 + t0 * d;
+  if (t1 < 1.0) b = a0 + t1 * d;
+  return true;
+}
+
+// Restricts [lo, hi] to the t with c0 + c1·t >= 0; false if empty.
+bool keepNonNegative(double c0, double c1, double& lo, double& hi) {
+  if (c1 == 0.0) return c0 >= 0.0;
+  double t = -c0 / c1;
+  if (c1 > 0.0) lo = std::max(lo, t);
+  else hi = std::min(hi, t);
+  return lo < hi;
+}
+
+// The parameter interval [lo, hi] of segment p0->p1 hidden behind segment q0-q1 (origin = eye).
+bool hiddenPart(const Vec2& p0, const Vec2& p1, Vec2 q0, Vec2 q1, double& lo, double& hi) {
+  double c = cross(q0, q1);
+  if (c < 0.0) {
+    std::swap(q0, q1);
+    c = -c;
+  }
+  // An occluder seen edge-on hides nothing.
+  if (c <= 1e-12 * q0.norm() * q1.norm()) return false;
+  Vec2 d = p1 - p0, e = q1 - q0;
+  lo = 0.0;
+  hi = 1.0;
+  // Inside the wedge: cross(q0, p) >= 0 and cross(p, q1) >= 0.
+  if (!keepNonNegative(cross(q0, p0), cross(q0, d), lo, hi)) return false;
+  if (!keepNonNegative(cross(p0, q1), cross(d, q1), lo, hi)) return false;
+  // Beyond the occluder's line (the origin side has cross(e, p - q0) > 0).
+  return keepNonNegative(-cross(e, p0 - q0) - kBehindSlack * e.norm(), -cross(e, d), lo, hi);
+}
+
+// Replaces the m clipped walls at the front of `segs` by their visible pieces. Pieces are built
+// at the back of the same vector, so nothing else is allocated.
+void keepVisible(std::vector<SeenSegment>& segs, double minLength) {
+  const size_t m = segs.size();
+  for (size_t i = 0; i < m; ++i) {
+    const size_t first = segs.size();
+    SeenSegment whole = segs[i];
+    segs.push_back(whole);
+    for (size_t o = 0; o < m && segs.size() > first; ++o) {
+      if (o == i) continue;
+      const Vec2 q0 = segs[o].a, q1 = segs[o].b;
+      for (size_t k = first; k < segs.size();) {
+        double lo = 0.0, hi = 0.0;
+        if (!hiddenPart(segs[k].a, segs[k].b, q0, q1, lo, hi)) {
+          ++k;
+          continue;
+        }
+        const Vec2 a = segs[k].a, d = segs[k].b - segs[k].a;
+        const double len = d.norm();
+        bool left = lo * len >= minLength, right = (1.0 - hi) * len >= minLength;
+        if (left && right) {
+          SeenSegment rest = segs[k];
+          rest.a = a + hi * d;
+          segs[k].b = a + lo * d;
+          segs.push_back(rest);
+          ++k;
+        } else if (left) {
+          segs[k].b = a + lo * d;
+          ++k;
+        } else if (right) {
+          segs[k].a = a + hi * d;
+          ++k;
+        } else {
+          segs[k] = segs.back();
+          segs.pop_back();
+        }
+      }
+    }
+  }
+  segs.erase(segs.begin(), segs.begin() + static_cast<std::ptrdiff_t>(m));
+}
+
+// Map walls within the segment range, in the robot frame, clipped to the range disc.
+void groundTruthSegments(const World& world, const Pose& pose, const SensorConfig& config,
+                         std::vector<SeenSegment>& out) {
+  const Map& map = world.map();
+  const double r = config.segmentRange;
+  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  const Vec2 p(pose.x, pose.y);
+  auto toRobot = [&](const Vec2& w) {
+    Vec2 d = w - p;
+    return Vec2(c * d.x() + s * d.y(), -s * d.x() + c * d.y());
+  };
+  world.wallIndex().forEachNear(p - Vec2(r, r), p + Vec2(r, r), [&](int i) {
+    const Wall& w = map.walls[static_cast<size_t>(i)];
+    Vec2 a = toRobot(w.a), b = toRobot(w.b);
+    if (!clipToDisc(a, b, r) || (b - a).norm() < config.minSegmentLength) return;
+    out.push_back({a, b, w.color, i});
+  });
+  if (config.visibility == Visibility::kVisible) keepVisible(out, config.minSegmentLength);
+}
+
+// A simulated laser scan (out.laser, out.laserPoints) and the lines extracted from it.
+void laserSegments(const World& world, const Pose& pose, const SensorConfig& config,
+                   std::mt19937_64& rng, Percept& out) {
+  const int beams = config.laserBeams;
+  const double step = 2.0 * kPi / beams;
+  const Vec2 p(pose.x, pose.y);
+  std::normal_distribution<double> noise(0.0, std::max(config.laserRangeNoise, 0.0));
+  out.laser.resize(static_cast<size_t>(beams));
+  out.laserPoints.resize(static_cast<size_t>(beams));
+  for (int k = 0; k < beams; ++k) {
+    const double phi = -kPi + step * k;
+    RayHit hit = world.castRay(p, pose.theta + phi, config.range);
+    const auto kk = static_cast<size_t>(k);
+    if (!hit.hit) {
+      out.laser[kk] = std::numeric_limits<float>::infinity();
+      out.laserPoints[kk] = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
+      continue;
+    }
+    double range = hit.distance;
+    if (config.laserRangeNoise > 0.0) range = std::max(0.0, range + noise(rng));
+    out.laser[kk] = static_cast<float>(range);
+    out.laserPoints[kk] = range * Vec2(std::cos(phi), std::sin(phi));
+  }
+  extractLines(out.laserPoints, step, config.laserRangeNoise, config.lines, true, out.segments);
+  // The same range disc as the ground truth.
+  size_t kept = 0;
+  for (SeenSegment& seg : out.segments) {
+    if (clipToDisc(seg.a, seg.b, config.segmentRange) &&
+        (seg.b - seg.a).norm() >= config.minSegmentLength)
+      out.segments[kept++] = seg;
+  }
+  out.segments.resize(kept);
+}
+
+// Noise σ: with probability σ the value becomes a different one of lo..hi, uniformly.
+void perturb(int& value, int lo, int hi, double sigma, std::mt19937_64& rng) {
+  if (hi <= lo) return;
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  if (u(rng) >= sigma) return;
+  std::uniform_int_distribution<int> other(lo, hi - 1);
+  int v = other(rng);
+  value = v >= value ? v + 1 : v;
+}
+
+// Noise ρ: random splits, then each endpoint moved uniformly within a disc of radius ρ·length.
+void distort(std::vector<SeenSegment>& segs, const SensorConfig& config, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double split = std::min(1.0, config.rhoSplit * config.rho);
+  const size_t m = segs.size();
+  for (size_t k = 0; k < m; ++k) {
+    if (u(rng) >= split) continue;
+    SeenSegment rest = segs[k];
+    rest.a = segs[k].a + u(rng) * (segs[k].b - segs[k].a);
+    segs[k].b = rest.a;
+    segs.push_back(rest);
+  }
+  auto jitter = [&](Vec2& v, double radius) {
+    double angle = 2.0 * kPi * u(rng), r = radius * std::sqrt(u(rng));
+    v += r * Vec2(std::cos(angle), std::sin(angle));
+  };
+  for (SeenSegment& s : segs) {
+    const double radius = config.rho * (s.b - s.a).norm();
+    jitter(s.a, radius);
+    jitter(s.b, radius);
+  }
+}
+
+}  // namespace
+
+double colorRayAngle(const SensorConfig& config, int i) {
+  double first = degToRad(config.firstColorDeg);
+  if (config.colorAllRound) return wrapAngle(first + 2.0 * kPi * i / config.numColorRays);
+  return wrapAngle(first + degToRad(config.colorStepDeg) * i);
+}
+
+void senseAt(const World& world, const Pose& pose, const SensorConfig& config,
+             std::mt19937_64& rng, Percept& out) {
+  out.clear();
+  const Map& map = world.map();
+  const Vec2 p(pose.x, pose.y);
+  const int numColors = static_cast<int>(map.palette.size());
+
+  // Colour views: the landmark colour of the first wall on each ray within d_max.
+  out.colors.resize(static_cast<size_t>(std::max(config.numColorRays, 0)));
+  for (int i = 0; i < config.numColorRays; ++i) {
+    RayHit hit = world.castRay(p, pose.theta + colorRayAngle(config, i), config.range);
+    int& c = out.colors[static_cast<size_t>(i)];
+    c = hit.hit ? map.walls[static_cast<size_t>(hit.wall)].color : 0;
+    if (config.sigma > 0.0) perturb(c, 0, numColors, config.sigma, rng);
+  }
+
+  // Wall segments.
+  if (config.source == SensorSource::kLaser) laserSegments(world, pose, config, rng, out);
+  else groundTruthSegments(world, pose, config, out.segments);
+  if (config.rho > 0.0) distort(out.segments, config, rng);
+
+  // Point landmarks within d_max and in line of sight.
+  const Vec2 reach(config.range, config.range);
+  world.landmarkIndex().forEachNear(p - reach, p + reach, [&](int i) {
+    const PointLandmark& l = map.landmarks[static_cast<size_t>(i)];
+    const Vec2 d = l.pos - p;
+    const double dist = d.norm();
+    if (dist > config.range) return;
+    const double angle = std::atan2(d.y(), d.x());
+    if (dist > 0.0) {
+      RayHit hit = world.castRay(p, angle, dist);
+      if (hit.hit && hit.distance < dist - kBehindSlack) return;
+    }
+    out.landmarks.push_back({l.id, l.color, wrapAngle(angle - pose.theta), dist});
+  });
+  if (config.sigma > 0.0)
+    for (LandmarkSighting& s : out.landmarks) perturb(s.color, 1, numColors, config.sigma, rng);
+}
+
+void sense(const World& world, const SensorConfig& config, std::mt19937_64& rng, Percept& out) {
+  senseAt(world, world.pose(), config, rng, out);
+}
+
+}  // namespace engine
