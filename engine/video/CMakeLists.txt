@@ -1,4 +1,3 @@
-# engine_video
-add_library(engine_video INTERFACE)
-target_include_directories(engine_video INTERFACE ${PROJECT_SOURCE_DIR})
-target_link_libraries(engine_video INTERFACE Eigen3::Eigen)
+# engine_video: H.264/MP4 encoding of rendered frames (FFmpeg 5.1).
+rlpr_library(engine_video SOURCES video_encoder.cpp DEPS)
+target_link_libraries(engine_video PRIVATE PkgConfig::FFMPEG)

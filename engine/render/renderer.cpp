@@ -1,0 +1,287 @@
+#include "engine/render/renderer.h"
+
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <algorithm>
+#include <cstddef>
+
+#include "engine/render/embedded.h"
+
+namespace engine {
+namespace {
+
+// Compiles one embedded shader; false with the file name and the driver's log on failure.
+bool compileShader(GLenum type, const char* name, GLuint& shader, std::string& error) {
+  const embedded::File* file = embedded::find(embedded::shaders(), name);
+  if (file == nullptr) {
+    error = std::string("renderer: shader ") + name + " is not embedded";
+    return false;
+  }
+  shader = glCreateShader(type);
+  const char* src = reinterpret_cast<const char*>(file->data);
+  const GLint len = static_cast<GLint>(file->size);
+  glShaderSource(shader, 1, &src, &len);
+  glCompileShader(shader);
+  GLint ok = 0;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (ok == GL_TRUE) return true;
+  char log[2048] = {};
+  glGetShaderInfoLog(shader, sizeof log, nullptr, log);
+  error = std::string(name) + ": compile error: " + log;
+  return false;
+}
+
+}  // namespace
+
+struct Renderer::Impl {
+  explicit Impl(const RendererConfig& c) : config(c), tessellator(atlas, c.tessellator) {}
+
+  bool createTargets(std::string& error);
+  void destroyTargets();
+
+  RendererConfig config;
+  GlyphAtlas atlas;
+  Tessellator tessellator;
+  Mesh mesh;
+  FrameStats stats;
+  bool ready = false;
+  int width = 0, height = 0, samples = 0;
+  GLuint program = 0, vao = 0, vbo = 0, ebo = 0, atlasTex = 0;
+  GLint uViewport = -1;
+  GLuint resolveFbo = 0, colorTex = 0;    // single-sample, readable
+  GLuint msaaFbo = 0, msaaColor = 0;      // multisampled drawing target (0 when off)
+  size_t vboBytes = 0, eboBytes = 0;
+};
+
+bool Renderer::Impl::createTargets(std::string& error) {
+  destroyTargets();
+  glGenTextures(1, &colorTex);
+  glBindTexture(GL_TEXTURE_2D, colorTex);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glGenFramebuffers(1, &resolveFbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, resolveFbo);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, colorTex, 0);
+  GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+  if (status == GL_FRAMEBUFFER_COMPLETE && samples > 1) {
+    glGenRenderbuffers(1, &msaaColor);
+    glBindRenderbuffer(GL_RENDERBUFFER, msaaColor);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
+    glGenFramebuffers(1, &msaaFbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, msaaFbo);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaaColor);
+    status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  if (status != GL_FRAMEBUFFER_COMPLETE) {
+    error = "renderer: framebuffer " + std::to_string(width) + "x" + std::to_string(height) +
+            " with " + std::to_string(samples) + " samples is incomplete (status " +
+            std::to_string(status) + ")";
+    return false;
+  }
+  return true;
+}
+
+void Renderer::Impl::destroyTargets() {
+  if (msaaFbo) glDeleteFramebuffers(1, &msaaFbo);
+  if (msaaColor) glDeleteRenderbuffers(1, &msaaColor);
+  if (resolveFbo) glDeleteFramebuffers(1, &resolveFbo);
+  if (colorTex) glDeleteTextures(1, &colorTex);
+  msaaFbo = msaaColor = resolveFbo = colorTex = 0;
+}
+
+Renderer::Renderer(const RendererConfig& config) : impl_(std::make_unique<Impl>(config)) {
+  impl_->width = std::max(1, config.width);
+  impl_->height = std::max(1, config.height);
+}
+
+Renderer::~Renderer() {
+  Impl& m = *impl_;
+  if (!m.ready) return;
+  m.destroyTargets();
+  glDeleteTextures(1, &m.atlasTex);
+  glDeleteBuffers(1, &m.vbo);
+  glDeleteBuffers(1, &m.ebo);
+  glDeleteVertexArrays(1, &m.vao);
+  glDeleteProgram(m.program);
+}
+
+bool Renderer::init(std::string& error) {
+  Impl& m = *impl_;
+  if (m.ready) return true;
+  GLint major = 0, minor = 0;
+  glGetIntegerv(GL_MAJOR_VERSION, &major);
+  glGetIntegerv(GL_MINOR_VERSION, &minor);
+  if (major * 10 + minor < 33) {
+    error = "renderer: need OpenGL 3.3 core, the current context is " + std::to_string(major) +
+            "." + std::to_string(minor) + " (is a context current?)";
+    return false;
+  }
+  if (!m.atlas.build(m.config.atlas, error)) return false;
+
+  // The program: one vertex and one fragment shader from shaders/.
+  GLuint vs = 0, fs = 0;
+  bool ok = compileShader(GL_VERTEX_SHADER, "shaders/draw.vert.glsl", vs, error) &&
+            compileShader(GL_FRAGMENT_SHADER, "shaders/draw.frag.glsl", fs, error);
+  if (ok) {
+    m.program = glCreateProgram();
+    glAttachShader(m.program, vs);
+    glAttachShader(m.program, fs);
+    glLinkProgram(m.program);
+    GLint linked = 0;
+    glGetProgramiv(m.program, GL_LINK_STATUS, &linked);
+    if (linked != GL_TRUE) {
+      char log[2048] = {};
+      glGetProgramInfoLog(m.program, sizeof log, nullptr, log);
+      error = std::string("renderer: shaders/draw.*.glsl: link error: ") + log;
+      ok = false;
+    }
+  }
+  if (vs) glDeleteShader(vs);
+  if (fs) glDeleteShader(fs);
+  if (!ok) {
+    if (m.program) glDeleteProgram(m.program);
+    m.program = 0;
+    return false;
+  }
+  m.uViewport = glGetUniformLocation(m.program, "uViewport");
+  glUseProgram(m.program);
+  glUniform1i(glGetUniformLocation(m.program, "uAtlas"), 0);
+  glUseProgram(0);
+
+  // The vertex layout of engine::Vertex.
+  glGenVertexArrays(1, &m.vao);
+  glGenBuffers(1, &m.vbo);
+  glGenBuffers(1, &m.ebo);
+  glBindVertexArray(m.vao);
+  glBindBuffer(GL_ARRAY_BUFFER, m.vbo);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.ebo);
+  const GLsizei stride = sizeof(Vertex);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, stride,
+                        reinterpret_cast<const void*>(offsetof(Vertex, x)));
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, stride,
+                        reinterpret_cast<const void*>(offsetof(Vertex, u)));
+  glEnableVertexAttribArray(2);
+  glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride,
+                        reinterpret_cast<const void*>(offsetof(Vertex, rgba)));
+  glBindVertexArray(0);
+
+  // The glyph atlas: 8-bit coverage, linear filtering for scaled and rotated text.
+  glGenTextures(1, &m.atlasTex);
+  glBindTexture(GL_TEXTURE_2D, m.atlasTex);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, m.atlas.width(), m.atlas.height(), 0, GL_RED,
+               GL_UNSIGNED_BYTE, m.atlas.pixels().data());
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glBindTexture(GL_TEXTURE_2D, 0);
+
+  GLint maxSamples = 0;
+  glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
+  m.samples = m.config.samples > 1 ? std::min(m.config.samples, static_cast<int>(maxSamples)) : 0;
+  if (!m.createTargets(error)) return false;
+  GLenum glError = glGetError();
+  if (glError != GL_NO_ERROR) {
+    error = "renderer: GL error " + std::to_string(glError) + " during init";
+    return false;
+  }
+  m.ready = true;
+  return true;
+}
+
+void Renderer::resize(int width, int height) {
+  Impl& m = *impl_;
+  width = std::max(1, width);
+  height = std::max(1, height);
+  if (width == m.width && height == m.height) return;
+  m.width = width;
+  m.height = height;
+  if (m.ready) {
+    std::string error;
+    m.createTargets(error);
+  }
+}
+
+void Renderer::render(const DrawList& list, const Camera& camera, const Color& clear) {
+  Impl& m = *impl_;
+  if (!m.ready) return;
+  m.tessellator.run(list, camera, m.width, m.height, m.mesh);
+  const Mesh& mesh = m.mesh;
+  m.stats = {static_cast<uint32_t>(mesh.vertices.size()),
+             static_cast<uint32_t>(mesh.indices.size()),
+             static_cast<uint32_t>(mesh.calls.size())};
+
+  glBindFramebuffer(GL_FRAMEBUFFER, m.msaaFbo ? m.msaaFbo : m.resolveFbo);
+  glViewport(0, 0, m.width, m.height);
+  glDisable(GL_SCISSOR_TEST);
+  glClearColor(clear.r, clear.g, clear.b, clear.a);
+  glClear(GL_COLOR_BUFFER_BIT);
+  if (!mesh.calls.empty()) {
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+    glEnable(GL_BLEND);
+    glBlendEquation(GL_FUNC_ADD);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    glEnable(GL_SCISSOR_TEST);
+    glUseProgram(m.program);
+    glUniform2f(m.uViewport, static_cast<float>(m.width), static_cast<float>(m.height));
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, m.atlasTex);
+    glBindVertexArray(m.vao);
+    // Orphan the buffers each frame (the driver may keep the old ones for frames in flight).
+    const size_t vb = mesh.vertices.size() * sizeof(Vertex);
+    const size_t ib = mesh.indices.size() * sizeof(uint32_t);
+    glBindBuffer(GL_ARRAY_BUFFER, m.vbo);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vb), mesh.vertices.data(),
+                 GL_STREAM_DRAW);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(ib), mesh.indices.data(),
+                 GL_STREAM_DRAW);
+    for (const DrawCall& call : mesh.calls) {
+      if (call.indexCount == 0 || call.clipW <= 0 || call.clipH <= 0) continue;
+      // Framebuffer row 0 is the top row, so the scissor uses screen coordinates as they are.
+      glScissor(call.clipX, call.clipY, call.clipW, call.clipH);
+      glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(call.indexCount), GL_UNSIGNED_INT,
+                     reinterpret_cast<const void*>(call.firstIndex * sizeof(uint32_t)));
+    }
+    glBindVertexArray(0);
+    glUseProgram(0);
+    glDisable(GL_SCISSOR_TEST);
+    glDisable(GL_BLEND);
+  }
+  if (m.msaaFbo) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, m.msaaFbo);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m.resolveFbo);
+    glBlitFramebuffer(0, 0, m.width, m.height, 0, 0, m.width, m.height, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+void Renderer::readPixels(std::vector<uint8_t>& rgba) const {
+  const Impl& m = *impl_;
+  rgba.resize(static_cast<size_t>(m.width) * static_cast<size_t>(m.height) * 4);
+  if (!m.ready) return;
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, m.resolveFbo);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, m.width, m.height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+}
+
+unsigned Renderer::framebufferTexture() const { return impl_->colorTex; }
+unsigned Renderer::framebuffer() const { return impl_->resolveFbo; }
+int Renderer::width() const { return impl_->width; }
+int Renderer::height() const { return impl_->height; }
+int Renderer::samples() const { return impl_->samples; }
+const FrameStats& Renderer::stats() const { return impl_->stats; }
+const GlyphAtlas& Renderer::atlas() const { return impl_->atlas; }
+
+}  // namespace engine

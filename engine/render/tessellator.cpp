@@ -1,0 +1,378 @@
+#include "engine/render/tessellator.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace engine {
+namespace {
+
+constexpr float kTwoPi = 6.28318530717958647692f;
+
+uint32_t scaleAlpha(uint32_t rgba, float s) {
+  float a = static_cast<float>(rgba >> 24) * std::clamp(s, 0.0f, 1.0f);
+  return (rgba & 0x00FFFFFFu) | (static_cast<uint32_t>(std::lround(a)) << 24);
+}
+
+constexpr uint32_t clearAlpha(uint32_t rgba) { return rgba & 0x00FFFFFFu; }
+
+}  // namespace
+
+Tessellator::Tessellator(const GlyphAtlas& atlas, const TessellatorConfig& config)
+    : atlas_(atlas), config_(config) {}
+
+Tessellator::P Tessellator::toScreen(Space space, const Vec2& p) const {
+  if (space == Space::kScreen) return {static_cast<float>(p.x()), static_cast<float>(p.y())};
+  Vec2 s = camera_->worldToScreen(p);
+  return {static_cast<float>(s.x()), static_cast<float>(s.y())};
+}
+
+float Tessellator::toPixels(Space space, double length) const {
+  return static_cast<float>(space == Space::kScreen ? length : camera_->toPixels(length));
+}
+
+bool Tessellator::culled(float x0, float y0, float x1, float y1) const {
+  const Clip& c = clips_.back();
+  return x1 < c.x0 || y1 < c.y0 || x0 > c.x1 || y0 > c.y1;
+}
+
+void Tessellator::setClip(const Clip& clip) {
+  DrawCall call;
+  call.clipX = static_cast<int>(std::floor(std::max(clip.x0, 0.0f)));
+  call.clipY = static_cast<int>(std::floor(std::max(clip.y0, 0.0f)));
+  call.clipW = std::max(0, static_cast<int>(std::ceil(clip.x1)) - call.clipX);
+  call.clipH = std::max(0, static_cast<int>(std::ceil(clip.y1)) - call.clipY);
+  call.firstIndex = static_cast<uint32_t>(out_->indices.size());
+  if (!out_->calls.empty()) {
+    DrawCall& last = out_->calls.back();
+    last.indexCount = call.firstIndex - last.firstIndex;
+    bool same = last.clipX == call.clipX && last.clipY == call.clipY &&
+                last.clipW == call.clipW && last.clipH == call.clipH;
+    if (same) return;
+    if (last.indexCount == 0) {
+      last = call;
+      return;
+    }
+  }
+  out_->calls.push_back(call);
+}
+
+uint32_t Tessellator::vertex(P p, uint32_t rgba) {
+  out_->vertices.push_back({p.x, p.y, atlas_.whiteU(), atlas_.whiteV(), rgba});
+  return static_cast<uint32_t>(out_->vertices.size() - 1);
+}
+
+void Tessellator::quad(uint32_t a, uint32_t b, uint32_t c, uint32_t d) {
+  out_->indices.insert(out_->indices.end(), {a, b, c, a, c, d});
+}
+
+void Tessellator::run(const DrawList& list, const Camera& camera, int width, int height,
+                      Mesh& out) {
+  out.clear();
+  out_ = &out;
+  camera_ = &camera;
+  clips_.clear();
+  clips_.push_back({0.0f, 0.0f, static_cast<float>(width), static_cast<float>(height)});
+  setClip(clips_.back());
+  std::span<const Vec2> pts = list.points();
+  for (const DrawList::Command& c : list.commands()) {
+    const uint32_t rgba = c.color.packed();
+    const bool invisible = (rgba >> 24) == 0;
+    auto at = [&](uint32_t k) { return toScreen(c.space, pts[c.first + k]); };
+    auto loadPath = [&]() {
+      path_.clear();
+      for (uint32_t k = 0; k < c.count; ++k) path_.push_back(at(k));
+    };
+    switch (c.kind) {
+      case DrawList::Kind::kLine:
+        if (!invisible) strokeLine(at(0), at(1), c.widthPx, rgba, c.cap);
+        break;
+      case DrawList::Kind::kPolyline:
+        if (invisible) break;
+        loadPath();
+        strokePath(c.closed, c.widthPx, rgba);
+        break;
+      case DrawList::Kind::kPolygon:
+        if (invisible) break;
+        loadPath();
+        fillPath(rgba, false);
+        break;
+      case DrawList::Kind::kDisc:
+      case DrawList::Kind::kCircle: {
+        if (invisible) break;
+        P ctr = at(0);
+        float r = toPixels(c.space, c.radius);
+        float m = r + c.widthPx + config_.featherPx;
+        if (r <= 0.0f || culled(ctr.x - m, ctr.y - m, ctr.x + m, ctr.y + m)) break;
+        circlePath(ctr, r);
+        if (c.kind == DrawList::Kind::kDisc)
+          fillPath(rgba, true);
+        else
+          strokePath(true, c.widthPx, rgba);
+        break;
+      }
+      case DrawList::Kind::kArrow:
+        if (!invisible) arrow(at(0), at(1), c.widthPx, c.sizePx, rgba);
+        break;
+      case DrawList::Kind::kRect:
+      case DrawList::Kind::kRectOutline: {
+        if (invisible) break;
+        P a = at(0), b = at(1);
+        float x0 = std::min(a.x, b.x), x1 = std::max(a.x, b.x);
+        float y0 = std::min(a.y, b.y), y1 = std::max(a.y, b.y);
+        path_.assign({{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}});
+        if (c.kind == DrawList::Kind::kRect)
+          fillPath(rgba, true);
+        else
+          strokePath(true, c.widthPx, rgba);
+        break;
+      }
+      case DrawList::Kind::kTile:
+        if (!invisible) tile(at(0), at(1), rgba);
+        break;
+      case DrawList::Kind::kText:
+        if (!invisible) text(c, at(0), list.strings().substr(c.textFirst, c.textCount));
+        break;
+      case DrawList::Kind::kPushClip: {
+        P a = at(0), b = at(1);
+        const Clip& cur = clips_.back();
+        Clip n{std::max(cur.x0, std::min(a.x, b.x)), std::max(cur.y0, std::min(a.y, b.y)),
+               std::min(cur.x1, std::max(a.x, b.x)), std::min(cur.y1, std::max(a.y, b.y))};
+        n.x1 = std::max(n.x1, n.x0);
+        n.y1 = std::max(n.y1, n.y0);
+        clips_.push_back(n);
+        setClip(n);
+        break;
+      }
+      case DrawList::Kind::kPopClip:
+        if (clips_.size() > 1) {
+          clips_.pop_back();
+          setClip(clips_.back());
+        }
+        break;
+    }
+  }
+  DrawCall& last = out.calls.back();
+  last.indexCount = static_cast<uint32_t>(out.indices.size()) - last.firstIndex;
+  if (last.indexCount == 0) out.calls.pop_back();
+}
+
+// A single segment: an inner quad at full alpha and a feather ring around it (also across the
+// ends), so that the coverage integrated across the line equals its width.
+void Tessellator::strokeLine(P a, P b, float width, uint32_t rgba, LineCap cap) {
+  const float f = config_.featherPx, half = 0.5f * width;
+  const float m = half + f;
+  if (width <= 0.0f || culled(std::min(a.x, b.x) - m, std::min(a.y, b.y) - m,
+                              std::max(a.x, b.x) + m, std::max(a.y, b.y) + m))
+    return;
+  float dx = b.x - a.x, dy = b.y - a.y, len = std::sqrt(dx * dx + dy * dy);
+  if (cap == LineCap::kRound) {
+    // A capsule is one convex outline, so translucent round-capped lines do not double-blend.
+    path_.clear();
+    float base = len > 1e-6f ? std::atan2(dy, dx) : 0.0f;
+    // Segments per half circle so that no chord is further than circleErrorPx from the arc.
+    float step = std::acos(std::max(-1.0f, 1.0f - config_.circleErrorPx / std::max(half, 1e-3f)));
+    int n = static_cast<int>(std::ceil(0.25f * kTwoPi / step));
+    n = std::clamp(n, std::max(2, config_.minCircleSegments / 2), config_.maxCircleSegments / 2);
+    for (int end = 0; end < 2; ++end) {
+      P c = end == 0 ? b : a;
+      float start = base - 0.5f * kTwoPi / 2.0f + static_cast<float>(end) * 0.5f * kTwoPi;
+      for (int k = 0; k <= n; ++k) {
+        float t = start + 0.5f * kTwoPi * static_cast<float>(k) / static_cast<float>(n);
+        path_.push_back({c.x + half * std::cos(t), c.y + half * std::sin(t)});
+      }
+    }
+    fillPath(rgba, true);
+    return;
+  }
+  if (len < 1e-6f) return;
+  float ux = dx / len, uy = dy / len, nx = -uy, ny = ux;
+  if (cap == LineCap::kSquare) {
+    a = {a.x - ux * half, a.y - uy * half};
+    b = {b.x + ux * half, b.y + uy * half};
+    len += width;
+  }
+  const float inner = std::max(half - 0.5f * f, 0.0f), outer = inner + f;
+  const uint32_t col = width < f ? scaleAlpha(rgba, width / f) : rgba;
+  const uint32_t col0 = clearAlpha(rgba);
+  const float ia = std::min(0.5f * f, 0.5f * len), oa = 0.5f * f;
+  P ia0{a.x + ux * ia, a.y + uy * ia}, ib0{b.x - ux * ia, b.y - uy * ia};
+  P oa0{a.x - ux * oa, a.y - uy * oa}, ob0{b.x + ux * oa, b.y + uy * oa};
+  uint32_t i0 = vertex({ia0.x + nx * inner, ia0.y + ny * inner}, col);
+  vertex({ib0.x + nx * inner, ib0.y + ny * inner}, col);
+  vertex({ib0.x - nx * inner, ib0.y - ny * inner}, col);
+  vertex({ia0.x - nx * inner, ia0.y - ny * inner}, col);
+  uint32_t o0 = vertex({oa0.x + nx * outer, oa0.y + ny * outer}, col0);
+  vertex({ob0.x + nx * outer, ob0.y + ny * outer}, col0);
+  vertex({ob0.x - nx * outer, ob0.y - ny * outer}, col0);
+  vertex({oa0.x - nx * outer, oa0.y - ny * outer}, col0);
+  quad(i0, i0 + 1, i0 + 2, i0 + 3);
+  for (uint32_t k = 0; k < 4; ++k) {
+    uint32_t k1 = (k + 1) % 4;
+    quad(i0 + k, i0 + k1, o0 + k1, o0 + k);
+  }
+}
+
+void Tessellator::dedupePath(bool closed) {
+  size_t w = 0;
+  for (size_t r = 0; r < path_.size(); ++r) {
+    if (w > 0 && std::abs(path_[r].x - path_[w - 1].x) < 1e-4f &&
+        std::abs(path_[r].y - path_[w - 1].y) < 1e-4f)
+      continue;
+    path_[w++] = path_[r];
+  }
+  path_.resize(w);
+  if (closed && w > 1 && std::abs(path_[0].x - path_[w - 1].x) < 1e-4f &&
+      std::abs(path_[0].y - path_[w - 1].y) < 1e-4f)
+    path_.pop_back();
+}
+
+// A path stroked with mitred joins: four vertices per point (feather, core, core, feather).
+void Tessellator::strokePath(bool closed, float width, uint32_t rgba) {
+  dedupePath(closed);
+  const size_t n = path_.size();
+  if (n < 2 || width <= 0.0f) return;
+  if (n < 3) closed = false;
+  float x0 = path_[0].x, y0 = path_[0].y, x1 = x0, y1 = y0;
+  for (const P& p : path_) {
+    x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x),
+    y1 = std::max(y1, p.y);
+  }
+  const float f = config_.featherPx, margin = width + f;
+  if (culled(x0 - margin, y0 - margin, x1 + margin, y1 + margin)) return;
+  const size_t segs = closed ? n : n - 1;
+  normals_.resize(segs);
+  for (size_t i = 0; i < segs; ++i) {
+    const P& a = path_[i];
+    const P& b = path_[(i + 1) % n];
+    float dx = b.x - a.x, dy = b.y - a.y, len = std::sqrt(dx * dx + dy * dy);
+    normals_[i] = {-dy / len, dx / len};
+  }
+  const float inner = std::max(0.5f * width - 0.5f * f, 0.0f), outer = inner + f;
+  const uint32_t col = width < f ? scaleAlpha(rgba, width / f) : rgba;
+  const uint32_t col0 = clearAlpha(rgba);
+  const uint32_t base = static_cast<uint32_t>(out_->vertices.size());
+  const float limit = config_.miterLimit;
+  for (size_t i = 0; i < n; ++i) {
+    P m;
+    if (!closed && (i == 0 || i == n - 1)) {
+      m = normals_[i == 0 ? 0 : segs - 1];
+    } else {
+      const P& n0 = normals_[(i + segs - 1) % segs];
+      const P& n1 = normals_[i % segs];
+      P avg{0.5f * (n0.x + n1.x), 0.5f * (n0.y + n1.y)};
+      float d2 = avg.x * avg.x + avg.y * avg.y;
+      if (d2 < 1e-6f) {
+        m = n0;
+      } else {
+        m = {avg.x / d2, avg.y / d2};
+        float ml = std::sqrt(m.x * m.x + m.y * m.y);
+        if (ml > limit) m = {m.x * limit / ml, m.y * limit / ml};
+      }
+    }
+    const P& p = path_[i];
+    vertex({p.x + m.x * outer, p.y + m.y * outer}, col0);
+    vertex({p.x + m.x * inner, p.y + m.y * inner}, col);
+    vertex({p.x - m.x * inner, p.y - m.y * inner}, col);
+    vertex({p.x - m.x * outer, p.y - m.y * outer}, col0);
+  }
+  for (size_t i = 0; i < segs; ++i) {
+    uint32_t a = base + static_cast<uint32_t>(4 * i);
+    uint32_t b = base + static_cast<uint32_t>(4 * ((i + 1) % n));
+    for (uint32_t k = 0; k < 3; ++k) quad(a + k, b + k, b + k + 1, a + k + 1);
+  }
+}
+
+// A filled outline: an inner ring shrunk by half the feather carries the fill, an outer ring
+// grown by half the feather fades to alpha 0.
+void Tessellator::fillPath(uint32_t rgba, bool convex) {
+  dedupePath(true);
+  const size_t n = path_.size();
+  if (n < 3) return;
+  float area2 = 0.0f;
+  float x0 = path_[0].x, y0 = path_[0].y, x1 = x0, y1 = y0;
+  for (size_t i = 0, j = n - 1; i < n; j = i++) {
+    area2 += path_[j].x * path_[i].y - path_[i].x * path_[j].y;
+    x0 = std::min(x0, path_[i].x), y0 = std::min(y0, path_[i].y);
+    x1 = std::max(x1, path_[i].x), y1 = std::max(y1, path_[i].y);
+  }
+  const float f = config_.featherPx;
+  if (std::abs(area2) < 1e-6f || culled(x0 - f, y0 - f, x1 + f, y1 + f)) return;
+  const float sign = area2 > 0.0f ? 1.0f : -1.0f;
+  normals_.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    const P& a = path_[i];
+    const P& b = path_[(i + 1) % n];
+    float dx = b.x - a.x, dy = b.y - a.y, len = std::sqrt(dx * dx + dy * dy);
+    normals_[i] = {sign * dy / len, -sign * dx / len};  // outward
+  }
+  const uint32_t base = static_cast<uint32_t>(out_->vertices.size());
+  const uint32_t col0 = clearAlpha(rgba);
+  const float h = 0.5f * f, limit = config_.miterLimit;
+  for (int ring = 0; ring < 2; ++ring) {
+    for (size_t i = 0; i < n; ++i) {
+      const P& n0 = normals_[(i + n - 1) % n];
+      const P& n1 = normals_[i];
+      P avg{0.5f * (n0.x + n1.x), 0.5f * (n0.y + n1.y)};
+      float d2 = std::max(avg.x * avg.x + avg.y * avg.y, 1.0f / (limit * limit));
+      float s = (ring == 0 ? -h : h) / d2;
+      vertex({path_[i].x + avg.x * s, path_[i].y + avg.y * s}, ring == 0 ? rgba : col0);
+    }
+  }
+  if (convex) {
+    for (uint32_t k = 1; k + 1 < n; ++k)
+      out_->indices.insert(out_->indices.end(), {base, base + k, base + k + 1});
+  } else {
+    xy_.clear();
+    for (const P& p : path_) xy_.insert(xy_.end(), {p.x, p.y});
+    tri_.clear();
+    triangulate(xy_, ear_, tri_);
+    for (uint32_t t : tri_) out_->indices.push_back(base + t);
+  }
+  const uint32_t outer = base + static_cast<uint32_t>(n);
+  for (uint32_t i = 0; i < n; ++i) {
+    uint32_t j = (i + 1) % static_cast<uint32_t>(n);
+    quad(base + i, base + j, outer + j, outer + i);
+  }
+}
+
+void Tessellator::circlePath(P c, float r) {
+  int n = config_.minCircleSegments;
+  if (r > config_.circleErrorPx)
+    n = static_cast<int>(std::ceil(0.5f * kTwoPi / std::acos(1.0f - config_.circleErrorPx / r)));
+  n = std::clamp(n, config_.minCircleSegments, config_.maxCircleSegments);
+  // Vertices slightly outside the circle give the polygon the circle's exact area.
+  const float step = kTwoPi / static_cast<float>(n);
+  const float rv = r * std::sqrt(step / std::sin(step));
+  path_.clear();
+  for (int k = 0; k < n; ++k) {
+    float t = step * static_cast<float>(k);
+    path_.push_back({c.x + rv * std::cos(t), c.y + rv * std::sin(t)});
+  }
+}
+
+void Tessellator::arrow(P a, P b, float width, float head, uint32_t rgba) {
+  float dx = b.x - a.x, dy = b.y - a.y, len = std::sqrt(dx * dx + dy * dy);
+  if (len < 1e-6f) return;
+  float ux = dx / len, uy = dy / len, nx = -uy, ny = ux;
+  head = std::min(head, len * config_.arrowMaxHeadShare);
+  float hw = std::max(0.5f * head * config_.arrowHeadWidth, 0.75f * width);
+  P base{b.x - ux * head, b.y - uy * head};
+  // The shaft reaches half a feather under the head so no seam shows between them.
+  float under = std::min(0.5f * config_.featherPx, head);
+  strokeLine(a, {base.x + ux * under, base.y + uy * under}, width, rgba, LineCap::kButt);
+  path_.assign({b, {base.x + nx * hw, base.y + ny * hw}, {base.x - nx * hw, base.y - ny * hw}});
+  fillPath(rgba, true);
+}
+
+void Tessellator::tile(P a, P b, uint32_t rgba) {
+  float x0 = std::min(a.x, b.x), x1 = std::max(a.x, b.x);
+  float y0 = std::min(a.y, b.y), y1 = std::max(a.y, b.y);
+  if (x1 <= x0 || y1 <= y0 || culled(x0, y0, x1, y1)) return;
+  uint32_t v = vertex({x0, y0}, rgba);
+  vertex({x1, y0}, rgba);
+  vertex({x1, y1}, rgba);
+  vertex({x0, y1}, rgba);
+  quad(v, v + 1, v + 2, v + 3);
+}
+
+}  // namespace engine
