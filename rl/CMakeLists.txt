@@ -7,6 +7,13 @@ set(RL_REPR_SOURCES
 )
 # Learning sources (value functions, learners, policies, TSTC, APSST, SITSA):
 set(RL_LEARN_SOURCES
+  rl/agent.cpp
+  rl/encoder.cpp
+  rl/learners.cpp
+  rl/linear_q.cpp
+  rl/obs_index.cpp
+  rl/policy.cpp
+  rl/tile_coding.cpp
 )
 list(TRANSFORM RL_REPR_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/)
 list(TRANSFORM RL_LEARN_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/)

@@ -8,6 +8,10 @@ set(RL_REPR_TESTS
 )
 # Learning tests (Q(lambda), TSTC, APSST, SITSA):
 set(RL_LEARN_TESTS
+  agent_test.cpp
+  learners_test.cpp
+  policy_test.cpp
+  tile_coding_test.cpp
 )
 if(RL_REPR_TESTS)
   rlpr_test(rl_repr_tests SOURCES ${RL_REPR_TESTS} DEPS rl)

@@ -1,0 +1,197 @@
+#include "rl/agent.h"
+
+#include <cassert>
+#include <cmath>
+
+namespace rl {
+namespace {
+
+Method methodOf(const AgentConfig& c) {
+  Method m = Method::kTstc;
+  parseMethod(c.method, m);
+  return m;
+}
+
+LearnerKind learnerOf(const AgentConfig& c) {
+  LearnerKind k = LearnerKind::kQLambda;
+  parseLearner(c.learner, k);
+  return k;
+}
+
+bool inUnit(double x) { return x >= 0.0 && x <= 1.0; }
+
+std::string validateDims(const std::vector<int>& dims, const Schema& schema, const char* field) {
+  for (int d : dims)
+    if (d < 0 || d >= static_cast<int>(schema.names.size()))
+      return std::string("schema.") + field + ": index " + std::to_string(d) + " out of range";
+  return {};
+}
+
+}  // namespace
+
+bool parseMethod(const std::string& name, Method& out) {
+  if (name == "tstc")
+    out = Method::kTstc;
+  else if (name == "plain")
+    out = Method::kPlain;
+  else if (name == "tiles")
+    out = Method::kTiles;
+  else
+    return false;
+  return true;
+}
+
+bool parseLearner(const std::string& name, LearnerKind& out) {
+  if (name == "q-lambda")
+    out = LearnerKind::kQLambda;
+  else if (name == "q")
+    out = LearnerKind::kQ;
+  else if (name == "sarsa-lambda")
+    out = LearnerKind::kSarsaLambda;
+  else
+    return false;
+  return true;
+}
+
+std::string validateAgentConfig(const AgentConfig& c, const Schema& schema, int numActions) {
+  Method m{};
+  LearnerKind k{};
+  if (!parseMethod(c.method, m))
+    return "agent.method: unknown method '" + c.method + "' (expected tstc, plain or tiles)";
+  if (!parseLearner(c.learner, k))
+    return "agent.learner: unknown learner '" + c.learner +
+           "' (expected q-lambda, q or sarsa-lambda)";
+  if (numActions < 1 || numActions > kMaxActions)
+    return "agent.numActions: " + std::to_string(numActions) + " not in 1.." +
+           std::to_string(kMaxActions);
+  if (!(c.alpha > 0.0 && c.alpha <= 1.0)) return "agent.alpha: must lie in (0, 1]";
+  if (!inUnit(c.gamma)) return "agent.gamma: must lie in [0, 1]";
+  if (!inUnit(c.lambda)) return "agent.lambda: must lie in [0, 1]";
+  if (!inUnit(c.epsilon)) return "agent.epsilon: must lie in [0, 1]";
+  if (!std::isfinite(c.q0)) return "agent.q0: must be finite";
+  if (!(c.traceCutoff > 0.0 && c.traceCutoff < 1.0)) return "agent.traceCutoff: must lie in (0, 1)";
+  if (std::string e = validateSchedule(c.epsilonSchedule); !e.empty()) return "agent." + e;
+  if (schema.maxValues.size() != schema.names.size() || schema.names.size() > kMaxDims)
+    return "schema: names and maxValues differ in size or exceed " + std::to_string(kMaxDims);
+  if (std::string e = validateDims(schema.taskDims, schema, "taskDims"); !e.empty()) return e;
+  if (std::string e = validateDims(schema.structureDims, schema, "structureDims"); !e.empty())
+    return e;
+  if (m == Method::kTstc && schema.structureDims.empty())
+    return "agent.method: tstc needs a schema with structure dimensions";
+  if (m == Method::kTiles) {
+    const TileConfig& t = c.tiles;
+    if (schema.continuousNames.empty() || schema.continuousNames.size() > kMaxContinuous)
+      return "agent.method: tiles needs 1.." + std::to_string(kMaxContinuous) +
+             " continuous dimensions in the schema";
+    if (t.numTilings < 1 || t.numTilings > kMaxActiveFeatures)
+      return "agent.tiles.numTilings: not in 1.." + std::to_string(kMaxActiveFeatures);
+    if (t.log2Size < 4 || t.log2Size > 24) return "agent.tiles.log2Size: not in 4..24";
+    for (size_t i = 0; i < schema.continuousNames.size(); ++i) {
+      if (!(t.widths[i] > 0.0)) return "agent.tiles.widths[" + std::to_string(i) + "]: must be > 0";
+      const double tiles = t.periods[i] / t.widths[i];
+      if (t.periods[i] < 0.0 || std::abs(tiles - std::round(tiles)) > 1e-9 * tiles)
+        return "agent.tiles.periods[" + std::to_string(i) +
+               "]: must be 0 or a whole multiple of the width";
+    }
+  }
+  return {};
+}
+
+Agent::Agent(const Schema& schema, int numActions, const AgentConfig& config)
+    : schema_(schema),
+      config_(config),
+      numActions_(numActions),
+      q_(numActions,
+         {methodOf(config) == Method::kTiles ? config.q0 / config.tiles.numTilings : config.q0,
+          0.0}),
+      learner_(learnerOf(config),
+               LearnerParams{config.alpha, config.gamma, config.lambda, config.traceCutoff}),
+      encoder_(methodOf(config), schema, config.tiles),
+      epsilon_(config.epsilon) {
+  assert(validateAgentConfig(config, schema, numActions).empty());
+  encoder_.initTable(q_);
+}
+
+int Agent::beginEpisode(const Observation& first, std::mt19937_64& rng) {
+  learner_.beginEpisode();
+  encoder_.encode(first, q_, current_);
+  encoder_.countVisit(current_);
+  double q[kMaxActions];
+  q_.values(current_, q);
+  action_ = epsilonGreedy(q, numActions_, epsilon_, rng);
+  return action_;
+}
+
+int Agent::step(double reward, const Observation& next, bool terminal, std::mt19937_64& rng) {
+  if (terminal) {
+    learner_.update(q_, current_, action_, reward, nullptr, 0);
+    return 0;
+  }
+  // Choose a' on Q before this update (Sutton & Barto 1998, fig. 7.14), then learn.
+  encoder_.encode(next, q_, next_);
+  encoder_.countVisit(next_);
+  double q[kMaxActions];
+  q_.values(next_, q);
+  const int nextAction = epsilonGreedy(q, numActions_, epsilon_, rng);
+  learner_.update(q_, current_, action_, reward, q, nextAction);
+  std::swap(current_, next_);
+  action_ = nextAction;
+  return action_;
+}
+
+void Agent::endEpisode() {
+  ++episodes_;
+  epsilon_ = scheduledEpsilon(config_.epsilonSchedule, config_.epsilon, episodes_);
+}
+
+int Agent::greedyAction(const Observation& o, std::mt19937_64& rng) const {
+  double q[kMaxActions];
+  qValues(o, q);
+  return rl::greedyAction(q, numActions_, rng);
+}
+
+void Agent::qValues(const Observation& o, double* out) const {
+  FeatureVec f;
+  encoder_.lookup(o, q_, f);
+  q_.values(f, out);
+}
+
+bool Agent::known(const Observation& o) const { return encoder_.known(o); }
+
+size_t Agent::distinctObservations() const { return encoder_.distinct(); }
+
+uint64_t Agent::visits(const Observation& o) const { return encoder_.visits(o); }
+
+void Agent::resetTaskPart() {
+  learner_.beginEpisode();
+  encoder_.resetExact(q_);
+}
+
+bool Agent::seedStructure(const Observation& structure, const double* values) {
+  if (method() == Method::kTiles) return false;
+  double* w = q_.row(encoder_.structureRow(structure, q_));
+  for (int a = 0; a < numActions_; ++a) w[a] = values[a];
+  return true;
+}
+
+bool Agent::setQValues(const Observation& o, const double* values, uint64_t visits) {
+  if (method() == Method::kTiles) return false;
+  const uint32_t f = encoder_.restoreExact(o, visits, q_);
+  FeatureVec features;
+  encoder_.lookup(o, q_, features);
+  double current[kMaxActions];
+  q_.values(features, current);
+  double* w = q_.row(f);
+  for (int a = 0; a < numActions_; ++a) w[a] += values[a] - current[a];
+  return true;
+}
+
+void Agent::learnedQValues(size_t i, double* out) const {
+  FeatureVec f;
+  f.push(featureId(0, static_cast<uint32_t>(i)));
+  if (method() == Method::kTstc)
+    f.push(featureId(1, static_cast<uint32_t>(encoder_.structureOf(i))));
+  q_.values(f, out);
+}
+
+}  // namespace rl

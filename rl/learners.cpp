@@ -1,0 +1,118 @@
+#include "rl/learners.h"
+
+#include <algorithm>
+#include <cassert>
+
+namespace rl {
+
+void TraceList::clear() {
+  for (const Entry& en : entries_)
+    slot_[static_cast<size_t>(featureBlock(en.feature))][featureRow(en.feature)] = -1;
+  entries_.clear();
+}
+
+int32_t& TraceList::slot(uint32_t f) {
+  auto& map = slot_[static_cast<size_t>(featureBlock(f))];
+  const size_t r = featureRow(f);
+  // Grows only when a new table row shows up, never in steady state.
+  if (r >= map.size()) map.resize(std::max(2 * map.size(), r + 1), -1);
+  return map[r];
+}
+
+void TraceList::remove(size_t i) {
+  const Entry gone = entries_[i];
+  slot(gone.feature) = -1;
+  if (i + 1 != entries_.size()) {
+    entries_[i] = entries_.back();
+    slot(entries_[i].feature) = static_cast<int32_t>(i);
+  }
+  entries_.pop_back();
+}
+
+void TraceList::replace(const FeatureVec& s, int a) {
+  for (int k = 0; k < s.count; ++k) {
+    const uint32_t f = s.id[static_cast<size_t>(k)];
+    int32_t& idx = slot(f);
+    if (idx >= 0) {
+      // The feature's other action (if any) loses its trace; the chosen one is set to 1.
+      entries_[static_cast<size_t>(idx)] = Entry{f, a, 1.0};
+    } else {
+      idx = static_cast<int32_t>(entries_.size());
+      entries_.push_back(Entry{f, a, 1.0});
+    }
+  }
+}
+
+void TraceList::decay(double factor, double cutoff) {
+  for (size_t i = 0; i < entries_.size();) {
+    entries_[i].e *= factor;
+    if (entries_[i].e < cutoff) {
+      remove(i);  // the last entry moves to i: look at i again
+    } else {
+      ++i;
+    }
+  }
+}
+
+double TraceList::trace(uint32_t f, int a) const {
+  const auto& map = slot_[static_cast<size_t>(featureBlock(f))];
+  const size_t r = featureRow(f);
+  if (r >= map.size() || map[r] < 0) return 0.0;
+  const Entry& en = entries_[static_cast<size_t>(map[r])];
+  return en.action == a ? en.e : 0.0;
+}
+
+Learner::Learner(LearnerKind kind, const LearnerParams& params) : kind_(kind), params_(params) {}
+
+double Learner::update(LinearQ& q, const FeatureVec& s, int a, double r, const double* nextQ,
+                       int nextAction) {
+  if (kind_ == LearnerKind::kQ)
+    return qLearningUpdate(q, s, a, r, nextQ, params_.alpha, params_.gamma);
+  assert(s.count > 0);
+  const int n = q.numActions();
+  // Target: r + gamma max_b Q(s', b) (Watkins) or r + gamma Q(s', a') (SARSA); r if terminal.
+  double target = r;
+  bool keepTraces = nextQ != nullptr;
+  if (nextQ) {
+    const double best = *std::max_element(nextQ, nextQ + n);
+    if (kind_ == LearnerKind::kSarsaLambda) {
+      target += params_.gamma * nextQ[nextAction];
+    } else {
+      target += params_.gamma * best;
+      keepTraces = nextQ[nextAction] == best;  // Watkins: cut after an exploratory action
+    }
+  }
+  const double delta = target - q.value(s, a);
+  traces_.replace(s, a);
+  const double step = params_.alpha / s.count * delta;
+  for (const TraceList::Entry& en : traces_.entries()) q.row(en.feature)[en.action] += step * en.e;
+  if (keepTraces) {
+    traces_.decay(params_.gamma * params_.lambda, params_.traceCutoff);
+  } else {
+    traces_.clear();
+  }
+  return delta;
+}
+
+double qLearningUpdate(LinearQ& q, const FeatureVec& s, int a, double r, const double* nextQ,
+                       double alpha, double gamma) {
+  assert(s.count > 0);
+  double target = r;
+  if (nextQ) target += gamma * *std::max_element(nextQ, nextQ + q.numActions());
+  const double delta = target - q.value(s, a);
+  const double step = alpha / s.count * delta;
+  for (int k = 0; k < s.count; ++k) q.row(s.id[static_cast<size_t>(k)])[a] += step;
+  return delta;
+}
+
+double tdZeroUpdate(LinearQ& v, const FeatureVec& s, double r, const FeatureVec* next, double alpha,
+                    double gamma) {
+  assert(s.count > 0);
+  const double target = r + (next ? gamma * v.value(*next, 0) : 0.0);
+  const double delta = target - v.value(s, 0);
+  const double step = alpha / s.count * delta;
+  for (int k = 0; k < s.count; ++k) v.row(s.id[static_cast<size_t>(k)])[0] += step;
+  return delta;
+}
+
+}  // namespace rl

@@ -1,0 +1,93 @@
+// TD learners over sparse binary features (Sutton & Barto 1998): Watkins's Q(lambda) with
+// replacing traces (sec. 7.6, 7.8, 8.4), one-step Q-learning (sec. 6.5), SARSA(lambda)
+// (sec. 7.5) and TD(0) state values (sec. 6.1). Step size per feature is alpha divided by the
+// number of active features of the updated state (the tile-coding convention), so one update
+// moves Q(s, a) by alpha * delta whatever the number of features.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "rl/features.h"
+#include "rl/linear_q.h"
+
+namespace rl {
+
+/// Which TD control algorithm a Learner runs.
+enum class LearnerKind { kQLambda, kQ, kSarsaLambda };
+
+/// Learning parameters (SPEC 5 defaults).
+struct LearnerParams {
+  double alpha = 0.1;         ///< step size, (0, 1]
+  double gamma = 0.98;        ///< discount, [0, 1]
+  double lambda = 0.9;        ///< trace decay, [0, 1]
+  double traceCutoff = 0.01;  ///< traces below this are dropped
+};
+
+/// Sparse replacing eligibility traces over (feature, action). Replacing clears the other
+/// actions' traces of an active feature, so each feature holds at most one entry.
+class TraceList {
+ public:
+  /// One nonzero trace e(feature, action).
+  struct Entry {
+    uint32_t feature = 0;
+    int action = 0;
+    double e = 0.0;
+  };
+  /// Drops every trace (keeps capacity).
+  void clear();
+  /// Replacing traces for taking a in s: e(f, a) = 1 and e(f, b) = 0 (b != a) for f in s.
+  void replace(const FeatureVec& s, int a);
+  /// e <- factor * e; entries that fall below cutoff are dropped.
+  void decay(double factor, double cutoff);
+  /// The nonzero traces, in no particular order.
+  const std::vector<Entry>& entries() const { return entries_; }
+  /// e(f, a), 0 if absent.
+  double trace(uint32_t f, int a) const;
+
+ private:
+  int32_t& slot(uint32_t f);
+  void remove(size_t i);
+
+  std::vector<Entry> entries_;
+  std::array<std::vector<int32_t>, 2> slot_;  // per block: row -> index in entries_, -1 = none
+};
+
+/// A TD control learner: owns the traces, updates a LinearQ it is handed.
+class Learner {
+ public:
+  /// A learner of the given kind (kQ ignores lambda).
+  explicit Learner(LearnerKind kind = LearnerKind::kQLambda, const LearnerParams& params = {});
+  /// Starts an episode: clears the traces.
+  void beginEpisode() { traces_.clear(); }
+  /// Learns from taking a in s (features) and receiving r. nextQ: Q(s', .) before this update,
+  /// nullptr if s' is terminal; nextAction: the action chosen in s' (SARSA's target; for
+  /// Q(lambda) a non-greedy nextAction cuts the traces). Returns the TD error delta.
+  double update(LinearQ& q, const FeatureVec& s, int a, double r, const double* nextQ,
+                int nextAction);
+  /// The current eligibility traces.
+  const TraceList& traces() const { return traces_; }
+  /// The learner's kind.
+  LearnerKind kind() const { return kind_; }
+  /// The learner's parameters.
+  const LearnerParams& params() const { return params_; }
+
+ private:
+  LearnerKind kind_;
+  LearnerParams params_;
+  TraceList traces_;
+};
+
+/// One-step Q-learning: Q(s,a) += alpha (r + gamma max_b Q(s',b) - Q(s,a)); nextQ nullptr if
+/// terminal. Returns delta.
+double qLearningUpdate(LinearQ& q, const FeatureVec& s, int a, double r, const double* nextQ,
+                       double alpha, double gamma);
+
+/// TD(0) state values in column 0 of v: V(s) += alpha (r + gamma V(s') - V(s)); next nullptr if
+/// terminal. Returns delta.
+double tdZeroUpdate(LinearQ& v, const FeatureVec& s, double r, const FeatureVec* next, double alpha,
+                    double gamma);
+
+}  // namespace rl

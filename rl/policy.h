@@ -1,0 +1,40 @@
+// Action selection over Q-values: greedy with uniformly random tie-breaking and epsilon-greedy
+// (Sutton & Barto 1998 sec. 2.2), and epsilon schedules over episodes. All randomness comes
+// from the generator passed in; the mapping from generator output to numbers is our own (not
+// std::*_distribution), so runs repeat across standard libraries.
+#pragma once
+
+#include <cstdint>
+#include <random>
+#include <string>
+
+namespace rl {
+
+/// How epsilon changes over episodes (our choices, SPEC 5; docs/learning.md).
+struct EpsilonSchedule {
+  std::string kind = "constant";  ///< constant | linear | exponential
+  double floor = 0.01;            ///< linear / exponential never go below this
+  int episodes = 20000;           ///< linear: episodes to decay from epsilon to floor
+  double rate = 0.9997;           ///< exponential: factor per episode
+};
+
+/// Epsilon after `episode` finished episodes, starting from `start` (unknown kinds: constant).
+double scheduledEpsilon(const EpsilonSchedule& schedule, double start, int episode);
+/// Empty if the schedule is valid, else a message naming the offending field.
+std::string validateSchedule(const EpsilonSchedule& schedule);
+
+/// Uniform integer in [0, n), n >= 1 (modulo bias below n / 2^64, negligible).
+inline uint64_t uniformIndex(std::mt19937_64& rng, uint64_t n) { return rng() % n; }
+/// Uniform double in [0, 1) with 53 random bits.
+inline double uniform01(std::mt19937_64& rng) {
+  return static_cast<double>(rng() >> 11) * 0x1.0p-53;
+}
+
+/// True iff q[a] is a maximum of q[0..n).
+bool isGreedy(const double* q, int n, int a);
+/// An action of maximal value; ties broken uniformly at random (no draw without a tie).
+int greedyAction(const double* q, int n, std::mt19937_64& rng);
+/// With probability epsilon a uniformly random action, else greedyAction.
+int epsilonGreedy(const double* q, int n, double epsilon, std::mt19937_64& rng);
+
+}  // namespace rl

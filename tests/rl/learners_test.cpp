@@ -1,0 +1,204 @@
+// Hand-computed TD updates (STYLE.md): one-step Q-learning, TD(0), Watkins Q(lambda) with
+// replacing traces on a 3-state chain (incl. the cut after an exploratory action), SARSA(lambda).
+#include "rl/learners.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace rl {
+namespace {
+
+FeatureVec tabular(uint32_t row) {
+  FeatureVec f;
+  f.push(featureId(0, row));
+  return f;
+}
+
+LinearQ table(int rows, int actions) {
+  LinearQ q(actions);
+  for (int i = 0; i < rows; ++i) q.addRow(0);
+  return q;
+}
+
+TEST(QLearning, RepeatedTransitionHandComputed) {
+  // alpha 0.5, gamma 0.9, r 10 on s -> s: 0 + 0.5 (10 + 0 - 0) = 5, 5 + 0.5 (10 + 4.5 - 5) = 9.75.
+  LinearQ q = table(1, 2);
+  const FeatureVec s = tabular(0);
+  double next[2];
+  q.values(s, next);
+  EXPECT_DOUBLE_EQ(qLearningUpdate(q, s, 0, 10.0, next, 0.5, 0.9), 10.0);
+  EXPECT_DOUBLE_EQ(q.value(s, 0), 5.0);
+  q.values(s, next);
+  qLearningUpdate(q, s, 0, 10.0, next, 0.5, 0.9);
+  EXPECT_DOUBLE_EQ(q.value(s, 0), 9.75);
+  EXPECT_DOUBLE_EQ(q.value(s, 1), 0.0);
+}
+
+TEST(QLearning, LearnerKindQMatchesFreeFunction) {
+  LinearQ q = table(1, 2);
+  Learner learner(LearnerKind::kQ, {0.5, 0.9, 0.9, 0.01});
+  const FeatureVec s = tabular(0);
+  double next[2];
+  for (double expected : {5.0, 9.75}) {
+    q.values(s, next);
+    learner.update(q, s, 0, 10.0, next, 0);
+    EXPECT_DOUBLE_EQ(q.value(s, 0), expected);
+  }
+  EXPECT_TRUE(learner.traces().entries().empty());
+}
+
+TEST(QLearning, TerminalTargetIsReward) {
+  LinearQ q = table(1, 2);
+  qLearningUpdate(q, tabular(0), 1, -100.0, nullptr, 0.5, 0.9);
+  EXPECT_DOUBLE_EQ(q.value(tabular(0), 1), -50.0);
+}
+
+TEST(QLearning, StepIsSharedAmongActiveFeatures) {
+  // Two features (as TSTC): each moves by alpha/2 delta, so Q moves by alpha delta.
+  LinearQ q(2);
+  q.addRow(0);
+  q.addRow(1);
+  FeatureVec s;
+  s.push(featureId(0, 0));
+  s.push(featureId(1, 0));
+  qLearningUpdate(q, s, 0, 10.0, nullptr, 0.5, 0.9);
+  EXPECT_DOUBLE_EQ(q.row(featureId(0, 0))[0], 2.5);
+  EXPECT_DOUBLE_EQ(q.row(featureId(1, 0))[0], 2.5);
+  EXPECT_DOUBLE_EQ(q.value(s, 0), 5.0);
+}
+
+TEST(TdZero, RepeatedTransitionHandComputed) {
+  LinearQ v = table(2, 1);
+  const FeatureVec s = tabular(0);
+  tdZeroUpdate(v, s, 10.0, &s, 0.5, 0.9);
+  EXPECT_DOUBLE_EQ(v.value(s, 0), 5.0);
+  tdZeroUpdate(v, s, 10.0, &s, 0.5, 0.9);
+  EXPECT_DOUBLE_EQ(v.value(s, 0), 9.75);
+  const FeatureVec t = tabular(1);
+  tdZeroUpdate(v, t, 0.0, &s, 0.5, 0.9);  // 0 + 0.5 (0 + 0.9 * 9.75 - 0)
+  EXPECT_DOUBLE_EQ(v.value(t, 0), 4.3875);
+}
+
+// 3-state chain s0 -> s1 -> s2 -> terminal (r = 10), alpha 0.5, gamma 0.9, lambda 0.8.
+class ChainTest : public ::testing::Test {
+ protected:
+  static constexpr LearnerParams kParams{0.5, 0.9, 0.8, 0.01};
+  double nextQ(const LinearQ& q, uint32_t row, double* out) {
+    q.values(tabular(row), out);
+    return out[0];
+  }
+  // First episode: always action 0, rewards 0, 0, 10.
+  void firstEpisode(Learner& learner, LinearQ& q) {
+    double n[2];
+    learner.beginEpisode();
+    nextQ(q, 1, n);
+    learner.update(q, tabular(0), 0, 0.0, n, 0);
+    nextQ(q, 2, n);
+    learner.update(q, tabular(1), 0, 0.0, n, 0);
+    learner.update(q, tabular(2), 0, 10.0, nullptr, 0);
+  }
+};
+
+TEST_F(ChainTest, QLambdaFirstEpisodeCreditsTheWholeChain) {
+  LinearQ q = table(3, 2);
+  Learner learner(LearnerKind::kQLambda, kParams);
+  firstEpisode(learner, q);
+  // delta = 10 at the end; traces 1, 0.72, 0.5184: Q += 0.5 * 10 * e.
+  EXPECT_DOUBLE_EQ(q.value(tabular(2), 0), 5.0);
+  EXPECT_DOUBLE_EQ(q.value(tabular(1), 0), 3.6);
+  EXPECT_DOUBLE_EQ(q.value(tabular(0), 0), 2.592);
+  EXPECT_DOUBLE_EQ(q.value(tabular(0), 1), 0.0);
+  EXPECT_TRUE(learner.traces().entries().empty());  // terminal clears
+}
+
+TEST_F(ChainTest, QLambdaCutsTracesAfterExploratoryAction) {
+  LinearQ q = table(3, 2);
+  Learner learner(LearnerKind::kQLambda, kParams);
+  firstEpisode(learner, q);
+  learner.beginEpisode();
+  double n[2];
+  // s0 --a0--> s1, where the exploratory a1 is chosen: delta = 0.9 * 3.6 - 2.592 = 0.648.
+  nextQ(q, 1, n);
+  EXPECT_NEAR(learner.update(q, tabular(0), 0, 0.0, n, 1), 0.648, 1e-12);
+  EXPECT_NEAR(q.value(tabular(0), 0), 2.916, 1e-12);
+  EXPECT_TRUE(learner.traces().entries().empty());  // cut: a1 is not greedy in s1
+  // s1 --a1--> s2: delta = 0.9 * 5 - 0 = 4.5; s0 gets nothing because its trace was cut.
+  nextQ(q, 2, n);
+  EXPECT_NEAR(learner.update(q, tabular(1), 1, 0.0, n, 0), 4.5, 1e-12);
+  EXPECT_NEAR(q.value(tabular(1), 1), 2.25, 1e-12);
+  EXPECT_NEAR(q.value(tabular(0), 0), 2.916, 1e-12);
+  EXPECT_NEAR(learner.traces().trace(featureId(0, 1), 1), 0.72, 1e-12);
+  // Replacing: taking a0 in s1 now sets e(s1, a0) = 1 and drops e(s1, a1).
+  // delta = 0.9 * 5 - 3.6 = 0.9: Q(s1, a0) += 0.45, Q(s1, a1) stays.
+  nextQ(q, 2, n);
+  learner.update(q, tabular(1), 0, 0.0, n, 0);
+  EXPECT_NEAR(q.value(tabular(1), 0), 4.05, 1e-12);
+  EXPECT_NEAR(q.value(tabular(1), 1), 2.25, 1e-12);
+  EXPECT_DOUBLE_EQ(learner.traces().trace(featureId(0, 1), 1), 0.0);
+  EXPECT_NEAR(learner.traces().trace(featureId(0, 1), 0), 0.72, 1e-12);
+  EXPECT_EQ(learner.traces().entries().size(), 1u);
+}
+
+TEST_F(ChainTest, ExploratoryActionThatTiesForMaxKeepsTraces) {
+  LinearQ q = table(3, 2);
+  Learner learner(LearnerKind::kQLambda, kParams);
+  double n[2] = {0.0, 0.0};
+  learner.update(q, tabular(0), 0, 0.0, n, 1);  // a1 ties with a0: still greedy
+  EXPECT_NEAR(learner.traces().trace(featureId(0, 0), 0), 0.72, 1e-12);
+}
+
+TEST_F(ChainTest, SarsaLambdaFollowsTheChosenAction) {
+  LinearQ q = table(3, 2);
+  Learner learner(LearnerKind::kSarsaLambda, kParams);
+  firstEpisode(learner, q);
+  EXPECT_DOUBLE_EQ(q.value(tabular(0), 0), 2.592);
+  learner.beginEpisode();
+  double n[2];
+  // s0 --a0--> s1 choosing a1: delta = 0.9 * Q(s1, a1) - 2.592 = -2.592; traces kept.
+  nextQ(q, 1, n);
+  EXPECT_NEAR(learner.update(q, tabular(0), 0, 0.0, n, 1), -2.592, 1e-12);
+  EXPECT_NEAR(q.value(tabular(0), 0), 1.296, 1e-12);
+  EXPECT_NEAR(learner.traces().trace(featureId(0, 0), 0), 0.72, 1e-12);
+  // s1 --a1--> s2 choosing a0: delta = 4.5; Q(s1,a1) += 2.25, Q(s0,a0) += 0.5*4.5*0.72 = 1.62.
+  nextQ(q, 2, n);
+  learner.update(q, tabular(1), 1, 0.0, n, 0);
+  EXPECT_NEAR(q.value(tabular(1), 1), 2.25, 1e-12);
+  EXPECT_NEAR(q.value(tabular(0), 0), 2.916, 1e-12);
+}
+
+TEST(TraceList, DecayDropsBelowCutoff) {
+  TraceList t;
+  t.replace(tabular(7), 2);
+  // 0.72^14 = 0.01006 stays above 0.01, 0.72^15 = 0.0072 is dropped.
+  for (int k = 0; k < 14; ++k) t.decay(0.72, 0.01);
+  ASSERT_EQ(t.entries().size(), 1u);
+  EXPECT_NEAR(t.trace(featureId(0, 7), 2), std::pow(0.72, 14), 1e-15);
+  t.decay(0.72, 0.01);
+  EXPECT_TRUE(t.entries().empty());
+  EXPECT_DOUBLE_EQ(t.trace(featureId(0, 7), 2), 0.0);
+}
+
+TEST(TraceList, ReplacingNeverAccumulatesAndRemovalKeepsOthers) {
+  TraceList t;
+  t.replace(tabular(0), 0);
+  t.decay(0.5, 0.01);
+  t.replace(tabular(0), 0);  // accumulating would give 1.5
+  EXPECT_DOUBLE_EQ(t.trace(featureId(0, 0), 0), 1.0);
+  t.replace(tabular(1), 1);
+  t.replace(tabular(2), 0);
+  t.decay(0.5, 0.01);
+  t.decay(0.5, 0.01);
+  EXPECT_EQ(t.entries().size(), 3u);
+  t.replace(tabular(1), 1);  // only row 1 refreshed
+  t.decay(0.5, 0.2);         // rows 0 and 2 at 0.125 go, row 1 at 0.5 stays
+  ASSERT_EQ(t.entries().size(), 1u);
+  EXPECT_DOUBLE_EQ(t.trace(featureId(0, 1), 1), 0.5);
+  t.clear();
+  EXPECT_DOUBLE_EQ(t.trace(featureId(0, 1), 1), 0.0);
+  t.replace(tabular(1), 0);
+  EXPECT_EQ(t.entries().size(), 1u);
+}
+
+}  // namespace
+}  // namespace rl
