@@ -8,11 +8,14 @@ set(RL_REPR_SOURCES
 # Learning sources (value functions, learners, policies, TSTC, APSST, SITSA):
 set(RL_LEARN_SOURCES
   rl/agent.cpp
+  rl/apsst.cpp
   rl/encoder.cpp
   rl/learners.cpp
   rl/linear_q.cpp
   rl/obs_index.cpp
   rl/policy.cpp
+  rl/quota.cpp
+  rl/sitsa.cpp
   rl/tile_coding.cpp
 )
 list(TRANSFORM RL_REPR_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/)

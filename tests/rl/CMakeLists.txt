@@ -9,8 +9,13 @@ set(RL_REPR_TESTS
 # Learning tests (Q(lambda), TSTC, APSST, SITSA):
 set(RL_LEARN_TESTS
   agent_test.cpp
+  apsst_test.cpp
+  hot_path_test.cpp
+  learn_alloc_hook.cpp
   learners_test.cpp
   policy_test.cpp
+  quota_test.cpp
+  sitsa_test.cpp
   tile_coding_test.cpp
 )
 if(RL_REPR_TESTS)

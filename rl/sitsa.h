@@ -1,0 +1,43 @@
+// SITSA, structure-induced task space aspectualization (book 5.6; SPEC 6): structures where a
+// previous task's APSST policy is certain are non-decision structures O_NDesc; there the task
+// part of an observation is dropped, Theta(omega) = (bottom, ..., bottom, ssd(omega)), so a
+// new task is learned on Theta(O) with fewer distinct states.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "rl/apsst.h"
+#include "rl/obs_index.h"
+#include "rl/observation.h"
+
+namespace rl {
+
+/// SITSA thresholds (SPEC 6 defaults).
+struct SitsaConfig {
+  double certThreshold = 0.9;  ///< theta_cert: omega_bar is non-decision iff cert >= this
+  int minSamples = 5;          ///< n_min: fewer samples give cert 0
+};
+
+/// cert(omega_bar): conf(omega_bar) if it has at least minSamples samples, else 0.
+double certainty(const StructureStats& s, const SitsaConfig& config);
+
+/// The observation transform Theta of one previous task.
+class SitsaTransform {
+ public:
+  /// O_NDesc from `previous` (APSST of the earlier task) for observations of `schema`.
+  SitsaTransform(const Schema& schema, const ApsstResult& previous, const SitsaConfig& config = {});
+  /// Theta(o): for ssd(o) in O_NDesc every dimension outside ssd becomes kBottom; else o.
+  Observation apply(const Observation& o) const;
+  /// True iff o is a decision state: ssd(o) is not in O_NDesc (Theta keeps its task part).
+  bool isDecisionState(const Observation& o) const;
+  /// The non-decision structures O_NDesc (n = |ssd|).
+  const ObsIndex& nonDecision() const { return nonDecision_; }
+
+ private:
+  std::vector<int> ssd_;
+  std::vector<int> dropped_;  // dimensions outside ssd
+  ObsIndex nonDecision_;
+};
+
+}  // namespace rl
