@@ -16,6 +16,7 @@ set(RL_LEARN_SOURCES
   rl/policy.cpp
   rl/quota.cpp
   rl/sitsa.cpp
+  rl/table_io.cpp
   rl/tile_coding.cpp
 )
 list(TRANSFORM RL_REPR_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/)

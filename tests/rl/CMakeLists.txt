@@ -16,6 +16,7 @@ set(RL_LEARN_TESTS
   policy_test.cpp
   quota_test.cpp
   sitsa_test.cpp
+  table_io_test.cpp
   tile_coding_test.cpp
 )
 if(RL_REPR_TESTS)
