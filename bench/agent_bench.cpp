@@ -15,7 +15,7 @@ namespace {
 
 constexpr int kColours = 7;
 constexpr int kBits = 13;
-constexpr size_t kStream = size_t{1} << 16;
+constexpr size_t kStream = size_t{1} << 20;
 
 rl::Schema lerlprSchema() {
   rl::Schema s;
@@ -33,11 +33,19 @@ rl::Schema lerlprSchema() {
   return s;
 }
 
-// A pool of `distinct` random le-RLPR observations with metric poses, walked with small jumps.
-std::vector<rl::Observation> stream(size_t distinct, uint64_t seed) {
+// A pool of `distinct` random le-RLPR observations with metric poses, and a walk over it with
+// small jumps (indices into the pool).
+struct Stream {
+  std::vector<rl::Observation> pool;
+  std::vector<uint32_t> walk;
+  const rl::Observation& operator[](size_t t) const { return pool[walk[t]]; }
+};
+
+Stream stream(size_t distinct, uint64_t seed) {
   std::mt19937_64 rng(seed);
-  std::vector<rl::Observation> pool(distinct);
-  for (rl::Observation& o : pool) {
+  Stream s;
+  s.pool.resize(distinct);
+  for (rl::Observation& o : s.pool) {
     o.n = kColours + kBits;
     for (int i = 0; i < kColours; ++i)
       o.v[static_cast<size_t>(i)] = static_cast<int16_t>(rng() % 8);
@@ -47,11 +55,11 @@ std::vector<rl::Observation> stream(size_t distinct, uint64_t seed) {
     o.c = {static_cast<double>(rng() % 20000) * 1e-3, static_cast<double>(rng() % 12000) * 1e-3,
            static_cast<double>(rng() % 6283) * 1e-3, 0.0};
   }
-  std::vector<rl::Observation> s(kStream);
+  s.walk.resize(kStream);
   size_t at = 0;
-  for (rl::Observation& o : s) {
-    at = (at + distinct + rng() % 64 - 32) % distinct;
-    o = pool[at];
+  for (uint32_t& w : s.walk) {
+    at = (at + distinct + rng() % 257 - 128) % distinct;
+    w = static_cast<uint32_t>(at);
   }
   return s;
 }
@@ -60,7 +68,7 @@ void runAgent(benchmark::State& state, const char* method) {
   rl::AgentConfig config;
   config.method = method;
   rl::Agent agent(lerlprSchema(), 3, config);
-  const std::vector<rl::Observation> s = stream(static_cast<size_t>(state.range(0)), 7);
+  const Stream s = stream(static_cast<size_t>(state.range(0)), 7);
   std::mt19937_64 rng(1);
   size_t t = 0;
   int steps = 0;
