@@ -122,9 +122,10 @@ int Agent::beginEpisode(const Observation& first, std::mt19937_64& rng) {
   return action_;
 }
 
-int Agent::step(double reward, const Observation& next, bool terminal, std::mt19937_64& rng) {
+int Agent::step(double reward, const Observation& next, bool terminal, std::mt19937_64& rng,
+                int duration) {
   if (terminal) {
-    learner_.update(q_, current_, action_, reward, nullptr, 0);
+    learner_.update(q_, current_, action_, reward, nullptr, 0, duration);
     return 0;
   }
   // Choose a' on Q before this update (Sutton & Barto 1998, fig. 7.14), then learn.
@@ -133,7 +134,7 @@ int Agent::step(double reward, const Observation& next, bool terminal, std::mt19
   double q[kMaxActions];
   q_.values(next_, q);
   const int nextAction = epsilonGreedy(q, numActions_, epsilon_, rng);
-  learner_.update(q_, current_, action_, reward, q, nextAction);
+  learner_.update(q_, current_, action_, reward, q, nextAction, duration);
   std::swap(current_, next_);
   action_ = nextAction;
   return action_;

@@ -44,7 +44,10 @@ class Agent {
   /// Clears traces and returns the first action (epsilon-greedy) in `first`.
   int beginEpisode(const Observation& first, std::mt19937_64& rng);
   /// Learns from (s, a, r, s') and returns the next action (0 and ignored if terminal).
-  int step(double reward, const Observation& next, bool terminal, std::mt19937_64& rng);
+  /// duration k > 1: a's effect took k primitive steps (temporally extended action, SPEC 5),
+  /// reward = sum_i gamma^i r_i over them; the update bootstraps with gamma^k.
+  int step(double reward, const Observation& next, bool terminal, std::mt19937_64& rng,
+           int duration = 1);
   /// Ends the episode: advances the epsilon schedule.
   void endEpisode();
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cmath>
 
 namespace rl {
 
@@ -65,9 +66,10 @@ double TraceList::trace(uint32_t f, int a) const {
 Learner::Learner(LearnerKind kind, const LearnerParams& params) : kind_(kind), params_(params) {}
 
 double Learner::update(LinearQ& q, const FeatureVec& s, int a, double r, const double* nextQ,
-                       int nextAction) {
-  if (kind_ == LearnerKind::kQ)
-    return qLearningUpdate(q, s, a, r, nextQ, params_.alpha, params_.gamma);
+                       int nextAction, int duration) {
+  assert(duration >= 1);
+  const double gamma = duration == 1 ? params_.gamma : std::pow(params_.gamma, duration);
+  if (kind_ == LearnerKind::kQ) return qLearningUpdate(q, s, a, r, nextQ, params_.alpha, gamma);
   assert(s.count > 0);
   const int n = q.numActions();
   // Target: r + gamma max_b Q(s', b) (Watkins) or r + gamma Q(s', a') (SARSA); r if terminal.
@@ -76,9 +78,9 @@ double Learner::update(LinearQ& q, const FeatureVec& s, int a, double r, const d
   if (nextQ) {
     const double best = *std::max_element(nextQ, nextQ + n);
     if (kind_ == LearnerKind::kSarsaLambda) {
-      target += params_.gamma * nextQ[nextAction];
+      target += gamma * nextQ[nextAction];
     } else {
-      target += params_.gamma * best;
+      target += gamma * best;
       keepTraces = nextQ[nextAction] == best;  // Watkins: cut after an exploratory action
     }
   }
@@ -87,7 +89,7 @@ double Learner::update(LinearQ& q, const FeatureVec& s, int a, double r, const d
   const double step = params_.alpha / s.count * delta;
   for (const TraceList::Entry& en : traces_.entries()) q.row(en.feature)[en.action] += step * en.e;
   if (keepTraces) {
-    traces_.decay(params_.gamma * params_.lambda, params_.traceCutoff);
+    traces_.decay(gamma * params_.lambda, params_.traceCutoff);
   } else {
     traces_.clear();
   }

@@ -64,9 +64,11 @@ class Learner {
   void beginEpisode() { traces_.clear(); }
   /// Learns from taking a in s (features) and receiving r. nextQ: Q(s', .) before this update,
   /// nullptr if s' is terminal; nextAction: the action chosen in s' (SARSA's target; for
-  /// Q(lambda) a non-greedy nextAction cuts the traces). Returns the TD error delta.
+  /// Q(lambda) a non-greedy nextAction cuts the traces). duration k >= 1: an SMDP step of k
+  /// primitive steps (SPEC 5, temporally extended actions) with r the discounted reward sum;
+  /// it bootstraps with gamma^k and decays traces by gamma^k lambda. Returns the TD error.
   double update(LinearQ& q, const FeatureVec& s, int a, double r, const double* nextQ,
-                int nextAction);
+                int nextAction, int duration = 1);
   /// The current eligibility traces.
   const TraceList& traces() const { return traces_; }
   /// The learner's kind.

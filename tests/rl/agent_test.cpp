@@ -170,6 +170,27 @@ TEST(Tstc, ResetTaskPartKeepsThetaS) {
   EXPECT_EQ(agent.distinctObservations(), 1u);
 }
 
+TEST(Agent, SmdpStepsBootstrapWithGammaToTheK) {
+  // One action, so no tie is drawn: 5, then 5 + 0.5 (10 + 0.9^2 * 5 - 5) = 9.525.
+  for (const std::string learner : {"q-lambda", "q", "sarsa-lambda"}) {
+    AgentConfig c;
+    c.method = "plain";
+    c.learner = learner;
+    c.alpha = 0.5;
+    c.gamma = 0.9;
+    Agent agent(colourWallSchema(), 1, c);
+    std::mt19937_64 rng(1);
+    agent.beginEpisode(obs({0, 0}), rng);
+    double q = 0.0;
+    agent.step(10.0, obs({0, 0}), false, rng, 2);
+    agent.qValues(obs({0, 0}), &q);
+    EXPECT_DOUBLE_EQ(q, 5.0) << learner;
+    agent.step(10.0, obs({0, 0}), false, rng, 2);
+    agent.qValues(obs({0, 0}), &q);
+    EXPECT_DOUBLE_EQ(q, 9.525) << learner;
+  }
+}
+
 TEST(Agent, SetQValuesAndSeedStructure) {
   Agent agent(colourWallSchema(), 2, {});
   const double s[2] = {-4.0, 2.0};

@@ -48,6 +48,27 @@ TEST(QLearning, LearnerKindQMatchesFreeFunction) {
   EXPECT_TRUE(learner.traces().entries().empty());
 }
 
+TEST(QLearning, SmdpStepBootstrapsWithGammaToTheK) {
+  // Two primitive steps: 5, then 5 + 0.5 (10 + 0.81 * 5 - 5) = 9.525; traces decay by 0.81 lambda.
+  LinearQ q = table(1, 2);
+  Learner learner(LearnerKind::kQLambda, {0.5, 0.9, 0.5, 0.01});
+  const FeatureVec s = tabular(0);
+  double next[2];
+  for (double expected : {5.0, 9.525}) {
+    q.values(s, next);
+    learner.update(q, s, 0, 10.0, next, 0, 2);
+    EXPECT_DOUBLE_EQ(q.value(s, 0), expected);
+  }
+  EXPECT_DOUBLE_EQ(learner.traces().trace(featureId(0, 0), 0), 0.405);
+  Learner oneStep(LearnerKind::kQ, {0.5, 0.9, 0.5, 0.01});
+  LinearQ p = table(1, 2);
+  for (double expected : {5.0, 9.525}) {
+    p.values(s, next);
+    oneStep.update(p, s, 0, 10.0, next, 0, 2);
+    EXPECT_DOUBLE_EQ(p.value(s, 0), expected);
+  }
+}
+
 TEST(QLearning, TerminalTargetIsReward) {
   LinearQ q = table(1, 2);
   qLearningUpdate(q, tabular(0), 1, -100.0, nullptr, 0.5, 0.9);
