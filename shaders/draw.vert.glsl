@@ -1,6 +1,7 @@
 #version 330 core
-// The one shader of engine::Renderer. Positions are screen pixels (top-left origin, y down);
-// framebuffer row 0 is the top row, so readback needs no flip and the window blit flips.
+// The vertex shader of engine::Renderer, for shapes and text. Positions are screen pixels
+// (top-left origin, y down); framebuffer row 0 is the top row, so readback needs no flip and
+// the window blit flips.
 layout(location = 0) in vec2 aPos;
 layout(location = 1) in vec2 aUv;
 layout(location = 2) in vec4 aColor;

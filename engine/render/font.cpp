@@ -188,11 +188,11 @@ bool GlyphAtlas::build(const GlyphAtlasConfig& config, std::string& error) {
   const size_t nGlyphs = cps.size();
   const size_t nRanges = 2 * sizes_.size();
 
-  // One pack range per (face, size); rectangles are gathered once and packed into a growing
-  // height, then rasterised. The last rectangle is the full-coverage block.
+  // One pack range per (face, size); rectangles are gathered, packed into a growing height,
+  // then rasterised.
   std::vector<stbtt_packedchar> packed(nRanges * nGlyphs);
   std::vector<stbtt_pack_range> ranges(nRanges);
-  std::vector<stbrp_rect> rects(nRanges * nGlyphs + 1);
+  std::vector<stbrp_rect> rects(nRanges * nGlyphs);
   stbtt_fontinfo infos[2];
   for (int s = 0; s < 2; ++s) {
     std::span<const unsigned char> data = fontData(static_cast<FontStyle>(s));
@@ -222,12 +222,8 @@ bool GlyphAtlas::build(const GlyphAtlasConfig& config, std::string& error) {
       count += stbtt_PackFontRangesGatherRects(&spc, &infos[r / sizes_.size()], &ranges[r], 1,
                                                &rects[static_cast<size_t>(count)]);
     }
-    stbrp_rect& white = rects[static_cast<size_t>(count)];
-    white = stbrp_rect{};
-    white.w = 4;
-    white.h = 4;
-    stbtt_PackFontRangesPackRects(&spc, rects.data(), count + 1);
-    bool all = std::all_of(rects.begin(), rects.begin() + count + 1,
+    stbtt_PackFontRangesPackRects(&spc, rects.data(), count);
+    bool all = std::all_of(rects.begin(), rects.begin() + count,
                            [](const stbrp_rect& rc) { return rc.was_packed != 0; });
     if (all) {
       int at = 0;
@@ -236,11 +232,6 @@ bool GlyphAtlas::build(const GlyphAtlasConfig& config, std::string& error) {
                                             &rects[static_cast<size_t>(at)]);
         at += ranges[r].num_chars;
       }
-      for (int y = 0; y < 4; ++y)
-        for (int x = 0; x < 4; ++x)
-          pixels_[static_cast<size_t>((white.y + y) * config.width + white.x + x)] = 255;
-      whiteU_ = (static_cast<float>(white.x) + 2.0f) / static_cast<float>(config.width);
-      whiteV_ = (static_cast<float>(white.y) + 2.0f) / static_cast<float>(height);
       stbtt_PackEnd(&spc);
       break;
     }

@@ -73,8 +73,7 @@ struct BakedGlyph {
   float u0 = 0, v0 = 0, u1 = 0, v1 = 0;
 };
 
-/// An 8-bit coverage atlas of every textCodepoints() glyph of both faces at several sizes, plus a
-/// block of full-coverage texels so untextured geometry shares the text shader and draw call.
+/// An 8-bit coverage atlas of every textCodepoints() glyph of both faces at several sizes.
 class GlyphAtlas {
  public:
   /// Rasterises the atlas (tens of milliseconds); false with a message on failure.
@@ -92,10 +91,6 @@ class GlyphAtlas {
   float bakedSize(int sizeIndex) const { return sizes_[static_cast<size_t>(sizeIndex)]; }
   /// A glyph (index into textCodepoints()) of a face at a baked size.
   const BakedGlyph& glyph(FontStyle style, int sizeIndex, int glyphIndex) const;
-  /// UV of a texel with full coverage (for untextured geometry).
-  float whiteU() const { return whiteU_; }
-  /// UV of a texel with full coverage (for untextured geometry).
-  float whiteV() const { return whiteV_; }
 
  private:
   int width_ = 0;
@@ -103,8 +98,6 @@ class GlyphAtlas {
   std::vector<uint8_t> pixels_;
   std::vector<float> sizes_;
   std::vector<BakedGlyph> glyphs_;  ///< [style][size][glyph]
-  float whiteU_ = 0.0f;
-  float whiteV_ = 0.0f;
 };
 
 /// The embedded TTF bytes of a face (for Dear ImGui: AddFontFromMemoryTTF with

@@ -33,6 +33,32 @@ bool compileShader(GLenum type, const char* name, GLuint& shader, std::string& e
   return false;
 }
 
+// Links the shared vertex shader with one fragment shader.
+bool linkProgram(const char* fragName, GLuint& program, std::string& error) {
+  GLuint vs = 0, fs = 0;
+  bool ok = compileShader(GL_VERTEX_SHADER, "shaders/draw.vert.glsl", vs, error) &&
+            compileShader(GL_FRAGMENT_SHADER, fragName, fs, error);
+  if (ok) {
+    program = glCreateProgram();
+    glAttachShader(program, vs);
+    glAttachShader(program, fs);
+    glLinkProgram(program);
+    GLint linked = 0;
+    glGetProgramiv(program, GL_LINK_STATUS, &linked);
+    if (linked != GL_TRUE) {
+      char log[2048] = {};
+      glGetProgramInfoLog(program, sizeof log, nullptr, log);
+      error = std::string("renderer: shaders/draw.vert.glsl + ") + fragName + ": link error: " + log;
+      glDeleteProgram(program);
+      program = 0;
+      ok = false;
+    }
+  }
+  if (vs) glDeleteShader(vs);
+  if (fs) glDeleteShader(fs);
+  return ok;
+}
+
 }  // namespace
 
 struct Renderer::Impl {
@@ -48,8 +74,8 @@ struct Renderer::Impl {
   FrameStats stats;
   bool ready = false;
   int width = 0, height = 0, samples = 0;
-  GLuint program = 0, vao = 0, vbo = 0, ebo = 0, atlasTex = 0;
-  GLint uViewport = -1;
+  GLuint solidProgram = 0, textProgram = 0, vao = 0, vbo = 0, ebo = 0, atlasTex = 0;
+  GLint solidViewport = -1, textViewport = -1;
   GLuint resolveFbo = 0, colorTex = 0;    // single-sample, readable
   GLuint msaaFbo = 0, msaaColor = 0;      // multisampled drawing target (0 when off)
   size_t vboBytes = 0, eboBytes = 0;
@@ -108,7 +134,8 @@ Renderer::~Renderer() {
   glDeleteBuffers(1, &m.vbo);
   glDeleteBuffers(1, &m.ebo);
   glDeleteVertexArrays(1, &m.vao);
-  glDeleteProgram(m.program);
+  glDeleteProgram(m.solidProgram);
+  glDeleteProgram(m.textProgram);
 }
 
 bool Renderer::init(std::string& error) {
@@ -124,34 +151,17 @@ bool Renderer::init(std::string& error) {
   }
   if (!m.atlas.build(m.config.atlas, error)) return false;
 
-  // The program: one vertex and one fragment shader from shaders/.
-  GLuint vs = 0, fs = 0;
-  bool ok = compileShader(GL_VERTEX_SHADER, "shaders/draw.vert.glsl", vs, error) &&
-            compileShader(GL_FRAGMENT_SHADER, "shaders/draw.frag.glsl", fs, error);
-  if (ok) {
-    m.program = glCreateProgram();
-    glAttachShader(m.program, vs);
-    glAttachShader(m.program, fs);
-    glLinkProgram(m.program);
-    GLint linked = 0;
-    glGetProgramiv(m.program, GL_LINK_STATUS, &linked);
-    if (linked != GL_TRUE) {
-      char log[2048] = {};
-      glGetProgramInfoLog(m.program, sizeof log, nullptr, log);
-      error = std::string("renderer: shaders/draw.*.glsl: link error: ") + log;
-      ok = false;
-    }
-  }
-  if (vs) glDeleteShader(vs);
-  if (fs) glDeleteShader(fs);
-  if (!ok) {
-    if (m.program) glDeleteProgram(m.program);
-    m.program = 0;
+  // Two programs sharing the vertex shader: shapes (no texture) and text (atlas coverage).
+  if (!linkProgram("shaders/solid.frag.glsl", m.solidProgram, error)) return false;
+  if (!linkProgram("shaders/text.frag.glsl", m.textProgram, error)) {
+    glDeleteProgram(m.solidProgram);
+    m.solidProgram = 0;
     return false;
   }
-  m.uViewport = glGetUniformLocation(m.program, "uViewport");
-  glUseProgram(m.program);
-  glUniform1i(glGetUniformLocation(m.program, "uAtlas"), 0);
+  m.solidViewport = glGetUniformLocation(m.solidProgram, "uViewport");
+  m.textViewport = glGetUniformLocation(m.textProgram, "uViewport");
+  glUseProgram(m.textProgram);
+  glUniform1i(glGetUniformLocation(m.textProgram, "uAtlas"), 0);
   glUseProgram(0);
 
   // The vertex layout of engine::Vertex.
@@ -232,8 +242,12 @@ void Renderer::render(const DrawList& list, const Camera& camera, const Color& c
     glBlendEquation(GL_FUNC_ADD);
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     glEnable(GL_SCISSOR_TEST);
-    glUseProgram(m.program);
-    glUniform2f(m.uViewport, static_cast<float>(m.width), static_cast<float>(m.height));
+    const float vw = static_cast<float>(m.width), vh = static_cast<float>(m.height);
+    glUseProgram(m.textProgram);
+    glUniform2f(m.textViewport, vw, vh);
+    glUseProgram(m.solidProgram);
+    glUniform2f(m.solidViewport, vw, vh);
+    bool textured = false;
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, m.atlasTex);
     glBindVertexArray(m.vao);
@@ -247,6 +261,10 @@ void Renderer::render(const DrawList& list, const Camera& camera, const Color& c
                  GL_STREAM_DRAW);
     for (const DrawCall& call : mesh.calls) {
       if (call.indexCount == 0 || call.clipW <= 0 || call.clipH <= 0) continue;
+      if (call.textured != textured) {
+        textured = call.textured;
+        glUseProgram(textured ? m.textProgram : m.solidProgram);
+      }
       // Framebuffer row 0 is the top row, so the scissor uses screen coordinates as they are.
       glScissor(call.clipX, call.clipY, call.clipW, call.clipH);
       glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(call.indexCount), GL_UNSIGNED_INT,

@@ -34,7 +34,8 @@ struct FrameStats {
   uint32_t drawCalls = 0;
 };
 
-/// Draws draw lists with one shader, one vertex buffer and one draw call per clip rectangle.
+/// Draws draw lists from one vertex buffer with two shaders (shapes, text) and a draw call per
+/// run of shapes or text within a clip rectangle.
 /// All methods need the GL context that was current at init().
 class Renderer {
  public:

@@ -35,8 +35,12 @@ bool Tessellator::culled(float x0, float y0, float x1, float y1) const {
   return x1 < c.x0 || y1 < c.y0 || x0 > c.x1 || y0 > c.y1;
 }
 
-void Tessellator::setClip(const Clip& clip) {
+// Continues the last draw call if it has the same clip rectangle and texturing, else opens a
+// new one (reusing the last if it stayed empty).
+void Tessellator::batch(bool textured) {
+  const Clip& clip = clips_.back();
   DrawCall call;
+  call.textured = textured;
   call.clipX = static_cast<int>(std::floor(std::max(clip.x0, 0.0f)));
   call.clipY = static_cast<int>(std::floor(std::max(clip.y0, 0.0f)));
   call.clipW = std::max(0, static_cast<int>(std::ceil(clip.x1)) - call.clipX);
@@ -46,7 +50,8 @@ void Tessellator::setClip(const Clip& clip) {
     DrawCall& last = out_->calls.back();
     last.indexCount = call.firstIndex - last.firstIndex;
     bool same = last.clipX == call.clipX && last.clipY == call.clipY &&
-                last.clipW == call.clipW && last.clipH == call.clipH;
+                last.clipW == call.clipW && last.clipH == call.clipH &&
+                last.textured == call.textured;
     if (same) return;
     if (last.indexCount == 0) {
       last = call;
@@ -57,7 +62,7 @@ void Tessellator::setClip(const Clip& clip) {
 }
 
 uint32_t Tessellator::vertex(P p, uint32_t rgba) {
-  out_->vertices.push_back({p.x, p.y, atlas_.whiteU(), atlas_.whiteV(), rgba});
+  out_->vertices.push_back({p.x, p.y, 0.0f, 0.0f, rgba});
   return static_cast<uint32_t>(out_->vertices.size() - 1);
 }
 
@@ -72,9 +77,10 @@ void Tessellator::run(const DrawList& list, const Camera& camera, int width, int
   camera_ = &camera;
   clips_.clear();
   clips_.push_back({0.0f, 0.0f, static_cast<float>(width), static_cast<float>(height)});
-  setClip(clips_.back());
   std::span<const Vec2> pts = list.points();
   for (const DrawList::Command& c : list.commands()) {
+    if (c.kind != DrawList::Kind::kPushClip && c.kind != DrawList::Kind::kPopClip)
+      batch(c.kind == DrawList::Kind::kText);
     const uint32_t rgba = c.color.packed();
     const bool invisible = (rgba >> 24) == 0;
     auto at = [&](uint32_t k) { return toScreen(c.space, pts[c.first + k]); };
@@ -140,17 +146,14 @@ void Tessellator::run(const DrawList& list, const Camera& camera, int width, int
         n.x1 = std::max(n.x1, n.x0);
         n.y1 = std::max(n.y1, n.y0);
         clips_.push_back(n);
-        setClip(n);
         break;
       }
       case DrawList::Kind::kPopClip:
-        if (clips_.size() > 1) {
-          clips_.pop_back();
-          setClip(clips_.back());
-        }
+        if (clips_.size() > 1) clips_.pop_back();
         break;
     }
   }
+  if (out.calls.empty()) return;
   DrawCall& last = out.calls.back();
   last.indexCount = static_cast<uint32_t>(out.indices.size()) - last.firstIndex;
   if (last.indexCount == 0) out.calls.pop_back();
@@ -172,7 +175,7 @@ void Tessellator::strokeLine(P a, P b, float width, uint32_t rgba, LineCap cap) 
     // Segments per half circle so that no chord is further than circleErrorPx from the arc.
     float step = std::acos(std::max(-1.0f, 1.0f - config_.circleErrorPx / std::max(half, 1e-3f)));
     int n = static_cast<int>(std::ceil(0.25f * kTwoPi / step));
-    n = std::clamp(n, std::max(2, config_.minCircleSegments / 2), config_.maxCircleSegments / 2);
+    n = std::clamp(n, 2, config_.maxCircleSegments / 2);
     for (int end = 0; end < 2; ++end) {
       P c = end == 0 ? b : a;
       float start = base - 0.5f * kTwoPi / 2.0f + static_cast<float>(end) * 0.5f * kTwoPi;
@@ -194,6 +197,23 @@ void Tessellator::strokeLine(P a, P b, float width, uint32_t rgba, LineCap cap) 
   const float inner = std::max(half - 0.5f * f, 0.0f), outer = inner + f;
   const uint32_t col = width < f ? scaleAlpha(rgba, width / f) : rgba;
   const uint32_t col0 = clearAlpha(rgba);
+  if (width < config_.endFeatherMinWidthPx) {
+    // Thin: a strip of feather | core | feather along the line (the core only if inner > 0).
+    const uint32_t v = static_cast<uint32_t>(out_->vertices.size());
+    for (const P& p : {a, b}) {
+      vertex({p.x + nx * outer, p.y + ny * outer}, col0);
+      if (inner > 0.0f) {
+        vertex({p.x + nx * inner, p.y + ny * inner}, col);
+        vertex({p.x - nx * inner, p.y - ny * inner}, col);
+      } else {
+        vertex(p, col);
+      }
+      vertex({p.x - nx * outer, p.y - ny * outer}, col0);
+    }
+    const uint32_t per = inner > 0.0f ? 4 : 3;
+    for (uint32_t k = 0; k + 1 < per; ++k) quad(v + k, v + per + k, v + per + k + 1, v + k + 1);
+    return;
+  }
   const float ia = std::min(0.5f * f, 0.5f * len), oa = 0.5f * f;
   P ia0{a.x + ux * ia, a.y + uy * ia}, ib0{b.x - ux * ia, b.y - uy * ia};
   P oa0{a.x - ux * oa, a.y - uy * oa}, ob0{b.x + ux * oa, b.y + uy * oa};
@@ -226,7 +246,8 @@ void Tessellator::dedupePath(bool closed) {
     path_.pop_back();
 }
 
-// A path stroked with mitred joins: four vertices per point (feather, core, core, feather).
+// A path stroked with mitred joins: per point feather, core (two points, or one if thin),
+// feather.
 void Tessellator::strokePath(bool closed, float width, uint32_t rgba) {
   dedupePath(closed);
   const size_t n = path_.size();
@@ -271,14 +292,19 @@ void Tessellator::strokePath(bool closed, float width, uint32_t rgba) {
     }
     const P& p = path_[i];
     vertex({p.x + m.x * outer, p.y + m.y * outer}, col0);
-    vertex({p.x + m.x * inner, p.y + m.y * inner}, col);
-    vertex({p.x - m.x * inner, p.y - m.y * inner}, col);
+    if (inner > 0.0f) {
+      vertex({p.x + m.x * inner, p.y + m.y * inner}, col);
+      vertex({p.x - m.x * inner, p.y - m.y * inner}, col);
+    } else {
+      vertex(p, col);  // thin: the core strip would have no area
+    }
     vertex({p.x - m.x * outer, p.y - m.y * outer}, col0);
   }
+  const uint32_t per = inner > 0.0f ? 4 : 3;
   for (size_t i = 0; i < segs; ++i) {
-    uint32_t a = base + static_cast<uint32_t>(4 * i);
-    uint32_t b = base + static_cast<uint32_t>(4 * ((i + 1) % n));
-    for (uint32_t k = 0; k < 3; ++k) quad(a + k, b + k, b + k + 1, a + k + 1);
+    uint32_t a = base + static_cast<uint32_t>(per * i);
+    uint32_t b = base + static_cast<uint32_t>(per * ((i + 1) % n));
+    for (uint32_t k = 0; k + 1 < per; ++k) quad(a + k, b + k, b + k + 1, a + k + 1);
   }
 }
 

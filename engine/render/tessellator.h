@@ -1,8 +1,9 @@
 // Turns a DrawList into one indexed triangle mesh in screen pixels (CPU only, no GL).
 // Anti-aliasing is geometric, as in Dear ImGui: every edge gets a feather strip whose outer
 // vertices have alpha 0, so coverage ramps linearly across featherPx centred on the true edge.
-// Untextured geometry samples the atlas' full-coverage texel, so text and shapes share one
-// shader and one draw call per clip rectangle, and layering follows the order of the calls.
+// Consecutive commands share a draw call; a new one starts where the clip rectangle changes or
+// where text (sampling the glyph atlas) follows shapes (which sample nothing: on llvmpipe a
+// texture fetch per fragment would double the fill cost), so layering follows call order.
 #pragma once
 
 #include <cstdint>
@@ -25,6 +26,7 @@ struct DrawCall {
   uint32_t firstIndex = 0;
   uint32_t indexCount = 0;
   int clipX = 0, clipY = 0, clipW = 0, clipH = 0;
+  bool textured = false;  ///< glyph quads: the fragment colour's alpha is times atlas coverage
 };
 
 /// The tessellated frame. Reuse one Mesh per frame: clear() keeps capacity.
@@ -48,6 +50,9 @@ struct TessellatorConfig {
   int minCircleSegments = 12;      ///< fewest segments of a full circle
   int maxCircleSegments = 256;     ///< most segments of a full circle
   float miterLimit = 4.0f;         ///< longest mitre of a join, in half widths
+  /// Butt and square lines narrower than this skip the feather across their ends (invisible
+  /// at that width), which halves their triangles: llvmpipe pays per triangle.
+  float endFeatherMinWidthPx = 2.5f;
   float arrowHeadWidth = 0.8f;     ///< arrow head width / head length
   float arrowMaxHeadShare = 0.6f;  ///< the head takes at most this share of a short arrow
 };
@@ -78,7 +83,7 @@ class Tessellator {
   P toScreen(Space space, const Vec2& p) const;
   float toPixels(Space space, double length) const;
   bool culled(float x0, float y0, float x1, float y1) const;
-  void setClip(const Clip& clip);
+  void batch(bool textured);
   uint32_t vertex(P p, uint32_t rgba);
 
   void strokeLine(P a, P b, float width, uint32_t rgba, LineCap cap);

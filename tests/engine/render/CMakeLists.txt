@@ -10,3 +10,17 @@ rlpr_test(engine_render_tests
     golden_test.cpp
     gl_test_util.cpp
   DEPS engine_render)
+
+# The window test needs an X display: CTest runs it under xvfb-run (installed by setup.sh).
+add_executable(engine_render_window_tests window_test.cpp)
+target_link_libraries(engine_render_window_tests PRIVATE engine_render glfw OpenGL::OpenGL
+  GTest::gtest_main rlpr_warnings)
+find_program(RLPR_XVFB_RUN xvfb-run)
+if(RLPR_XVFB_RUN)
+  add_test(NAME engine_render_window_tests COMMAND ${RLPR_XVFB_RUN} -a -s "-screen 0 640x480x24"
+    $<TARGET_FILE:engine_render_window_tests>)
+else()
+  add_test(NAME engine_render_window_tests COMMAND engine_render_window_tests)
+endif()
+set_tests_properties(engine_render_window_tests PROPERTIES LABELS unit
+  ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")

@@ -64,7 +64,7 @@ TEST(Triangulate, ConcavePolygonsInBothWindings) {
   expectTriangulates({0, 0, 1, 0, 2, 0, 3, 0, 3, 2, 0, 2});
 }
 
-TEST(Tessellator, OneDrawCallPerClipRectangle) {
+TEST(Tessellator, DrawCallsSplitOnlyAtClipChangesAndTextRuns) {
   Tessellator tess(atlas());
   DrawList dl;
   Mesh mesh;
@@ -72,17 +72,28 @@ TEST(Tessellator, OneDrawCallPerClipRectangle) {
   EXPECT_TRUE(mesh.calls.empty());
   dl.setSpace(Space::kScreen);
   dl.disc(Vec2(50, 50), 10, colors::kBlack);
-  dl.text(Vec2(10, 10), "mixed with text", colors::kBlack);
   dl.line(Vec2(0, 0), Vec2(100, 100), colors::kBlack);
+  dl.text(Vec2(10, 10), "two labels", colors::kBlack);
+  dl.text(Vec2(10, 30), "in one call", colors::kBlack);
+  dl.rect(Vec2(0, 0), Vec2(5, 5), colors::kBlack);
   tess.run(dl, kScreen, 200, 200, mesh);
-  ASSERT_EQ(mesh.calls.size(), 1u);
-  EXPECT_EQ(mesh.calls[0].indexCount, mesh.indices.size());
+  ASSERT_EQ(mesh.calls.size(), 3u);
+  EXPECT_FALSE(mesh.calls[0].textured);
+  EXPECT_TRUE(mesh.calls[1].textured);
+  EXPECT_FALSE(mesh.calls[2].textured);
   EXPECT_EQ(mesh.calls[0].clipW, 200);
   EXPECT_EQ(mesh.calls[0].clipH, 200);
+  EXPECT_EQ(mesh.calls[1].indexCount, 6u * 18u);  // 21 characters, three of them spaces
+  dl.clear();
+  dl.setSpace(Space::kScreen);
+  dl.disc(Vec2(50, 50), 10, colors::kBlack);
   dl.pushClip(Vec2(10.5, 20), Vec2(60, 300));
   dl.disc(Vec2(50, 50), 10, colors::kBlack);
   dl.popClip();
   dl.disc(Vec2(150, 150), 10, colors::kBlack);
+  dl.pushClip(Vec2(0, 0), Vec2(1, 1));
+  dl.disc(Vec2(150, 150), 10, colors::kBlack);  // culled: the empty call is dropped
+  dl.popClip();
   tess.run(dl, kScreen, 200, 200, mesh);
   ASSERT_EQ(mesh.calls.size(), 3u);
   EXPECT_EQ(mesh.calls[1].clipX, 10);
@@ -204,13 +215,10 @@ TEST(Tessellator, WarmRunsReuseTheirBuffers) {
   EXPECT_EQ(mesh.vertices.size(), vcount);
 }
 
-TEST(GlyphAtlas, BakesEverySizeWithAFullCoverageTexel) {
+TEST(GlyphAtlas, BakesEverySizeOfBothFaces) {
   const GlyphAtlas& a = atlas();
   EXPECT_EQ(a.width(), 2048);
   EXPECT_GT(a.height(), 0);
-  int wx = static_cast<int>(a.whiteU() * static_cast<float>(a.width()));
-  int wy = static_cast<int>(a.whiteV() * static_cast<float>(a.height()));
-  EXPECT_EQ(a.pixels()[static_cast<size_t>(wy * a.width() + wx)], 255);
   EXPECT_EQ(a.bakedSize(a.sizeIndexFor(12.0f)), 13.0f);
   EXPECT_EQ(a.bakedSize(a.sizeIndexFor(16.0f)), 16.0f);
   EXPECT_EQ(a.bakedSize(a.sizeIndexFor(500.0f)), 64.0f);
@@ -218,6 +226,13 @@ TEST(GlyphAtlas, BakesEverySizeWithAFullCoverageTexel) {
   const BakedGlyph& m = a.glyph(FontStyle::kBold, a.sizeIndexFor(64.0f), fm.glyphIndex(U'M'));
   EXPECT_NEAR(m.x1 - m.x0, 64.0f * 0.62f, 10.0f);  // an M is about 0.6 of the size wide
   EXPECT_LT(m.y0, -30.0f);                          // above the baseline
+  // Its texels hold ink: the stems of a 64 px M are fully covered.
+  const float aw = static_cast<float>(a.width()), ah = static_cast<float>(a.height());
+  int fullTexels = 0;
+  for (int y = static_cast<int>(m.v0 * ah); y < static_cast<int>(m.v1 * ah); ++y)
+    for (int x = static_cast<int>(m.u0 * aw); x < static_cast<int>(m.u1 * aw); ++x)
+      fullTexels += a.pixels()[static_cast<size_t>(y * a.width() + x)] == 255;
+  EXPECT_GT(fullTexels, 200);
   std::string error;
   GlyphAtlas tooSmall;
   GlyphAtlasConfig cfg;

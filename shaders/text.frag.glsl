@@ -1,6 +1,5 @@
 #version 330 core
-// Straight-alpha colour times atlas coverage: glyph texels for text, a full-coverage texel for
-// everything else (its edges are feathered through the vertex alpha).
+// Glyph quads: the straight-alpha vertex colour times the atlas' 8-bit coverage.
 in vec2 vUv;
 in vec4 vColor;
 uniform sampler2D uAtlas;
