@@ -158,6 +158,26 @@ void laserSegments(const World& world, const Pose& pose, const SensorConfig& con
   out.segments.resize(kept);
 }
 
+// The colour of the nearest of `segs` (robot frame) that the ray from the origin along `dir`
+// meets within `reach`; false if none does.
+bool nearestSegment(const std::vector<SeenSegment>& segs, const Vec2& dir, double reach,
+                    int& color) {
+  double best = reach;
+  bool found = false;
+  for (const SeenSegment& s : segs) {
+    const Vec2 e = s.b - s.a;
+    const double denom = cross(dir, e);
+    if (denom == 0.0) continue;
+    const double t = cross(s.a, e) / denom, u = cross(s.a, dir) / denom;
+    if (t >= 0.0 && t <= best && u >= 0.0 && u <= 1.0) {
+      best = t;
+      color = s.color;
+      found = true;
+    }
+  }
+  return found;
+}
+
 // Noise σ: with probability σ the value becomes a different one of lo..hi, uniformly.
 void perturb(int& value, int lo, int hi, double sigma, std::mt19937_64& rng) {
   if (hi <= lo) return;
@@ -206,18 +226,28 @@ void senseAt(const World& world, const Pose& pose, const SensorConfig& config,
   const Vec2 p(pose.x, pose.y);
   const int numColors = static_cast<int>(map.palette.size());
 
-  // Colour views: the landmark colour of the first wall on each ray within d_max.
+  // Wall segments.
+  const bool truth = config.source == SensorSource::kGroundTruth;
+  if (truth) groundTruthSegments(world, pose, config, out.segments);
+  else laserSegments(world, pose, config, rng, out);
+
+  // Colour views: the landmark colour of the first wall on each ray within d_max. With ground
+  // truth, a wall the ray meets within the segment range is among the segments just found, so
+  // only rays that meet none of them are cast, from the segment range on.
+  const double near = truth ? std::min(config.segmentRange, config.range) : 0.0;
   out.colors.resize(static_cast<size_t>(std::max(config.numColorRays, 0)));
+  const double ct = std::cos(pose.theta), st = std::sin(pose.theta);
   for (int i = 0; i < config.numColorRays; ++i) {
-    RayHit hit = world.castRay(p, pose.theta + colorRayAngle(config, i), config.range);
+    const double beta = colorRayAngle(config, i);
+    const Vec2 local(std::cos(beta), std::sin(beta));
     int& c = out.colors[static_cast<size_t>(i)];
-    c = hit.hit ? map.walls[static_cast<size_t>(hit.wall)].color : 0;
+    if (!nearestSegment(out.segments, local, near, c)) {
+      const Vec2 dir(ct * local.x() - st * local.y(), st * local.x() + ct * local.y());
+      RayHit hit = world.castRay(p + near * dir, dir, config.range - near);
+      c = hit.hit ? map.walls[static_cast<size_t>(hit.wall)].color : 0;
+    }
     if (config.sigma > 0.0) perturb(c, 0, numColors, config.sigma, rng);
   }
-
-  // Wall segments.
-  if (config.source == SensorSource::kLaser) laserSegments(world, pose, config, rng, out);
-  else groundTruthSegments(world, pose, config, out.segments);
   if (config.rho > 0.0) distort(out.segments, config, rng);
 
   // Point landmarks within d_max and in line of sight.
@@ -227,11 +257,8 @@ void senseAt(const World& world, const Pose& pose, const SensorConfig& config,
     const Vec2 d = l.pos - p;
     const double dist = d.norm();
     if (dist > config.range) return;
+    if (!world.lineOfSight(p, l.pos)) return;
     const double angle = std::atan2(d.y(), d.x());
-    if (dist > 0.0) {
-      RayHit hit = world.castRay(p, angle, dist);
-      if (hit.hit && hit.distance < dist - kBehindSlack) return;
-    }
     out.landmarks.push_back({l.id, l.color, wrapAngle(angle - pose.theta), dist});
   });
   if (config.sigma > 0.0)

@@ -2,6 +2,7 @@
 
 #include <cassert>
 #include <cmath>
+#include <limits>
 
 namespace engine {
 
@@ -64,6 +65,69 @@ bool SpatialGrid::cellRange(const Vec2& lo, const Vec2& hi, int& x0, int& y0, in
   y0 = cellY(lo.y());
   x1 = cellX(hi.x());
   y1 = cellY(hi.y());
+  return true;
+}
+
+SpatialGrid::CellWalk SpatialGrid::walk(const Vec2& a, const Vec2& b) const {
+  CellWalk w;
+  if (items_.empty()) return w;
+  // Clip the segment to the grid rectangle (Liang-Barsky).
+  const Vec2 d = b - a;
+  const Vec2 hi = origin_ + cell_ * Vec2(nx_, ny_);
+  double t0 = 0.0, t1 = 1.0;
+  for (int k = 0; k < 2; ++k) {
+    if (d[k] == 0.0) {
+      if (a[k] < origin_[k] || a[k] > hi[k]) return w;
+      continue;
+    }
+    double ta = (origin_[k] - a[k]) / d[k], tb = (hi[k] - a[k]) / d[k];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+  }
+  if (t0 > t1) return w;
+  const Vec2 p = a + t0 * d, q = a + t1 * d;
+  w.ix_ = cellX(p.x());
+  w.iy_ = cellY(p.y());
+  const int ex = cellX(q.x()), ey = cellY(q.y());
+  w.ex_ = ex;
+  w.ey_ = ey;
+  w.nx_ = nx_;
+  w.left_ = std::abs(ex - w.ix_) + std::abs(ey - w.iy_) + 1;
+  // Parameter (along d) of the next cell border in x and y, and between borders.
+  const double inf = std::numeric_limits<double>::infinity();
+  w.stepX_ = ex > w.ix_ ? 1 : -1;
+  w.stepY_ = ey > w.iy_ ? 1 : -1;
+  if (d.x() != 0.0) {
+    double border = origin_.x() + cell_ * (w.ix_ + (d.x() > 0.0 ? 1 : 0));
+    w.tMaxX_ = (border - a.x()) / d.x();
+    w.tDeltaX_ = cell_ / std::abs(d.x());
+  } else {
+    w.tMaxX_ = w.tDeltaX_ = inf;
+  }
+  if (d.y() != 0.0) {
+    double border = origin_.y() + cell_ * (w.iy_ + (d.y() > 0.0 ? 1 : 0));
+    w.tMaxY_ = (border - a.y()) / d.y();
+    w.tDeltaY_ = cell_ / std::abs(d.y());
+  } else {
+    w.tMaxY_ = w.tDeltaY_ = inf;
+  }
+  return w;
+}
+
+bool SpatialGrid::CellWalk::next(size_t& cell) {
+  if (left_ <= 0) return false;
+  cell = static_cast<size_t>(iy_) * static_cast<size_t>(nx_) + static_cast<size_t>(ix_);
+  if (--left_ > 0) {
+    // Step across whichever border comes first, never past the end cell in either axis.
+    if (iy_ == ey_ || (ix_ != ex_ && tMaxX_ < tMaxY_)) {
+      ix_ += stepX_;
+      tMaxX_ += tDeltaX_;
+    } else {
+      iy_ += stepY_;
+      tMaxY_ += tDeltaY_;
+    }
+  }
   return true;
 }
 

@@ -35,6 +35,14 @@ class SpatialGrid {
     if (items_.empty()) return;
     int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
     if (!cellRange(lo, hi, x0, y0, x1, y1)) return;
+    // A box with more cells than there are items: scanning the items is cheaper.
+    if (static_cast<size_t>(x1 - x0 + 1) * static_cast<size_t>(y1 - y0 + 1) > ranges_.size()) {
+      for (size_t i = 0; i < ranges_.size(); ++i) {
+        const CellRange& r = ranges_[i];
+        if (r.x1 >= x0 && r.x0 <= x1 && r.y1 >= y0 && r.y0 <= y1) f(static_cast<int>(i));
+      }
+      return;
+    }
     for (int iy = y0; iy <= y1; ++iy) {
       for (int ix = x0; ix <= x1; ++ix) {
         size_t c = static_cast<size_t>(iy) * static_cast<size_t>(nx_) + static_cast<size_t>(ix);
@@ -46,6 +54,32 @@ class SpatialGrid {
         }
       }
     }
+  }
+
+  /// The cells a segment passes through, in order from its start (Amanatides & Woo, 1987).
+  class CellWalk {
+   public:
+    /// The next cell (index into the grid); false when the walk is over.
+    bool next(size_t& cell);
+
+   private:
+    friend class SpatialGrid;
+    int ix_ = 0, iy_ = 0, ex_ = 0, ey_ = 0, stepX_ = 0, stepY_ = 0, nx_ = 0, left_ = 0;
+    double tMaxX_ = 0.0, tMaxY_ = 0.0, tDeltaX_ = 0.0, tDeltaY_ = 0.0;
+  };
+  /// Starts a walk along segment a-b (the part inside the grid).
+  CellWalk walk(const Vec2& a, const Vec2& b) const;
+
+  /// Calls f(index) for the items of each cell the segment a-b passes through (an item may come
+  /// more than once) until f returns true; returns whether it did. Never allocates.
+  template <class F>
+  bool anyAlong(const Vec2& a, const Vec2& b, F&& f) const {
+    CellWalk w = walk(a, b);
+    size_t c = 0;
+    while (w.next(c))
+      for (uint32_t k = cellStart_[c]; k < cellStart_[c + 1]; ++k)
+        if (f(static_cast<int>(items_[k]))) return true;
+    return false;
   }
 
   /// Number of indexed items.

@@ -34,8 +34,13 @@ bool raySegment(const Vec2& origin, const Vec2& dir, const Vec2& p, const Vec2& 
 // Keeps the nearest wall hit; Box2D reports fixtures in arbitrary order.
 class NearestHit : public b2RayCastCallback {
  public:
-  NearestHit(const Map& map, const Vec2& origin, const Vec2& dir, double range)
-      : map_(map), origin_(origin), dir_(dir), range_(range) {}
+  NearestHit(const Map& map, const Vec2& origin, const Vec2& dir)
+      : map_(map), origin_(origin), dir_(dir) {}
+  /// The part [from, to] of the ray being cast (Box2D fractions are relative to it).
+  void setPiece(double from, double to) {
+    from_ = from;
+    length_ = to - from;
+  }
 
   float ReportFixture(b2Fixture* fixture, const b2Vec2&, const b2Vec2&, float fraction) override {
     uintptr_t tag = fixture->GetUserData().pointer;
@@ -44,7 +49,7 @@ class NearestHit : public b2RayCastCallback {
     // Refine Box2D's float fraction to an exact double distance along the ray.
     const Wall& w = map_.walls[static_cast<size_t>(wall)];
     double t = 0.0;
-    if (!raySegment(origin_, dir_, w.a, w.b, t)) t = static_cast<double>(fraction) * range_;
+    if (!raySegment(origin_, dir_, w.a, w.b, t)) t = from_ + static_cast<double>(fraction) * length_;
     if (wall_ < 0 || t < distance_) {
       distance_ = t;
       wall_ = wall;
@@ -57,7 +62,7 @@ class NearestHit : public b2RayCastCallback {
  private:
   const Map& map_;
   Vec2 origin_, dir_;
-  double range_;
+  double from_ = 0.0, length_ = 0.0;
   int wall_ = -1;
   double distance_ = 0.0;
 };
@@ -226,12 +231,16 @@ StepResult World::move(double turn, double distance) {
 }
 
 RayHit World::castRay(const Vec2& origin, double angle, double range) const {
+  return castRay(origin, Vec2(std::cos(angle), std::sin(angle)), range);
+}
+
+RayHit World::castRay(const Vec2& origin, const Vec2& dir, double range) const {
   const Impl& m = *impl_;
   RayHit hit;
   hit.distance = range;
   if (!(range > 0.0)) return hit;
-  Vec2 dir(std::cos(angle), std::sin(angle));
-  NearestHit cb(m.map, origin, dir, range);
+  NearestHit cb(m.map, origin, dir);
+  cb.setPiece(0.0, range);
   m.physics.RayCast(&cb, toB2(origin), toB2(origin + range * dir));
   // Box2D clips in float; the exact distance decides at the range limit.
   if (cb.wall() < 0 || cb.distance() > range) return hit;
@@ -240,6 +249,16 @@ RayHit World::castRay(const Vec2& origin, double angle, double range) const {
   hit.distance = cb.distance();
   hit.point = origin + hit.distance * dir;
   return hit;
+}
+
+bool World::lineOfSight(const Vec2& from, const Vec2& to) const {
+  const Impl& m = *impl_;
+  // Stop just short of `to`, so that a wall through the target does not hide it.
+  const Vec2 end = from + (to - from) * (1.0 - 1e-9);
+  return !m.walls.anyAlong(from, end, [&](int i) {
+    const Wall& w = m.map.walls[static_cast<size_t>(i)];
+    return segmentsIntersect(from, end, w.a, w.b);
+  });
 }
 
 uint64_t World::stateHash() const {

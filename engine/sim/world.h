@@ -75,6 +75,12 @@ class World {
 
   /// Nearest wall hit by the ray from `origin` at world angle `angle` (radians) within `range`.
   RayHit castRay(const Vec2& origin, double angle, double range) const;
+  /// The same along the unit vector `dir`.
+  RayHit castRay(const Vec2& origin, const Vec2& dir, double range) const;
+
+  /// True iff no wall crosses the segment from `from` to `to` (a wall through `to` itself does
+  /// not count). Walks the wall grid cells along the segment; cheaper than a ray cast.
+  bool lineOfSight(const Vec2& from, const Vec2& to) const;
 
   /// 64-bit hash of the simulation state (pose bits and the Box2D body), for determinism tests.
   uint64_t stateHash() const;

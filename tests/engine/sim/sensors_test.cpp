@@ -197,6 +197,53 @@ TEST(SensorsTest, VisiblePiecesMatchBruteForceInAnOffice) {
   EXPECT_GT(visible, 200);
 }
 
+// Colour views reuse the segments found within the segment range; the result must be the same
+// as casting every ray in full.
+TEST(SensorsTest, ColourViewsDoNotDependOnTheSegmentRange) {
+  Map map = simtest::smallOffice();
+  World world = makeWorld(map);
+  std::mt19937_64 rng(8);
+  std::uniform_real_distribution<double> ux(0.3, 11.7), uy(0.3, 7.7), ua(-3.1, 3.1);
+  SensorConfig full, reuse;
+  full.segmentRange = 0.0;
+  full.colorAllRound = reuse.colorAllRound = true;
+  full.numColorRays = reuse.numColorRays = 36;
+  reuse.segmentRange = 2.5;
+  int poses = 0, nonzero = 0;
+  while (poses < 200) {
+    Pose pose{ux(rng), uy(rng), ua(rng)};
+    if (world.poseCollides(pose)) continue;
+    ++poses;
+    for (Visibility v : {Visibility::kVisible, Visibility::kAll}) {
+      reuse.visibility = v;
+      auto a = senseAt(world, pose, full), b = senseAt(world, pose, reuse);
+      EXPECT_TRUE(a.segments.empty());
+      ASSERT_EQ(a.colors, b.colors) << pose.x << "," << pose.y << "," << pose.theta;
+      for (int c : a.colors) nonzero += c != 0;
+    }
+  }
+  EXPECT_GT(nonzero, 1000);
+}
+
+TEST(SensorsTest, LineOfSightAgreesWithRayCasts) {
+  Map map = simtest::smallOffice();
+  World world = makeWorld(map);
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> ux(-1, 13), uy(-1, 9);
+  int blocked = 0;
+  for (int i = 0; i < 3000; ++i) {
+    Vec2 a(ux(rng), uy(rng)), b(ux(rng), uy(rng));
+    double d = (b - a).norm();
+    auto hit = world.castRay(a, std::atan2(b.y() - a.y(), b.x() - a.x()), d);
+    bool rayBlocked = hit.hit && hit.distance < d - 1e-6;
+    if (hit.hit && std::abs(hit.distance - d) <= 1e-6) continue;  // a wall through b
+    EXPECT_EQ(world.lineOfSight(a, b), !rayBlocked) << a.transpose() << " -> " << b.transpose();
+    blocked += rayBlocked;
+  }
+  EXPECT_GT(blocked, 1000);
+  EXPECT_LT(blocked, 2900);
+}
+
 TEST(SensorsTest, PointLandmarksNeedRangeAndLineOfSight) {
   Map map;
   addWall(map, {2, -0.5}, {2, 0.5});
