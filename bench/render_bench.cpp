@@ -1,15 +1,18 @@
 // Frame cost of a realistic live view at 1280 x 720: a few hundred wall lines, 13 translucent
 // RLPR sectors, a few hundred rays and arrows, a 4 000-cell heat map and 50 labels; rendered
 // and read back on llvmpipe (target <= 10 ms), and exported to H.264 (target >= 30 frames/s).
-// Run: build/<dir>/bench/render_bench (or --benchmark_filter=Video).
+// Run: build/<dir>/bench/render_bench (or --benchmark_filter=Video); RLPR_BENCH_PNG=frame.png
+// also saves the measured frame to look at.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <random>
 
 #include "engine/render/egl_context.h"
+#include "engine/render/image.h"
 #include "engine/render/renderer.h"
 #include "engine/render/tessellator.h"
 #include "engine/video/video_encoder.h"
@@ -89,7 +92,8 @@ void buildScene(const Walls& walls, double t, DrawList& dl) {
   }
   for (int k = 0; k < 60; ++k) {
     Vec2 p(1.0 + (k % 15) * 1.2, 1.0 + (k / 15) * 2.7);
-    dl.arrow(p, p + 0.5 * Vec2(std::cos(k + t), std::sin(k + t)), Color::rgb8(20, 20, 20), 1.5f, 8.0f);
+    dl.arrow(p, p + 0.5 * Vec2(std::cos(k + t), std::sin(k + t)), Color::rgb8(20, 20, 20), 1.5f,
+             8.0f);
   }
   dl.disc(robot, 0.2, Color::hex(0xE6194B));
   dl.arrow(robot, rot(0.35, 0), colors::kWhite, 2.0f, 7.0f);
@@ -164,6 +168,8 @@ void BM_RenderAndReadBack(benchmark::State& state) {
   }
   state.counters["drawCalls"] = renderer.stats().drawCalls;
   state.counters["samples"] = renderer.samples();
+  if (const char* png = std::getenv("RLPR_BENCH_PNG"); png != nullptr && !rgba.empty())
+    writePng(png, kW, kH, rgba, error);
 }
 BENCHMARK(BM_RenderAndReadBack)->Arg(0)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime();
 
@@ -195,6 +201,38 @@ void BM_VideoExport(benchmark::State& state) {
   std::filesystem::remove(path);
 }
 BENCHMARK(BM_VideoExport)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+
+// Encoding alone, cycling through 30 pre-rendered frames of the scene (the share of x264).
+void BM_VideoEncodeOnly(benchmark::State& state) {
+  if (!gl().context.valid()) return state.SkipWithError(gl().error.c_str());
+  Renderer renderer;
+  std::string error;
+  if (!renderer.init(error)) return state.SkipWithError(error.c_str());
+  renderer.resize(kW, kH);
+  const Walls walls = makeWalls();
+  DrawList dl;
+  Camera cam;
+  cam.fit(Vec2(0, 0), Vec2(kMapW, kMapH), kW, kH, 20.0);
+  std::vector<std::vector<uint8_t>> frames(30);
+  for (size_t k = 0; k < frames.size(); ++k) {
+    buildScene(walls, 0.05 * static_cast<double>(k), dl);
+    renderer.render(dl, cam, colors::kWhite);
+    renderer.readPixels(frames[k]);
+  }
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "rlpr_render_bench_enc.mp4").string();
+  VideoEncoder enc;
+  if (!enc.open(path, kW, kH, 30, error)) return state.SkipWithError(error.c_str());
+  size_t k = 0;
+  for (auto _ : state) {
+    if (!enc.addFrame(frames[k++ % frames.size()].data(), error))
+      return state.SkipWithError(error.c_str());
+  }
+  state.SetItemsProcessed(state.iterations());
+  if (!enc.close(error)) state.SkipWithError(error.c_str());
+  std::filesystem::remove(path);
+}
+BENCHMARK(BM_VideoEncodeOnly)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
 
 void BM_GlyphAtlasBuild(benchmark::State& state) {
   std::string error;

@@ -82,8 +82,7 @@ DrawList::Command& DrawList::add(Kind kind, const Color& color) {
   return c;
 }
 
-void DrawList::line(const Vec2& a, const Vec2& b, const Color& color, float widthPx,
-                    LineCap cap) {
+void DrawList::line(const Vec2& a, const Vec2& b, const Color& color, float widthPx, LineCap cap) {
   Command& c = add(Kind::kLine, color);
   c.widthPx = widthPx;
   c.cap = cap;
@@ -141,8 +140,7 @@ void DrawList::rect(const Vec2& min, const Vec2& max, const Color& fill) {
   addPoint(max);
 }
 
-void DrawList::rectOutline(const Vec2& min, const Vec2& max, const Color& color,
-                           float widthPx) {
+void DrawList::rectOutline(const Vec2& min, const Vec2& max, const Color& color, float widthPx) {
   Command& c = add(Kind::kRectOutline, color);
   c.widthPx = widthPx;
   c.count = 2;

@@ -29,8 +29,8 @@ struct Color {
   /// From 0xRRGGBB and an alpha in 0..1.
   static constexpr Color hex(uint32_t rgb, float alpha = 1.0f) {
     return {static_cast<float>((rgb >> 16) & 0xFF) / 255.0f,
-            static_cast<float>((rgb >> 8) & 0xFF) / 255.0f,
-            static_cast<float>(rgb & 0xFF) / 255.0f, alpha};
+            static_cast<float>((rgb >> 8) & 0xFF) / 255.0f, static_cast<float>(rgb & 0xFF) / 255.0f,
+            alpha};
   }
   /// The same colour with alpha replaced.
   constexpr Color withAlpha(float alpha) const { return {r, g, b, alpha}; }
@@ -107,12 +107,21 @@ enum class Space : uint8_t {
   kScreen,  ///< pixels, top-left origin, y down
 };
 
-/// Which point of a text box its position names.
+/// Which point of a text box its position names: rows top, middle, bottom and the first
+/// line's baseline; columns left, centre, right (the order is row * 3 + column).
 enum class Align : uint8_t {
-  kTopLeft, kTop, kTopRight,
-  kLeft, kCenter, kRight,
-  kBottomLeft, kBottom, kBottomRight,
-  kBaselineLeft, kBaseline, kBaselineRight,  ///< vertical position is the first line's baseline
+  kTopLeft,
+  kTop,
+  kTopRight,
+  kLeft,
+  kCenter,
+  kRight,
+  kBottomLeft,
+  kBottom,
+  kBottomRight,
+  kBaselineLeft,
+  kBaseline,
+  kBaselineRight,
 };
 
 /// The two embedded faces (DejaVu Sans and DejaVu Sans Bold).
@@ -130,8 +139,18 @@ class DrawList {
  public:
   /// The kind of a recorded command.
   enum class Kind : uint8_t {
-    kLine, kPolyline, kPolygon, kDisc, kCircle, kArrow, kRect, kRectOutline, kTile, kText,
-    kPushClip, kPopClip,
+    kLine,
+    kPolyline,
+    kPolygon,
+    kDisc,
+    kCircle,
+    kArrow,
+    kRect,
+    kRectOutline,
+    kTile,
+    kText,
+    kPushClip,
+    kPopClip,
   };
   /// One recorded command; its points are points()[first, first + count), a text command's
   /// bytes are strings()[textFirst, textFirst + textCount).

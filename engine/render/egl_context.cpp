@@ -69,10 +69,13 @@ bool EglContext::create(std::string& error, const EglContextConfig& config) {
     error = "EGL: no desktop OpenGL config on the surfaceless platform";
     return false;
   }
-  const EGLint contextAttribs[] = {EGL_CONTEXT_MAJOR_VERSION, config.major,
-                                   EGL_CONTEXT_MINOR_VERSION, config.minor,
+  const EGLint contextAttribs[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                   config.major,
+                                   EGL_CONTEXT_MINOR_VERSION,
+                                   config.minor,
                                    EGL_CONTEXT_OPENGL_PROFILE_MASK,
-                                   EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+                                   EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                                   EGL_NONE};
   EGLContext ctx = eglCreateContext(dpy, cfg, EGL_NO_CONTEXT, contextAttribs);
   if (ctx == EGL_NO_CONTEXT) {
     error = eglErrorText(("eglCreateContext for OpenGL " + std::to_string(config.major) + "." +

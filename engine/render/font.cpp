@@ -141,16 +141,13 @@ float FontMetrics::kerning(FontStyle style, int left, int right) const {
   return faces_[static_cast<int>(style)]->kern[static_cast<size_t>(left * kAsciiCount + right)];
 }
 
-float FontMetrics::ascent(FontStyle style) const {
-  return faces_[static_cast<int>(style)]->ascent;
-}
+float FontMetrics::ascent(FontStyle style) const { return faces_[static_cast<int>(style)]->ascent; }
 
 float FontMetrics::lineHeight(FontStyle style) const {
   return faces_[static_cast<int>(style)]->lineHeight;
 }
 
-float FontMetrics::lineWidth(std::string_view utf8, size_t i, float sizePx,
-                             FontStyle style) const {
+float FontMetrics::lineWidth(std::string_view utf8, size_t i, float sizePx, FontStyle style) const {
   float w = 0.0f;
   int prev = -1;
   while (i < utf8.size() && utf8[i] != '\n') {
@@ -249,9 +246,14 @@ bool GlyphAtlas::build(const GlyphAtlasConfig& config, std::string& error) {
   const float iw = 1.0f / static_cast<float>(width_), ih = 1.0f / static_cast<float>(height_);
   for (size_t k = 0; k < packed.size(); ++k) {
     const stbtt_packedchar& p = packed[k];
-    glyphs_[k] = BakedGlyph{p.xoff, p.yoff, p.xoff2, p.yoff2,
-                            static_cast<float>(p.x0) * iw, static_cast<float>(p.y0) * ih,
-                            static_cast<float>(p.x1) * iw, static_cast<float>(p.y1) * ih};
+    glyphs_[k] = BakedGlyph{p.xoff,
+                            p.yoff,
+                            p.xoff2,
+                            p.yoff2,
+                            static_cast<float>(p.x0) * iw,
+                            static_cast<float>(p.y0) * ih,
+                            static_cast<float>(p.x1) * iw,
+                            static_cast<float>(p.y1) * ih};
     // Blank glyphs (spaces) get an empty box, so text emits no quads for them.
     const stbtt_fontinfo& info = infos[k / (nGlyphs * sizes_.size())];
     if (stbtt_IsGlyphEmpty(&info, stbtt_FindGlyphIndex(&info, cpInts[k % nGlyphs])))

@@ -14,8 +14,8 @@ bool writePng(const std::string& path, int width, int height, const std::vector<
   if (width <= 0 || height <= 0 ||
       rgba.size() != static_cast<size_t>(width) * static_cast<size_t>(height) * 4) {
     error = path + ": image of " + std::to_string(width) + "x" + std::to_string(height) +
-            " needs " + std::to_string(static_cast<int64_t>(width) * height * 4) +
-            " bytes, got " + std::to_string(rgba.size());
+            " needs " + std::to_string(static_cast<int64_t>(width) * height * 4) + " bytes, got " +
+            std::to_string(rgba.size());
     return false;
   }
   const std::string tmp = path + ".tmp" + std::to_string(::getpid());
@@ -67,7 +67,8 @@ bool readPng(const std::string& path, int& width, int& height, std::vector<uint8
 ImageDiff compareImages(const std::vector<uint8_t>& expected, const std::vector<uint8_t>& actual,
                         int width, int height, std::vector<uint8_t>* diff) {
   ImageDiff d;
-  const size_t n = static_cast<size_t>(std::max(width, 0)) * static_cast<size_t>(std::max(height, 0));
+  const size_t n =
+      static_cast<size_t>(std::max(width, 0)) * static_cast<size_t>(std::max(height, 0));
   if (expected.size() != n * 4 || actual.size() != n * 4) {
     d.sameSize = false;
     d.maxDiff = 255;

@@ -17,10 +17,10 @@ bool readPng(const std::string& path, int& width, int& height, std::vector<uint8
 
 /// How two images differ, per channel value (0..255).
 struct ImageDiff {
-  bool sameSize = true;          ///< false: sizes differ, the other fields are not meaningful
-  int maxDiff = 0;               ///< largest absolute difference of any channel
-  double meanDiff = 0.0;         ///< mean absolute difference over all channels
-  int64_t differingPixels = 0;   ///< pixels with any channel differing
+  bool sameSize = true;         ///< false: sizes differ, the other fields are not meaningful
+  int maxDiff = 0;              ///< largest absolute difference of any channel
+  double meanDiff = 0.0;        ///< mean absolute difference over all channels
+  int64_t differingPixels = 0;  ///< pixels with any channel differing
 };
 
 /// Compares two width x height RGBA8 images. If diff is given it receives a visualisation:

@@ -48,7 +48,8 @@ bool linkProgram(const char* fragName, GLuint& program, std::string& error) {
     if (linked != GL_TRUE) {
       char log[2048] = {};
       glGetProgramInfoLog(program, sizeof log, nullptr, log);
-      error = std::string("renderer: shaders/draw.vert.glsl + ") + fragName + ": link error: " + log;
+      error =
+          std::string("renderer: shaders/draw.vert.glsl + ") + fragName + ": link error: " + log;
       glDeleteProgram(program);
       program = 0;
       ok = false;
@@ -74,10 +75,12 @@ struct Renderer::Impl {
   FrameStats stats;
   bool ready = false;
   int width = 0, height = 0, samples = 0;
-  GLuint solidProgram = 0, textProgram = 0, vao = 0, vbo = 0, ebo = 0, atlasTex = 0;
-  GLint solidViewport = -1, textViewport = -1;
-  GLuint resolveFbo = 0, colorTex = 0;    // single-sample, readable
-  GLuint msaaFbo = 0, msaaColor = 0;      // multisampled drawing target (0 when off)
+  int maxSize = 1 << 14;           ///< largest framebuffer side the driver supports
+  GLuint programs[3] = {0, 0, 0};  ///< by Shading: flat, edge, text
+  GLint viewports[3] = {-1, -1, -1};
+  GLuint vao = 0, vbo = 0, ebo = 0, atlasTex = 0;
+  GLuint resolveFbo = 0, colorTex = 0;  // single-sample, readable
+  GLuint msaaFbo = 0, msaaColor = 0;    // multisampled drawing target (0 when off)
   size_t vboBytes = 0, eboBytes = 0;
 };
 
@@ -134,8 +137,7 @@ Renderer::~Renderer() {
   glDeleteBuffers(1, &m.vbo);
   glDeleteBuffers(1, &m.ebo);
   glDeleteVertexArrays(1, &m.vao);
-  glDeleteProgram(m.solidProgram);
-  glDeleteProgram(m.textProgram);
+  for (GLuint p : m.programs) glDeleteProgram(p);
 }
 
 bool Renderer::init(std::string& error) {
@@ -151,17 +153,22 @@ bool Renderer::init(std::string& error) {
   }
   if (!m.atlas.build(m.config.atlas, error)) return false;
 
-  // Two programs sharing the vertex shader: shapes (no texture) and text (atlas coverage).
-  if (!linkProgram("shaders/solid.frag.glsl", m.solidProgram, error)) return false;
-  if (!linkProgram("shaders/text.frag.glsl", m.textProgram, error)) {
-    glDeleteProgram(m.solidProgram);
-    m.solidProgram = 0;
-    return false;
+  // Three programs sharing the vertex shader, one per Shading: fills, lines, text.
+  const char* fragments[3] = {"shaders/flat.frag.glsl", "shaders/edge.frag.glsl",
+                              "shaders/text.frag.glsl"};
+  for (int k = 0; k < 3; ++k) {
+    if (!linkProgram(fragments[k], m.programs[k], error)) {
+      for (GLuint& p : m.programs) {
+        if (p) glDeleteProgram(p);
+        p = 0;
+      }
+      return false;
+    }
+    m.viewports[k] = glGetUniformLocation(m.programs[k], "uViewport");
   }
-  m.solidViewport = glGetUniformLocation(m.solidProgram, "uViewport");
-  m.textViewport = glGetUniformLocation(m.textProgram, "uViewport");
-  glUseProgram(m.textProgram);
-  glUniform1i(glGetUniformLocation(m.textProgram, "uAtlas"), 0);
+  const GLuint text = m.programs[static_cast<int>(Shading::kText)];
+  glUseProgram(text);
+  glUniform1i(glGetUniformLocation(text, "uAtlas"), 0);
   glUseProgram(0);
 
   // The vertex layout of engine::Vertex.
@@ -181,6 +188,9 @@ bool Renderer::init(std::string& error) {
   glEnableVertexAttribArray(2);
   glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride,
                         reinterpret_cast<const void*>(offsetof(Vertex, rgba)));
+  glEnableVertexAttribArray(3);
+  glVertexAttribPointer(3, 2, GL_FLOAT, GL_FALSE, stride,
+                        reinterpret_cast<const void*>(offsetof(Vertex, s)));
   glBindVertexArray(0);
 
   // The glyph atlas: 8-bit coverage, linear filtering for scaled and rotated text.
@@ -195,8 +205,14 @@ bool Renderer::init(std::string& error) {
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   glBindTexture(GL_TEXTURE_2D, 0);
 
-  GLint maxSamples = 0;
+  GLint maxSamples = 0, maxTexture = 0, maxRenderbuffer = 0;
   glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTexture);
+  glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxRenderbuffer);
+  m.maxSize =
+      std::max(1, std::min(static_cast<int>(maxTexture), static_cast<int>(maxRenderbuffer)));
+  m.width = std::min(m.width, m.maxSize);
+  m.height = std::min(m.height, m.maxSize);
   m.samples = m.config.samples > 1 ? std::min(m.config.samples, static_cast<int>(maxSamples)) : 0;
   if (!m.createTargets(error)) return false;
   GLenum glError = glGetError();
@@ -210,12 +226,13 @@ bool Renderer::init(std::string& error) {
 
 void Renderer::resize(int width, int height) {
   Impl& m = *impl_;
-  width = std::max(1, width);
-  height = std::max(1, height);
+  width = std::clamp(width, 1, m.maxSize);
+  height = std::clamp(height, 1, m.maxSize);
   if (width == m.width && height == m.height) return;
   m.width = width;
   m.height = height;
   if (m.ready) {
+    // Within the driver's size limits an RGBA8 colour target is always complete.
     std::string error;
     m.createTargets(error);
   }
@@ -227,8 +244,7 @@ void Renderer::render(const DrawList& list, const Camera& camera, const Color& c
   m.tessellator.run(list, camera, m.width, m.height, m.mesh);
   const Mesh& mesh = m.mesh;
   m.stats = {static_cast<uint32_t>(mesh.vertices.size()),
-             static_cast<uint32_t>(mesh.indices.size()),
-             static_cast<uint32_t>(mesh.calls.size())};
+             static_cast<uint32_t>(mesh.indices.size()), static_cast<uint32_t>(mesh.calls.size())};
 
   glBindFramebuffer(GL_FRAMEBUFFER, m.msaaFbo ? m.msaaFbo : m.resolveFbo);
   glViewport(0, 0, m.width, m.height);
@@ -243,11 +259,11 @@ void Renderer::render(const DrawList& list, const Camera& camera, const Color& c
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     glEnable(GL_SCISSOR_TEST);
     const float vw = static_cast<float>(m.width), vh = static_cast<float>(m.height);
-    glUseProgram(m.textProgram);
-    glUniform2f(m.textViewport, vw, vh);
-    glUseProgram(m.solidProgram);
-    glUniform2f(m.solidViewport, vw, vh);
-    bool textured = false;
+    for (int k = 2; k >= 0; --k) {
+      glUseProgram(m.programs[k]);
+      glUniform2f(m.viewports[k], vw, vh);
+    }
+    Shading shading = Shading::kFlat;
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, m.atlasTex);
     glBindVertexArray(m.vao);
@@ -261,9 +277,9 @@ void Renderer::render(const DrawList& list, const Camera& camera, const Color& c
                  GL_STREAM_DRAW);
     for (const DrawCall& call : mesh.calls) {
       if (call.indexCount == 0 || call.clipW <= 0 || call.clipH <= 0) continue;
-      if (call.textured != textured) {
-        textured = call.textured;
-        glUseProgram(textured ? m.textProgram : m.solidProgram);
+      if (call.shading != shading) {
+        shading = call.shading;
+        glUseProgram(m.programs[static_cast<int>(shading)]);
       }
       // Framebuffer row 0 is the top row, so the scissor uses screen coordinates as they are.
       glScissor(call.clipX, call.clipY, call.clipW, call.clipH);

@@ -34,8 +34,8 @@ struct FrameStats {
   uint32_t drawCalls = 0;
 };
 
-/// Draws draw lists from one vertex buffer with two shaders (shapes, text) and a draw call per
-/// run of shapes or text within a clip rectangle.
+/// Draws draw lists from one vertex buffer with three shaders (fills, lines, text) and a draw
+/// call per run of one shader within a clip rectangle.
 /// All methods need the GL context that was current at init().
 class Renderer {
  public:
@@ -47,7 +47,8 @@ class Renderer {
   /// Compiles the shaders, bakes the glyph atlas and creates the framebuffer; needs a current
   /// GL 3.3 core context. False with a message on failure.
   bool init(std::string& error);
-  /// Sets the framebuffer size in pixels (>= 1); cheap if unchanged.
+  /// Sets the framebuffer size in pixels, clamped to 1 .. the driver's largest; cheap if
+  /// unchanged.
   void resize(int width, int height);
   /// Clears to clear and draws list through camera (use a camera with this viewport size).
   void render(const DrawList& list, const Camera& camera, const Color& clear);

@@ -7,6 +7,8 @@ namespace engine {
 namespace {
 
 constexpr float kTwoPi = 6.28318530717958647692f;
+// Edge distance of vertices without analytic edges: coverage 1 (their feather is in alpha).
+constexpr float kFar = 1e4f;
 
 uint32_t scaleAlpha(uint32_t rgba, float s) {
   float a = static_cast<float>(rgba >> 24) * std::clamp(s, 0.0f, 1.0f);
@@ -35,12 +37,12 @@ bool Tessellator::culled(float x0, float y0, float x1, float y1) const {
   return x1 < c.x0 || y1 < c.y0 || x0 > c.x1 || y0 > c.y1;
 }
 
-// Continues the last draw call if it has the same clip rectangle and texturing, else opens a
+// Continues the last draw call if it has the same clip rectangle and shading, else opens a
 // new one (reusing the last if it stayed empty).
-void Tessellator::batch(bool textured) {
+void Tessellator::batch(Shading shading) {
   const Clip& clip = clips_.back();
   DrawCall call;
-  call.textured = textured;
+  call.shading = shading;
   call.clipX = static_cast<int>(std::floor(std::max(clip.x0, 0.0f)));
   call.clipY = static_cast<int>(std::floor(std::max(clip.y0, 0.0f)));
   call.clipW = std::max(0, static_cast<int>(std::ceil(clip.x1)) - call.clipX);
@@ -49,9 +51,8 @@ void Tessellator::batch(bool textured) {
   if (!out_->calls.empty()) {
     DrawCall& last = out_->calls.back();
     last.indexCount = call.firstIndex - last.firstIndex;
-    bool same = last.clipX == call.clipX && last.clipY == call.clipY &&
-                last.clipW == call.clipW && last.clipH == call.clipH &&
-                last.textured == call.textured;
+    bool same = last.clipX == call.clipX && last.clipY == call.clipY && last.clipW == call.clipW &&
+                last.clipH == call.clipH && last.shading == call.shading;
     if (same) return;
     if (last.indexCount == 0) {
       last = call;
@@ -62,7 +63,7 @@ void Tessellator::batch(bool textured) {
 }
 
 uint32_t Tessellator::vertex(P p, uint32_t rgba) {
-  out_->vertices.push_back({p.x, p.y, 0.0f, 0.0f, rgba});
+  out_->vertices.push_back({p.x, p.y, kFar, kFar, rgba, kFar, kFar});
   return static_cast<uint32_t>(out_->vertices.size() - 1);
 }
 
@@ -79,8 +80,20 @@ void Tessellator::run(const DrawList& list, const Camera& camera, int width, int
   clips_.push_back({0.0f, 0.0f, static_cast<float>(width), static_cast<float>(height)});
   std::span<const Vec2> pts = list.points();
   for (const DrawList::Command& c : list.commands()) {
-    if (c.kind != DrawList::Kind::kPushClip && c.kind != DrawList::Kind::kPopClip)
-      batch(c.kind == DrawList::Kind::kText);
+    switch (c.kind) {
+      case DrawList::Kind::kPushClip:
+      case DrawList::Kind::kPopClip:
+        break;
+      case DrawList::Kind::kText:
+        batch(Shading::kText);
+        break;
+      case DrawList::Kind::kLine:
+      case DrawList::Kind::kArrow:
+        batch(Shading::kEdge);  // their alpha-feathered parts (caps, heads) work there too
+        break;
+      default:
+        batch(Shading::kFlat);
+    }
     const uint32_t rgba = c.color.packed();
     const bool invisible = (rgba >> 24) == 0;
     auto at = [&](uint32_t k) { return toScreen(c.space, pts[c.first + k]); };
@@ -159,8 +172,9 @@ void Tessellator::run(const DrawList& list, const Camera& camera, int width, int
   if (last.indexCount == 0) out.calls.pop_back();
 }
 
-// A single segment: an inner quad at full alpha and a feather ring around it (also across the
-// ends), so that the coverage integrated across the line equals its width.
+// A single segment as one quad: the feather is computed per fragment from the distances to
+// its four edges (see Vertex), so the coverage integrated across the line equals its width
+// and llvmpipe shades each pixel block once instead of once per feather strip.
 void Tessellator::strokeLine(P a, P b, float width, uint32_t rgba, LineCap cap) {
   const float f = config_.featherPx, half = 0.5f * width;
   const float m = half + f;
@@ -168,6 +182,8 @@ void Tessellator::strokeLine(P a, P b, float width, uint32_t rgba, LineCap cap) 
                               std::max(a.x, b.x) + m, std::max(a.y, b.y) + m))
     return;
   float dx = b.x - a.x, dy = b.y - a.y, len = std::sqrt(dx * dx + dy * dy);
+  // Round caps on thin lines are indistinguishable from square ones, and far cheaper.
+  if (cap == LineCap::kRound && width <= config_.roundCapMinWidthPx) cap = LineCap::kSquare;
   if (cap == LineCap::kRound) {
     // A capsule is one convex outline, so translucent round-capped lines do not double-blend.
     path_.clear();
@@ -194,42 +210,19 @@ void Tessellator::strokeLine(P a, P b, float width, uint32_t rgba, LineCap cap) 
     b = {b.x + ux * half, b.y + uy * half};
     len += width;
   }
-  const float inner = std::max(half - 0.5f * f, 0.0f), outer = inner + f;
+  // Footprint: the line grown by half a feather on every side (a tent of 2 feathers across
+  // for lines thinner than one feather, whose alpha then carries the width).
+  const float across = width < f ? f : half + 0.5f * f;
+  const float along = 0.5f * f;
   const uint32_t col = width < f ? scaleAlpha(rgba, width / f) : rgba;
-  const uint32_t col0 = clearAlpha(rgba);
-  if (width < config_.endFeatherMinWidthPx) {
-    // Thin: a strip of feather | core | feather along the line (the core only if inner > 0).
-    const uint32_t v = static_cast<uint32_t>(out_->vertices.size());
-    for (const P& p : {a, b}) {
-      vertex({p.x + nx * outer, p.y + ny * outer}, col0);
-      if (inner > 0.0f) {
-        vertex({p.x + nx * inner, p.y + ny * inner}, col);
-        vertex({p.x - nx * inner, p.y - ny * inner}, col);
-      } else {
-        vertex(p, col);
-      }
-      vertex({p.x - nx * outer, p.y - ny * outer}, col0);
-    }
-    const uint32_t per = inner > 0.0f ? 4 : 3;
-    for (uint32_t k = 0; k + 1 < per; ++k) quad(v + k, v + per + k, v + per + k + 1, v + k + 1);
-    return;
-  }
-  const float ia = std::min(0.5f * f, 0.5f * len), oa = 0.5f * f;
-  P ia0{a.x + ux * ia, a.y + uy * ia}, ib0{b.x - ux * ia, b.y - uy * ia};
-  P oa0{a.x - ux * oa, a.y - uy * oa}, ob0{b.x + ux * oa, b.y + uy * oa};
-  uint32_t i0 = vertex({ia0.x + nx * inner, ia0.y + ny * inner}, col);
-  vertex({ib0.x + nx * inner, ib0.y + ny * inner}, col);
-  vertex({ib0.x - nx * inner, ib0.y - ny * inner}, col);
-  vertex({ia0.x - nx * inner, ia0.y - ny * inner}, col);
-  uint32_t o0 = vertex({oa0.x + nx * outer, oa0.y + ny * outer}, col0);
-  vertex({ob0.x + nx * outer, ob0.y + ny * outer}, col0);
-  vertex({ob0.x - nx * outer, ob0.y - ny * outer}, col0);
-  vertex({oa0.x - nx * outer, oa0.y - ny * outer}, col0);
-  quad(i0, i0 + 1, i0 + 2, i0 + 3);
-  for (uint32_t k = 0; k < 4; ++k) {
-    uint32_t k1 = (k + 1) % 4;
-    quad(i0 + k, i0 + k1, o0 + k1, o0 + k);
-  }
+  const float wa = 2.0f * across / f, wl = (len + 2.0f * along) / f;  // in feathers
+  P a0{a.x - ux * along, a.y - uy * along}, b0{b.x + ux * along, b.y + uy * along};
+  const uint32_t v = static_cast<uint32_t>(out_->vertices.size());
+  out_->vertices.push_back({a0.x + nx * across, a0.y + ny * across, 0.0f, wa, col, 0.0f, wl});
+  out_->vertices.push_back({b0.x + nx * across, b0.y + ny * across, 0.0f, wa, col, wl, 0.0f});
+  out_->vertices.push_back({b0.x - nx * across, b0.y - ny * across, wa, 0.0f, col, wl, 0.0f});
+  out_->vertices.push_back({a0.x - nx * across, a0.y - ny * across, wa, 0.0f, col, 0.0f, wl});
+  quad(v, v + 1, v + 2, v + 3);
 }
 
 void Tessellator::dedupePath(bool closed) {
@@ -255,8 +248,7 @@ void Tessellator::strokePath(bool closed, float width, uint32_t rgba) {
   if (n < 3) closed = false;
   float x0 = path_[0].x, y0 = path_[0].y, x1 = x0, y1 = y0;
   for (const P& p : path_) {
-    x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x),
-    y1 = std::max(y1, p.y);
+    x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
   }
   const float f = config_.featherPx, margin = width + f;
   if (culled(x0 - margin, y0 - margin, x1 + margin, y1 + margin)) return;

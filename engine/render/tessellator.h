@@ -1,9 +1,11 @@
 // Turns a DrawList into one indexed triangle mesh in screen pixels (CPU only, no GL).
 // Anti-aliasing is geometric, as in Dear ImGui: every edge gets a feather strip whose outer
 // vertices have alpha 0, so coverage ramps linearly across featherPx centred on the true edge.
-// Consecutive commands share a draw call; a new one starts where the clip rectangle changes or
-// where text (sampling the glyph atlas) follows shapes (which sample nothing: on llvmpipe a
-// texture fetch per fragment would double the fill cost), so layering follows call order.
+// Lines are single quads anti-aliased per fragment from their edge distances, so llvmpipe
+// shades each pixel block once rather than once per feather strip. Consecutive commands share
+// a draw call; a new one starts where the clip rectangle or the shader changes (fills, lines,
+// text): on llvmpipe a texture fetch or four extra varyings per fragment would make every fill
+// pay for what only text or lines need. Layering follows call order.
 #pragma once
 
 #include <cstdint>
@@ -14,19 +16,30 @@
 
 namespace engine {
 
-/// One vertex: screen position (px), atlas UV, RGBA8 colour (r in the lowest byte).
+/// One vertex: screen position (px), RGBA8 colour (r in the lowest byte) and, for text, the
+/// atlas UV in (u, v). For shapes (u, v, s, t) are distances, in feathers, to the four edges of
+/// a quad: the fragment's coverage is clamp(min(u, v, s, t), 0, 1), which anti-aliases a line
+/// in one quad. Shapes feathered through alpha instead use large distances (coverage 1).
 struct Vertex {
   float x = 0, y = 0;
   float u = 0, v = 0;
   uint32_t rgba = 0;
+  float s = 0, t = 0;
 };
 
-/// A range of the index buffer drawn with one scissor rectangle (px, top-left origin).
+/// Which fragment shader a draw call needs.
+enum class Shading : uint8_t {
+  kFlat,  ///< vertex colour only (fills, feathered through vertex alpha)
+  kEdge,  ///< vertex colour times the coverage from the edge distances (lines, arrows)
+  kText,  ///< vertex colour times the glyph atlas' coverage
+};
+
+/// A range of the index buffer drawn with one shader and scissor rectangle (px, top-left).
 struct DrawCall {
   uint32_t firstIndex = 0;
   uint32_t indexCount = 0;
   int clipX = 0, clipY = 0, clipW = 0, clipH = 0;
-  bool textured = false;  ///< glyph quads: the fragment colour's alpha is times atlas coverage
+  Shading shading = Shading::kFlat;
 };
 
 /// The tessellated frame. Reuse one Mesh per frame: clear() keeps capacity.
@@ -45,14 +58,13 @@ struct Mesh {
 
 /// Quality knobs of the tessellation.
 struct TessellatorConfig {
-  float featherPx = 1.0f;          ///< width of the anti-aliasing ramp across edges, px
-  float circleErrorPx = 0.2f;      ///< largest gap between a circle and its polygon, px
-  int minCircleSegments = 12;      ///< fewest segments of a full circle
-  int maxCircleSegments = 256;     ///< most segments of a full circle
-  float miterLimit = 4.0f;         ///< longest mitre of a join, in half widths
-  /// Butt and square lines narrower than this skip the feather across their ends (invisible
-  /// at that width), which halves their triangles: llvmpipe pays per triangle.
-  float endFeatherMinWidthPx = 2.5f;
+  float featherPx = 1.0f;       ///< width of the anti-aliasing ramp across edges, px
+  float circleErrorPx = 0.2f;   ///< largest gap between a circle and its polygon, px
+  int minCircleSegments = 12;   ///< fewest segments of a full circle
+  int maxCircleSegments = 256;  ///< most segments of a full circle
+  float miterLimit = 4.0f;      ///< longest mitre of a join, in half widths
+  /// Round-capped lines up to this width get square caps (the difference is sub-pixel).
+  float roundCapMinWidthPx = 4.0f;
   float arrowHeadWidth = 0.8f;     ///< arrow head width / head length
   float arrowMaxHeadShare = 0.6f;  ///< the head takes at most this share of a short arrow
 };
@@ -83,7 +95,7 @@ class Tessellator {
   P toScreen(Space space, const Vec2& p) const;
   float toPixels(Space space, double length) const;
   bool culled(float x0, float y0, float x1, float y1) const;
-  void batch(bool textured);
+  void batch(Shading shading);
   uint32_t vertex(P p, uint32_t rgba);
 
   void strokeLine(P a, P b, float width, uint32_t rgba, LineCap cap);

@@ -34,8 +34,10 @@ void Tessellator::text(const DrawList::Command& cmd, P anchor, std::string_view 
   };
   // Unrotated text starts each line on a whole pixel, so equal strings look identical anywhere.
   const float snapX = rotated ? 0.0f : std::round(anchor.x) - anchor.x;
-  const float snapY = rotated ? 0.0f : std::round(anchor.y + top + ascent) - (anchor.y + top + ascent);
+  const float snapY =
+      rotated ? 0.0f : std::round(anchor.y + top + ascent) - (anchor.y + top + ascent);
 
+  const uint32_t rgba = cmd.color.packed();
   size_t i = 0;
   for (int line = 0; i <= bytes.size(); ++line) {
     float pen = -hx * fm.lineWidth(bytes, i, size, style);
@@ -48,13 +50,13 @@ void Tessellator::text(const DrawList::Command& cmd, P anchor, std::string_view 
       prev = g;
       const BakedGlyph& bg = atlas_.glyph(style, si, g);
       if (bg.x1 > bg.x0) {
-        const uint32_t rgba = cmd.color.packed();
         const float gx0 = pen + bg.x0 * s, gx1 = pen + bg.x1 * s;
         const float gy0 = baseline + bg.y0 * s, gy1 = baseline + bg.y1 * s;
         const P c[4] = {place(gx0, gy0), place(gx1, gy0), place(gx1, gy1), place(gx0, gy1)};
         const float u[4] = {bg.u0, bg.u1, bg.u1, bg.u0}, v[4] = {bg.v0, bg.v0, bg.v1, bg.v1};
         const uint32_t first = static_cast<uint32_t>(out_->vertices.size());
-        for (int k = 0; k < 4; ++k) out_->vertices.push_back({c[k].x, c[k].y, u[k], v[k], rgba});
+        for (int k = 0; k < 4; ++k)
+          out_->vertices.push_back({c[k].x, c[k].y, u[k], v[k], rgba, 0.0f, 0.0f});
         quad(first, first + 1, first + 2, first + 3);
       }
       pen += fm.advance(style, g) * size;

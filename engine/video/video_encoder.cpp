@@ -78,8 +78,8 @@ VideoEncoder::~VideoEncoder() {
   if (impl_->open) impl_->release(true);
 }
 
-bool VideoEncoder::open(const std::string& path, int width, int height, int fps,
-                        std::string& error, const VideoOptions& options) {
+bool VideoEncoder::open(const std::string& path, int width, int height, int fps, std::string& error,
+                        const VideoOptions& options) {
   Impl& m = *impl_;
   if (m.open) {
     error = path + ": the encoder is already writing " + m.path;
@@ -102,6 +102,9 @@ bool VideoEncoder::open(const std::string& path, int width, int height, int fps,
     error = path + ": unknown container; use an .mp4 file name";
     return false;
   }
+  // FFmpeg's log level is process-wide; at its default (info) libx264 prints its settings to
+  // stderr. Libraries do not print, so quieten it unless the application chose a level.
+  if (av_log_get_level() == AV_LOG_INFO) av_log_set_level(AV_LOG_QUIET);
   const AVCodec* h264 = avcodec_find_encoder_by_name("libx264");
   if (h264 == nullptr) {
     error = path + ": this FFmpeg has no libx264 encoder";

@@ -11,13 +11,14 @@ namespace engine {
 
 /// Encoder settings (the defaults play everywhere: H.264 high profile, yuv420p).
 struct VideoOptions {
-  int crf = 20;                      ///< x264 constant rate factor: 0 lossless .. 51 worst
-  std::string preset = "veryfast";   ///< x264 speed/size trade-off
-  int keyframeSeconds = 2;           ///< longest distance between keyframes, seconds
-  int threads = 0;                   ///< encoder threads, 0 = libx264 chooses
+  int crf = 20;                     ///< x264 constant rate factor: 0 lossless .. 51 worst
+  std::string preset = "veryfast";  ///< x264 speed/size trade-off
+  int keyframeSeconds = 2;          ///< longest distance between keyframes, seconds
+  int threads = 0;                  ///< encoder threads, 0 = libx264 chooses
 };
 
-/// Encodes one video file; open, addFrame for each frame, close.
+/// Encodes one video file; open, addFrame for each frame, close. open() sets FFmpeg's
+/// process-wide log level to quiet if it is still at FFmpeg's default.
 class VideoEncoder {
  public:
   VideoEncoder();

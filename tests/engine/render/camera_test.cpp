@@ -20,7 +20,8 @@ TEST(Camera, CentreMapsToViewportCentreAndWorldYPointsUp) {
 }
 
 TEST(Camera, WorldScreenRoundTrip) {
-  const Camera cams[] = {Camera(Vec2(0, 0), 1.0, 100, 100), Camera(Vec2(12.5, -7.25), 73.3, 1280, 720),
+  const Camera cams[] = {Camera(Vec2(0, 0), 1.0, 100, 100),
+                         Camera(Vec2(12.5, -7.25), 73.3, 1280, 720),
                          Camera(Vec2(-1e3, 2e3), 0.01, 33, 17)};
   for (const Camera& cam : cams)
     for (double x : {-50.0, -0.3, 0.0, 7.7, 1234.5})

@@ -1,6 +1,7 @@
+#include "engine/render/draw_list.h"
+
 #include <gtest/gtest.h>
 
-#include "engine/render/draw_list.h"
 #include "engine/render/font.h"
 
 namespace engine {
@@ -97,7 +98,8 @@ TEST(Font, EveryBakedCodepointHasAGlyphInBothFaces) {
     EXPECT_TRUE(fm.hasGlyph(FontStyle::kRegular, cp)) << "U+" << std::hex << unsigned(cp);
     EXPECT_TRUE(fm.hasGlyph(FontStyle::kBold, cp)) << "U+" << std::hex << unsigned(cp);
   }
-  for (const char* s : {"ψ", "ζ", "σ", "ρ", "λ", "ε", "γ", "α", "μ", "θ", "±", "≥", "≤", "∞", "→"}) {
+  for (const char* s :
+       {"ψ", "ζ", "σ", "ρ", "λ", "ε", "γ", "α", "μ", "θ", "±", "≥", "≤", "∞", "→"}) {
     size_t i = 0;
     EXPECT_NE(fm.glyphIndex(decodeUtf8(s, i)), fm.glyphIndex(U'?')) << s;
   }

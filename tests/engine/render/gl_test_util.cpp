@@ -54,8 +54,8 @@ std::vector<uint8_t> renderImage(const DrawList& list, const Camera& camera, con
 std::string checkGolden(const std::string& name, const std::vector<uint8_t>& rgba, int width,
                         int height, int maxTolerance, double meanTolerance) {
   namespace fs = std::filesystem;
-  const std::string golden = std::string(RLPR_SOURCE_DIR) + "/tests/engine/render/golden/" + name +
-                             ".png";
+  const std::string golden =
+      std::string(RLPR_SOURCE_DIR) + "/tests/engine/render/golden/" + name + ".png";
   std::string error;
   const char* update = std::getenv("RLPR_UPDATE_GOLDEN");
   if (update != nullptr && std::string(update) == "1") {
@@ -78,9 +78,8 @@ std::string checkGolden(const std::string& name, const std::vector<uint8_t>& rgb
   writePng(actualPath, width, height, rgba, error);
   if (d.sameSize) writePng(diffPath, width, height, diffImage, error);
   if (!d.sameSize)
-    return golden + ": golden is " + std::to_string(gw) + "x" + std::to_string(gh) +
-           ", rendered " + std::to_string(width) + "x" + std::to_string(height) + "; actual in " +
-           actualPath;
+    return golden + ": golden is " + std::to_string(gw) + "x" + std::to_string(gh) + ", rendered " +
+           std::to_string(width) + "x" + std::to_string(height) + "; actual in " + actualPath;
   return golden + ": max diff " + std::to_string(d.maxDiff) + " (tolerance " +
          std::to_string(maxTolerance) + "), mean diff " + std::to_string(d.meanDiff) +
          " (tolerance " + std::to_string(meanTolerance) + "), " +
@@ -88,12 +87,11 @@ std::string checkGolden(const std::string& name, const std::vector<uint8_t>& rgb
          diffPath;
 }
 
-double channelSum(const std::vector<uint8_t>& rgba, int width, int channel, int x0, int y0,
-                  int x1, int y1) {
+double channelSum(const std::vector<uint8_t>& rgba, int width, int channel, int x0, int y0, int x1,
+                  int y1) {
   double s = 0.0;
   for (int y = y0; y < y1; ++y)
-    for (int x = x0; x < x1; ++x)
-      s += rgba[static_cast<size_t>((y * width + x) * 4 + channel)];
+    for (int x = x0; x < x1; ++x) s += rgba[static_cast<size_t>((y * width + x) * 4 + channel)];
   return s / 255.0;
 }
 

@@ -26,7 +26,7 @@ std::string checkGolden(const std::string& name, const std::vector<uint8_t>& rgb
                         int height, int maxTolerance, double meanTolerance);
 
 /// Sum of one channel (0 r .. 3 a) over a box of the image, in units of full intensity.
-double channelSum(const std::vector<uint8_t>& rgba, int width, int channel, int x0, int y0,
-                  int x1, int y1);
+double channelSum(const std::vector<uint8_t>& rgba, int width, int channel, int x0, int y0, int x1,
+                  int y1);
 
 }  // namespace engine::test

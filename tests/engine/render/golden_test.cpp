@@ -52,8 +52,8 @@ TEST(Golden, LinesOfSeveralWidthsAnglesAndCaps) {
     dl.line(Vec2(x - 20, 140), Vec2(x + 20, 180), Color::rgb8(200, 40, 40), 10.0f, caps[i]);
     dl.line(Vec2(x - 20, 140), Vec2(x + 20, 180), colors::kWhite, 1.0f);
   }
-  const std::vector<Vec2> zigzag = {{15, 240}, {55, 200}, {95, 240}, {135, 200}, {175, 240},
-                                    {215, 205}, {240, 235}};
+  const std::vector<Vec2> zigzag = {{15, 240},  {55, 200},  {95, 240}, {135, 200},
+                                    {175, 240}, {215, 205}, {240, 235}};
   dl.polyline(zigzag, Color::rgb8(20, 150, 60), 4.0f);
   expectGolden("lines", dl, screenCamera());
 }
@@ -67,7 +67,8 @@ TEST(Golden, ConcavePolygonsAndTranslucentOverlap) {
     star.emplace_back(70 + r * std::cos(a), 75 - r * std::sin(a));
   }
   dl.polygon(star, Color::rgb8(240, 180, 20));
-  const std::vector<Vec2> ell = {{140, 20}, {240, 20}, {240, 50}, {175, 50}, {175, 130}, {140, 130}};
+  const std::vector<Vec2> ell = {{140, 20}, {240, 20},  {240, 50},
+                                 {175, 50}, {175, 130}, {140, 130}};
   dl.polygon(ell, Color::rgb8(60, 120, 200));
   // Three translucent discs: every overlap shows the blend order.
   dl.disc(Vec2(90, 180), 45, Color::rgb8(230, 25, 75, 128));

@@ -1,8 +1,8 @@
+#include "engine/render/image.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
-
-#include "engine/render/image.h"
 
 namespace engine {
 namespace {
@@ -58,7 +58,7 @@ TEST(ImageDiff, MaxMeanAndCountOfDifferences) {
   const int w = 4, h = 2;
   std::vector<uint8_t> a(static_cast<size_t>(w * h * 4), 100), b = a;
   EXPECT_EQ(compareImages(a, b, w, h).maxDiff, 0);
-  b[0] = 110;  // pixel 0, red
+  b[0] = 110;         // pixel 0, red
   b[4 * 5 + 3] = 40;  // pixel 5, alpha
   std::vector<uint8_t> diff;
   ImageDiff d = compareImages(a, b, w, h, &diff);
@@ -67,8 +67,8 @@ TEST(ImageDiff, MaxMeanAndCountOfDifferences) {
   EXPECT_DOUBLE_EQ(d.meanDiff, 70.0 / 32.0);
   EXPECT_EQ(d.differingPixels, 2);
   ASSERT_EQ(diff.size(), a.size());
-  EXPECT_EQ(diff[0], 64 + 4 * 10);      // differing pixels are red
-  EXPECT_EQ(diff[4 * 1], 300 / 12);     // others are the dimmed expected image
+  EXPECT_EQ(diff[0], 64 + 4 * 10);   // differing pixels are red
+  EXPECT_EQ(diff[4 * 1], 300 / 12);  // others are the dimmed expected image
   EXPECT_FALSE(compareImages(a, std::vector<uint8_t>(8), w, h).sameSize);
 }
 

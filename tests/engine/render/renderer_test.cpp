@@ -146,7 +146,8 @@ TEST(RendererInit, FailsClearlyWithoutACurrentContext) {
   other.destroy();  // nothing is current now
   Renderer r;
   EXPECT_FALSE(r.init(error));
-  EXPECT_EQ(error, "renderer: need OpenGL 3.3 core, the current context is 0.0 (is a context current?)");
+  EXPECT_EQ(error,
+            "renderer: need OpenGL 3.3 core, the current context is 0.0 (is a context current?)");
   // Later tests need the shared context current again.
   ASSERT_NE(test::sharedRenderer(error), nullptr);
 }

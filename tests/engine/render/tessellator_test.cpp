@@ -1,9 +1,9 @@
+#include "engine/render/tessellator.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
-
-#include "engine/render/tessellator.h"
 
 namespace engine {
 namespace {
@@ -54,7 +54,8 @@ TEST(Triangulate, ConcavePolygonsInBothWindings) {
   std::vector<float> star;
   for (int k = 0; k < 14; ++k) {
     double a = k * 3.14159265358979 / 7, r = k % 2 ? 1.0 : 3.0;
-    star.insert(star.end(), {static_cast<float>(r * std::cos(a)), static_cast<float>(r * std::sin(a))});
+    star.insert(star.end(),
+                {static_cast<float>(r * std::cos(a)), static_cast<float>(r * std::sin(a))});
   }
   expectTriangulates(star);
   const std::vector<float> comb = {0, 0, 9, 0, 9, 3, 8, 3, 8, 1, 7, 1, 7, 3, 6, 3, 6, 1, 5, 1,
@@ -77,13 +78,14 @@ TEST(Tessellator, DrawCallsSplitOnlyAtClipChangesAndTextRuns) {
   dl.text(Vec2(10, 30), "in one call", colors::kBlack);
   dl.rect(Vec2(0, 0), Vec2(5, 5), colors::kBlack);
   tess.run(dl, kScreen, 200, 200, mesh);
-  ASSERT_EQ(mesh.calls.size(), 3u);
-  EXPECT_FALSE(mesh.calls[0].textured);
-  EXPECT_TRUE(mesh.calls[1].textured);
-  EXPECT_FALSE(mesh.calls[2].textured);
+  ASSERT_EQ(mesh.calls.size(), 4u);
+  EXPECT_EQ(mesh.calls[0].shading, Shading::kFlat);
+  EXPECT_EQ(mesh.calls[1].shading, Shading::kEdge);
+  EXPECT_EQ(mesh.calls[2].shading, Shading::kText);
+  EXPECT_EQ(mesh.calls[3].shading, Shading::kFlat);
   EXPECT_EQ(mesh.calls[0].clipW, 200);
   EXPECT_EQ(mesh.calls[0].clipH, 200);
-  EXPECT_EQ(mesh.calls[1].indexCount, 6u * 18u);  // 21 characters, three of them spaces
+  EXPECT_EQ(mesh.calls[2].indexCount, 6u * 18u);  // 21 characters, three of them spaces
   dl.clear();
   dl.setSpace(Space::kScreen);
   dl.disc(Vec2(50, 50), 10, colors::kBlack);
@@ -181,7 +183,8 @@ TEST(Tessellator, TextFollowsAlignmentAndMeasureText) {
     ASSERT_EQ(mesh.vertices.size(), 4u * 7u);
     float x0 = 1e9f, x1 = -1e9f, y0 = 1e9f, y1 = -1e9f;
     for (const Vertex& v : mesh.vertices) {
-      x0 = std::min(x0, v.x), x1 = std::max(x1, v.x), y0 = std::min(y0, v.y), y1 = std::max(y1, v.y);
+      x0 = std::min(x0, v.x), x1 = std::max(x1, v.x), y0 = std::min(y0, v.y),
+      y1 = std::max(y1, v.y);
     }
     // The ink spans the measured width up to the side bearings (a few px at 20 px).
     const double left = 100.0 - 0.5 * k * w;
@@ -225,7 +228,7 @@ TEST(GlyphAtlas, BakesEverySizeOfBothFaces) {
   const FontMetrics& fm = FontMetrics::get();
   const BakedGlyph& m = a.glyph(FontStyle::kBold, a.sizeIndexFor(64.0f), fm.glyphIndex(U'M'));
   EXPECT_NEAR(m.x1 - m.x0, 64.0f * 0.62f, 10.0f);  // an M is about 0.6 of the size wide
-  EXPECT_LT(m.y0, -30.0f);                          // above the baseline
+  EXPECT_LT(m.y0, -30.0f);                         // above the baseline
   // Its texels hold ink: the stems of a 64 px M are fully covered.
   const float aw = static_cast<float>(a.width()), ah = static_cast<float>(a.height());
   int fullTexels = 0;
@@ -239,7 +242,8 @@ TEST(GlyphAtlas, BakesEverySizeOfBothFaces) {
   cfg.width = 128;
   cfg.maxHeight = 256;
   EXPECT_FALSE(tooSmall.build(cfg, error));
-  EXPECT_EQ(error, "glyph atlas: the glyphs do not fit into 128x256 texels; bake fewer or smaller sizes");
+  EXPECT_EQ(error,
+            "glyph atlas: the glyphs do not fit into 128x256 texels; bake fewer or smaller sizes");
 }
 
 }  // namespace

@@ -23,8 +23,8 @@ TEST(GlfwWindow, FailsClearlyWithoutADisplay) {
   GlfwWindow window;
   std::string error;
   EXPECT_FALSE(window.open(WindowConfig{}, error));
-  EXPECT_EQ(error.rfind("GLFW: cannot initialise (is there a display? headless commands use EGL)", 0),
-            0u)
+  EXPECT_EQ(
+      error.rfind("GLFW: cannot initialise (is there a display? headless commands use EGL)", 0), 0u)
       << error;
   EXPECT_NE(error.find("DISPLAY"), std::string::npos) << error;
   EXPECT_EQ(window.handle(), nullptr);

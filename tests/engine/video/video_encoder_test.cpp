@@ -1,5 +1,7 @@
 // Encodes a known sequence (a square moving right) and checks the file with the FFmpeg tools:
 // codec, frame count, duration, size, pixel format, and the content of a decoded frame.
+#include "engine/video/video_encoder.h"
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -7,7 +9,6 @@
 #include <map>
 
 #include "engine/render/image.h"
-#include "engine/video/video_encoder.h"
 
 namespace engine {
 namespace {
@@ -52,7 +53,8 @@ std::map<std::string, std::string> probe(const std::string& path) {
   std::string out = run(std::string(RLPR_FFPROBE) +
                         " -v error -count_frames -select_streams v:0 -show_entries "
                         "stream=codec_name,width,height,pix_fmt,nb_read_frames,avg_frame_rate:"
-                        "format=duration -of default=noprint_wrappers=1 '" + path + "'");
+                        "format=duration -of default=noprint_wrappers=1 '" +
+                        path + "'");
   std::map<std::string, std::string> kv;
   size_t start = 0;
   while (start < out.size()) {
