@@ -1,7 +1,9 @@
 # Shared compile settings and helpers for every rlpr-lab target.
 add_library(rlpr_warnings INTERFACE)
 target_compile_options(rlpr_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
-  -Wno-sign-conversion $<$<BOOL:${RLPR_WERROR}>:-Werror>)
+  -Wno-sign-conversion $<$<BOOL:${RLPR_WERROR}>:-Werror>
+  # GCC 12 reports false -Wrestrict positives inside std::string at -O3 (GCC bug 105329).
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 if(RLPR_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

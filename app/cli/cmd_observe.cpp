@@ -1,0 +1,105 @@
+// rlpr-lab observe: what the robot perceives and observes at one pose ("what does it see").
+#include <cstdio>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "app/cli/commands.h"
+#include "app/cli/common.h"
+#include "app/lab/session.h"
+#include "app/lab/training.h"
+#include "rl/rlpr.h"
+
+namespace cli {
+namespace {
+
+struct ObserveFlags {
+  std::string map;
+  std::string pose;
+  std::string repr = "le-rlpr";
+  std::string visibility = "visible";
+  bool laser = false;
+  bool json = false;
+};
+
+void runObserve(const ObserveFlags& f) {
+  lab::TrainConfig c;
+  if (!f.map.empty()) c.map = f.map;
+  c.repr = f.repr;
+  c.episodes = 0;
+  c.eval.starts = 1;
+  c.sensors.visibility = f.visibility == "all" ? engine::Visibility::kAll : engine::Visibility::kVisible;
+  if (f.laser) c.sensors.source = engine::SensorSource::kLaser;
+  double x, y, thetaDeg;
+  parsePose(f.pose, "--pose", x, y, thetaDeg);
+  engine::Map map;
+  std::string error;
+  if (!lab::loadConfigMap(c.map, map, error)) fail(error);
+  auto session = lab::Session::create(map, c, error);
+  if (!session) fail(error);
+  engine::Pose pose{x, y, engine::degToRad(thetaDeg)};
+  engine::Percept percept;
+  rl::Observation obs;
+  session->observeAt(pose, percept, obs);
+  // The RLPR bits are shown for every representation (the structure the robot is in).
+  rl::Percept rp;
+  lab::toRlPercept(percept, pose, rp);
+  rl::Observation bits;
+  rl::computeRlpr(c.observer.rlpr, rp.segments, bits);
+  const rl::Schema& schema = session->observer().schema();
+
+  nlohmann::ordered_json j;
+  j["map"] = c.map;
+  j["pose"] = {x, y, thetaDeg};
+  j["repr"] = c.repr;
+  j["colors"] = percept.colors;
+  std::vector<int> r(bits.v.begin(), bits.v.begin() + bits.n);
+  j["rlpr"] = r;
+  std::vector<int> o(obs.v.begin(), obs.v.begin() + obs.n);
+  j["observation"] = o;
+  j["names"] = schema.names;
+  if (obs.nc > 0) j["continuous"] = std::vector<double>(obs.c.begin(), obs.c.begin() + obs.nc);
+  j["state_id"] = obs.key();
+  nlohmann::ordered_json segs = nlohmann::ordered_json::array();
+  for (const auto& s : percept.segments)
+    segs.push_back({{"a", {s.a.x(), s.a.y()}}, {"b", {s.b.x(), s.b.y()}}, {"color", s.color},
+                    {"wall", s.wall}});
+  j["segments"] = segs;
+  nlohmann::ordered_json lms = nlohmann::ordered_json::array();
+  for (const auto& l : percept.landmarks)
+    lms.push_back({{"id", l.id}, {"color", l.color}, {"bearing_deg", engine::radToDeg(l.bearing)},
+                   {"distance", l.distance}});
+  j["landmarks"] = lms;
+  if (f.json) {
+    std::printf("%s\n", j.dump(2).c_str());
+    return;
+  }
+  std::printf("pose (%.2f, %.2f, %.1f°) on %s, %s\n", x, y, thetaDeg, c.map.c_str(),
+              c.repr.c_str());
+  std::printf("colour views c1..c%zu (right to left): ", percept.colors.size());
+  for (int v : percept.colors) std::printf("%d ", v);
+  std::printf("\nRLPR R1..R13: ");
+  for (int v : r) std::printf("%d", v);
+  std::printf("\nobservation: ");
+  for (size_t i = 0; i < o.size(); ++i) std::printf("%s=%d ", schema.names[i].c_str(), o[i]);
+  std::printf("\nstate id: %llu\n%zu wall segments, %zu landmarks seen\n",
+              static_cast<unsigned long long>(obs.key()), percept.segments.size(),
+              percept.landmarks.size());
+}
+
+}  // namespace
+
+void addObserveCommand(CLI::App& app) {
+  auto f = std::make_shared<ObserveFlags>();
+  CLI::App* cmd = app.add_subcommand("observe", "print what the robot observes at one pose");
+  cmd->add_option("--map", f->map, "map file (default maps/office.json)");
+  cmd->add_option("--pose", f->pose, "X,Y,THETA (metres, metres, degrees)")->required();
+  cmd->add_option("--repr", f->repr, "representation (default le-rlpr)")
+      ->check(CLI::IsMember(rl::observerNames()));
+  cmd->add_option("--visibility", f->visibility, "visible or all")
+      ->check(CLI::IsMember({"visible", "all"}));
+  cmd->add_flag("--laser", f->laser, "segments from the simulated laser scan");
+  cmd->add_flag("--json", f->json, "print JSON");
+  cmd->callback([f] { runObserve(*f); });
+}
+
+}  // namespace cli

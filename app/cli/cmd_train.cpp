@@ -1,0 +1,209 @@
+// rlpr-lab train / eval: learning runs into run folders, greedy evaluation of learned tables.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "app/cli/commands.h"
+#include "app/cli/common.h"
+#include "app/cli/progress.h"
+#include "app/lab/training.h"
+#include "engine/map/atomic_file.h"
+
+namespace fs = std::filesystem;
+
+namespace cli {
+namespace {
+
+// Flags shared by commands that build a TrainConfig.
+struct ConfigFlags {
+  std::string configFile;
+  std::string map;
+  std::string repr;
+  std::string method;
+  std::vector<std::string> sets;
+  long long seed = -1;
+  int episodes = -1;
+  bool helpConfig = false;
+
+  void add(CLI::App* cmd) {
+    cmd->add_option("--config", configFile, "JSON file with any configuration fields");
+    cmd->add_option("--map", map, "map file (default maps/office.json)");
+    cmd->add_option("--repr", repr, "representation: le-rlpr, rlpr, task-space, point-landmarks, metric");
+    cmd->add_option("--method", method, "auto, tstc, plain or tiles");
+    cmd->add_option("--seed", seed, "seed of the run");
+    cmd->add_option("--episodes", episodes, "training episodes");
+    cmd->add_option("--set", sets, "PATH=VALUE: set any configuration field (repeatable)");
+    cmd->add_flag("--help-config", helpConfig, "list every configuration field and exit");
+  }
+
+  // defaults < --config file < flags < --set
+  lab::TrainConfig build() const {
+    lab::TrainConfig c;
+    std::string error;
+    if (!configFile.empty()) {
+      std::ifstream in(configFile);
+      if (!in) fail(configFile + ": cannot open");
+      std::stringstream ss;
+      ss << in.rdbuf();
+      if (!lab::configFromJson(ss.str(), configFile, c, error)) fail(error);
+    }
+    if (!map.empty()) c.map = map;
+    if (!repr.empty()) c.repr = repr;
+    if (!method.empty()) c.method = method;
+    if (seed >= 0) c.seed = static_cast<uint64_t>(seed);
+    if (episodes >= 0) c.episodes = episodes;
+    for (const auto& s : sets)
+      if (!lab::setConfigField(c, s, error)) fail(error);
+    // Re-validate the values given by flags through the same checks as the file.
+    if (!lab::configFromJson(lab::configToJson(c), "command line", c, error)) fail(error);
+    if (helpConfig) {
+      std::printf("%s", lab::describeConfig(c).c_str());
+      throw CLI::Success();
+    }
+    return c;
+  }
+};
+
+engine::Map loadMapOrFail(const std::string& path) {
+  engine::Map m;
+  std::string error;
+  if (!lab::loadConfigMap(path, m, error)) fail(error);
+  return m;
+}
+
+std::string defaultOut(const lab::TrainConfig& c) {
+  return "runs/" + c.repr + "-" + std::to_string(c.seed);
+}
+
+void runTrain(const ConfigFlags& flags, std::string out, int runs, int threads, bool quiet,
+              bool force) {
+  lab::TrainConfig c = flags.build();
+  if (out.empty()) out = defaultOut(c);
+  engine::Map map = loadMapOrFail(c.map);
+  std::string error;
+  if (!lab::prepareRunFolder(out, force, error)) fail(error);
+  bool bar = !quiet && Progress::isTerminal();
+  if (runs > 1) {
+    Progress progress(bar, static_cast<long>(runs) * c.episodes);
+    std::vector<long> done(static_cast<size_t>(runs), 0);
+    std::vector<lab::TrainResult> results;
+    long total = 0;
+    if (!lab::trainRuns(c, map, runs, threads, out, results, error, [&](int run, int ep) {
+          total += ep - done[static_cast<size_t>(run)];
+          done[static_cast<size_t>(run)] = ep;
+          progress.update(total, std::to_string(runs) + " runs");
+        }))
+      fail(error);
+    progress.finish();
+    // The experiment's own config (seed = first seed) beside the runs.
+    if (!engine::writeFileAtomic((fs::path(out) / "experiment.json").string(),
+                                 lab::configToJson(c), error))
+      fail(error);
+    if (!quiet) {
+      for (int i = 0; i < runs; ++i) {
+        lab::TrainConfig ci = c;
+        ci.seed = c.seed + static_cast<uint64_t>(i);
+        std::printf("run %d: %s\n", i, lab::summaryLine(results[static_cast<size_t>(i)], ci).c_str());
+      }
+      std::printf("wrote %s/run-0..%d and %s/eval_summary.csv (mean and spread over %d runs)\n",
+                  out.c_str(), runs - 1, out.c_str(), runs);
+    }
+    return;
+  }
+  auto session = lab::Session::create(map, c, error);
+  if (!session) fail(error);
+  Progress progress(bar, c.episodes);
+  long actions = 0;
+  double lastEval = 0.0;
+  auto t0 = std::chrono::steady_clock::now();
+  lab::TrainResult result = lab::train(*session, [&](int ep, const lab::EpisodeRecord& r,
+                                                     const lab::EvalRecord* e) {
+    actions += r.steps;
+    if (e) lastEval = e->successRate;
+    double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "greedy success %.0f %%  %.0f actions/s  %zu obs",
+                  100.0 * lastEval, s > 0 ? static_cast<double>(actions) / s : 0.0, r.statesSeen);
+    progress.update(ep, buf);
+  });
+  progress.finish();
+  if (!lab::writeRunFolder(out, *session, result, error)) fail(error);
+  if (!quiet) {
+    std::printf("%s\n", lab::summaryLine(result, session->config()).c_str());
+    std::printf("wrote %s/{config.json,episodes.csv,eval.csv,agent.bin,agent.csv,summary.json}\n",
+                out.c_str());
+  }
+}
+
+void runEval(const std::string& runDir, const std::string& mapPath, int starts, long long seed,
+             bool json, bool quiet) {
+  lab::LoadedRun run;
+  std::string error;
+  if (!lab::loadRunFolder(runDir, run, error)) fail(error);
+  lab::TrainConfig c = run.config;
+  if (!mapPath.empty()) c.map = mapPath;
+  if (starts > 0) c.eval.starts = starts;
+  if (seed >= 0) c.eval.seed = static_cast<uint64_t>(seed);
+  engine::Map map = loadMapOrFail(c.map);
+  auto session = lab::Session::create(map, c, error);
+  if (!session) fail(error);
+  session->setAgent(std::move(run.agent));
+  lab::EvalRecord e = session->evaluate(session->testStarts());
+  if (json) {
+    nlohmann::ordered_json j;
+    j["run"] = runDir;
+    j["map"] = c.map;
+    j["starts"] = c.eval.starts;
+    j["success_rate"] = e.successRate;
+    j["collision_rate"] = e.collisionRate;
+    j["mean_steps"] = e.meanSteps;
+    j["mean_return"] = e.meanReturn;
+    std::printf("%s\n", j.dump(2).c_str());
+  } else if (!quiet) {
+    std::printf("%s on %s, %d test starts: success %.1f %%, collisions %.1f %%, mean steps %.1f\n",
+                runDir.c_str(), c.map.c_str(), c.eval.starts, 100.0 * e.successRate,
+                100.0 * e.collisionRate, e.meanSteps);
+  }
+}
+
+}  // namespace
+
+void addTrainCommands(CLI::App& app) {
+  auto flags = std::make_shared<ConfigFlags>();
+  auto out = std::make_shared<std::string>();
+  auto runs = std::make_shared<int>(1);
+  auto threads = std::make_shared<int>(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  auto quiet = std::make_shared<bool>(false);
+  auto force = std::make_shared<bool>(false);
+  CLI::App* train = app.add_subcommand("train", "train an agent and write a run folder");
+  flags->add(train);
+  train->add_option("--out", *out, "run folder (default runs/<repr>-<seed>)");
+  train->add_option("--runs", *runs, "train K seeds (seed, seed+1, ...) and report mean and spread")
+      ->check(CLI::Range(1, 1000));
+  train->add_option("--threads", *threads, "parallel runs (default: cores)")->check(CLI::Range(1, 256));
+  train->add_flag("--quiet", *quiet, "print nothing but errors");
+  train->add_flag("--force", *force, "replace an existing run folder");
+  train->callback([=] { runTrain(*flags, *out, *runs, *threads, *quiet, *force); });
+
+  auto run = std::make_shared<std::string>();
+  auto map = std::make_shared<std::string>();
+  auto starts = std::make_shared<int>(0);
+  auto seed = std::make_shared<long long>(-1);
+  auto json = std::make_shared<bool>(false);
+  auto equiet = std::make_shared<bool>(false);
+  CLI::App* eval = app.add_subcommand("eval", "evaluate a learned table greedily (also on another map)");
+  eval->add_option("--run", *run, "run folder")->required();
+  eval->add_option("--map", *map, "evaluate on this map instead (transfer without learning)");
+  eval->add_option("--starts", *starts, "number of test starts (default: the run's)")
+      ->check(CLI::Range(1, 1000000));
+  eval->add_option("--seed", *seed, "seed of the test starts (default: the run's)");
+  eval->add_flag("--json", *json, "print JSON");
+  eval->add_flag("--quiet", *equiet, "print nothing but errors");
+  eval->callback([=] { runEval(*run, *map, *starts, *seed, *json, *equiet); });
+}
+
+}  // namespace cli

@@ -1,0 +1,155 @@
+// The one description of every configuration field: JSON name, range, and SPEC default (the
+// defaults live in the config structs themselves).
+#include <cmath>
+#include <numbers>
+
+#include "app/lab/config.h"
+
+namespace lab {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+// Visits a radians field as degrees (files and command lines use degrees).
+void degrees(ConfigVisitor& v, const char* name, double& radians, double lo, double hi) {
+  double d = radians / kDeg;
+  v.number(name, d, lo, hi);
+  radians = d * kDeg;
+}
+
+template <class E>
+void enumChoice(ConfigVisitor& v, const char* name, E& value,
+                const std::vector<std::pair<E, std::string>>& names) {
+  std::string s;
+  std::vector<std::string> allowed;
+  for (const auto& [e, n] : names) {
+    allowed.push_back(n);
+    if (e == value) s = n;
+  }
+  v.choice(name, s, allowed);
+  for (const auto& [e, n] : names)
+    if (n == s) value = e;
+}
+
+}  // namespace
+
+void visitConfig(TrainConfig& c, ConfigVisitor& v) {
+  v.choice("map", c.map, {});  // any path: checked when loaded
+  v.choice("repr", c.repr, rl::observerNames());
+  v.choice("method", c.method, {"auto", "tstc", "plain", "tiles"});
+  v.seed("seed", c.seed);
+  v.integer("episodes", c.episodes, 0, 100000000);
+  v.section("eval", [&] {
+    v.integer("every", c.eval.every, 0, 100000000);
+    v.integer("starts", c.eval.starts, 1, 1000000);
+    v.seed("seed", c.eval.seed);
+  });
+  v.section("motion", [&] {
+    v.number("forward", c.motion.forward, 0.001, 5.0);
+    v.number("turn_deg", c.motion.turnDeg, 0.0, 180.0);
+    v.number("turn_forward", c.motion.turnForward, 0.0, 5.0);
+    v.number("zeta", c.motion.zeta, 0.0, 0.99);
+    v.number("dt", c.motion.dt, 1e-3, 10.0);
+  });
+  v.section("episode", [&] {
+    v.integer("max_steps", c.episode.maxSteps, 1, 100000000);
+    v.number("reward_goal", c.episode.rewardGoal, -1e9, 1e9);
+    v.number("reward_collision", c.episode.rewardCollision, -1e9, 1e9);
+    v.number("reward_step", c.episode.rewardStep, -1e9, 1e9);
+    v.flag("collision_terminal", c.episode.collisionTerminal);
+  });
+  v.section("sensors", [&] {
+    v.number("range", c.sensors.range, 0.01, 1000.0);
+    v.number("segment_range", c.sensors.segmentRange, 0.0, 1000.0);
+    enumChoice(v, "visibility", c.sensors.visibility,
+               {{engine::Visibility::kVisible, "visible"}, {engine::Visibility::kAll, "all"}});
+    enumChoice(v, "source", c.sensors.source,
+               {{engine::SensorSource::kGroundTruth, "ground-truth"},
+                {engine::SensorSource::kLaser, "laser"}});
+    v.integer("color_views", c.sensors.numColorRays, 0, rl::kMaxDims - 13);
+    v.number("color_first_deg", c.sensors.firstColorDeg, -360.0, 360.0);
+    v.number("color_step_deg", c.sensors.colorStepDeg, 0.0, 360.0);
+    v.flag("color_all_round", c.sensors.colorAllRound);
+    v.integer("laser_beams", c.sensors.laserBeams, 8, 100000);
+    v.number("laser_range_noise", c.sensors.laserRangeNoise, 0.0, 10.0);
+    v.number("sigma", c.sensors.sigma, 0.0, 1.0);
+    v.number("rho", c.sensors.rho, 0.0, 1.0);
+    v.number("rho_split", c.sensors.rhoSplit, 0.0, 100.0);
+    v.section("lines", [&] {
+      engine::LineExtractionConfig& l = c.sensors.lines;
+      v.number("split_threshold", l.splitThreshold, 1e-4, 10.0);
+      v.integer("min_points", l.minPoints, 2, 100000);
+      v.number("min_length", l.minLength, 0.0, 100.0);
+      v.number("merge_tolerance", l.mergeTolerance, 0.0, 10.0);
+      v.number("break_angle_deg", l.breakAngleDeg, 0.1, 89.0);
+      v.number("break_noise_factor", l.breakNoiseFactor, 0.0, 100.0);
+      v.number("corner_join", l.cornerJoin, 0.0, 10.0);
+      v.number("corner_min_angle_deg", l.cornerMinAngleDeg, 0.0, 90.0);
+    });
+  });
+  v.section("rlpr", [&] {
+    rl::RlprConfig& r = c.observer.rlpr;
+    v.number("b", r.b, 0.0, 10.0);
+    v.number("d_near", r.dNear, 0.0, 10.0);
+    v.number("d_rlpr", r.dRlpr, 0.01, 1000.0);
+    v.flag("far_only", r.farOnly);
+    v.flag("no_back", r.noBack);
+    v.flag("counts", r.counts);
+  });
+  v.section("landmarks", [&] {
+    v.integer("sectors", c.observer.sectors, 1, 16);
+    v.integer("l_max", c.observer.lMax, 1, 4);
+  });
+  v.section("agent", [&] {
+    rl::AgentConfig& a = c.agent;
+    v.choice("learner", a.learner, {"q-lambda", "q", "sarsa-lambda"});
+    v.number("alpha", a.alpha, 1e-9, 1.0);
+    v.number("gamma", a.gamma, 0.0, 1.0);
+    v.number("lambda", a.lambda, 0.0, 1.0);
+    v.number("epsilon", a.epsilon, 0.0, 1.0);
+    v.number("q0", a.q0, -1e9, 1e9);
+    v.number("trace_cutoff", a.traceCutoff, 0.0, 1.0);
+    v.section("epsilon_schedule", [&] {
+      v.choice("kind", a.epsilonSchedule.kind, {"constant", "linear", "exponential"});
+      v.number("floor", a.epsilonSchedule.floor, 0.0, 1.0);
+      v.integer("episodes", a.epsilonSchedule.episodes, 1, 100000000);
+      v.number("rate", a.epsilonSchedule.rate, 0.0, 1.0);
+    });
+    v.section("tiles", [&] {
+      v.integer("tilings", a.tiles.numTilings, 1, 32);
+      v.number("width_x", a.tiles.widths[0], 1e-3, 100.0);
+      v.number("width_y", a.tiles.widths[1], 1e-3, 100.0);
+      degrees(v, "width_theta_deg", a.tiles.widths[2], 0.1, 360.0);
+      v.integer("log2_size", a.tiles.log2Size, 8, 28);
+    });
+  });
+}
+
+bool resolveConfig(TrainConfig& c, std::string& error) {
+  bool metric = c.repr == "metric";
+  bool hasStructure = c.repr == "le-rlpr" || c.repr == "point-landmarks";
+  std::string method = c.method;
+  if (method == "auto") method = metric ? "tiles" : (hasStructure ? "tstc" : "plain");
+  if (metric && method != "tiles") {
+    error = "method " + method + " does not fit repr metric (continuous x, y, θ): use tiles";
+    return false;
+  }
+  if (!metric && method == "tiles") {
+    error = "method tiles needs the continuous repr metric, not " + c.repr;
+    return false;
+  }
+  if (method == "tstc" && !hasStructure) {
+    error = "method tstc needs both task and structure space; repr " + c.repr +
+            " has only one of them: use --method plain";
+    return false;
+  }
+  c.agent.method = method;
+  c.observer.views = c.sensors.numColorRays;
+  c.observer.viewFirst = c.sensors.firstColorDeg * kDeg;
+  c.observer.viewStep = c.sensors.colorAllRound && c.sensors.numColorRays > 0
+                            ? 360.0 / c.sensors.numColorRays * kDeg
+                            : c.sensors.colorStepDeg * kDeg;
+  return true;
+}
+
+}  // namespace lab

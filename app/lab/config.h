@@ -1,0 +1,75 @@
+// The configuration of one training run: every parameter of SPEC.md with its default, read from
+// and written to JSON (config.json of a run folder, or --config FILE) by one field description.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/sim/episode.h"
+#include "engine/sim/sensors.h"
+#include "engine/sim/world.h"
+#include "rl/agent.h"
+#include "rl/observers.h"
+
+namespace lab {
+
+/// Periodic greedy evaluation from a fixed set of test starts, disjoint from training.
+struct EvalConfig {
+  int every = 500;            ///< episodes between evaluations (0: only at the end)
+  int starts = 100;           ///< size of the fixed test set of start poses
+  uint64_t seed = 0x7e57;     ///< seed of the test set (separate stream from training)
+};
+
+/// Everything needed to reproduce one training run.
+struct TrainConfig {
+  std::string map = "maps/office.json";  ///< map file (recorded as given)
+  std::string repr = "le-rlpr";          ///< observer: le-rlpr, rlpr, task-space, point-landmarks, metric
+  std::string method = "auto";           ///< auto (tstc for le-RLPR, tiles for metric), tstc, plain, tiles
+  uint64_t seed = 1;                     ///< seed of the run's generator
+  int episodes = 20000;                  ///< training episodes
+  EvalConfig eval;
+  engine::MotionConfig motion;
+  engine::EpisodeConfig episode;
+  engine::SensorConfig sensors;
+  rl::ObserverConfig observer;
+  rl::AgentConfig agent;
+};
+
+/// Fills derived values (agent.method from method, observer views from the sensors) and checks
+/// that the pieces fit together (e.g. tstc needs a structure space); false with a message if not.
+bool resolveConfig(TrainConfig& config, std::string& error);
+
+/// Visits every field of a TrainConfig with its JSON name, range and meaning.
+class ConfigVisitor {
+ public:
+  virtual ~ConfigVisitor() = default;
+  virtual void section(const char* name, const std::function<void()>& body) = 0;
+  virtual void number(const char* name, double& v, double lo, double hi) = 0;
+  virtual void integer(const char* name, int& v, int lo, int hi) = 0;
+  virtual void seed(const char* name, uint64_t& v) = 0;
+  virtual void flag(const char* name, bool& v) = 0;
+  virtual void choice(const char* name, std::string& v, const std::vector<std::string>& allowed) = 0;
+};
+
+/// Describes the whole configuration to a visitor.
+void visitConfig(TrainConfig& config, ConfigVisitor& visitor);
+
+/// The configuration as JSON text (stable order, 2-space indentation).
+std::string configToJson(const TrainConfig& config);
+
+/// Reads a configuration; unknown keys, wrong types and out-of-range values are errors naming
+/// `source` and the field path (e.g. "run/config.json: agent.alpha: 1.5 is outside [0, 1]").
+/// Fields missing from the JSON keep the values already in `config`.
+bool configFromJson(const std::string& text, const std::string& source, TrainConfig& config,
+                    std::string& error);
+
+/// Sets one field from "path=value" (e.g. "agent.alpha=0.2"); errors name the path.
+bool setConfigField(TrainConfig& config, const std::string& assignment, std::string& error);
+
+/// All field paths with their current values, one "path = value" per line (for --help-config).
+std::string describeConfig(const TrainConfig& config);
+
+}  // namespace lab

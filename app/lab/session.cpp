@@ -1,0 +1,218 @@
+#include "app/lab/session.h"
+
+#include <chrono>
+
+#include "engine/sim/episode.h"
+#include "engine/sim/sensors.h"
+#include "engine/sim/world.h"
+
+namespace lab {
+
+void toRlPercept(const engine::Percept& in, const engine::Pose& pose, rl::Percept& out) {
+  out.segments.resize(in.segments.size());
+  for (size_t i = 0; i < in.segments.size(); ++i) {
+    out.segments[i].a = in.segments[i].a;
+    out.segments[i].b = in.segments[i].b;
+  }
+  out.colors.assign(in.colors.begin(), in.colors.end());
+  out.landmarks.resize(in.landmarks.size());
+  for (size_t i = 0; i < in.landmarks.size(); ++i) {
+    const engine::LandmarkSighting& s = in.landmarks[i];
+    out.landmarks[i] = rl::Landmark{s.id, s.color, s.bearing, s.distance};
+  }
+  out.x = pose.x;
+  out.y = pose.y;
+  out.theta = pose.theta;
+}
+
+// The simulation state of a session: the world, the episode rules and reusable buffers.
+struct Session::Impl {
+  Impl(const engine::Map& map, const TrainConfig& c, engine::StartSampler s)
+      : world(map, c.motion), sampler(std::move(s)), episode(world, c.episode), rng(c.seed) {}
+  engine::World world;
+  engine::StartSampler sampler;
+  engine::Episode episode;
+  std::mt19937_64 rng;
+  engine::Percept percept;
+  rl::Percept rlPercept;
+  rl::Observation obs;
+  std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
+  // Step-wise episode state.
+  bool learn = false;
+  int action = 0;
+};
+
+Session::Session(const engine::Map& map, const TrainConfig& config)
+    : map_(map), config_(config) {}
+
+Session::~Session() = default;
+
+std::unique_ptr<Session> Session::create(const engine::Map& map, const TrainConfig& config,
+                                         std::string& error) {
+  std::unique_ptr<Session> s(new Session(map, config));
+  if (!resolveConfig(s->config_, error)) return nullptr;
+  s->observer_ = rl::makeObserver(s->config_.repr, s->config_.observer, error);
+  if (!s->observer_) return nullptr;
+  std::string agentError = rl::validateAgentConfig(s->config_.agent, s->observer_->schema(),
+                                                   engine::kNumActions);
+  if (!agentError.empty()) {
+    error = agentError;
+    return nullptr;
+  }
+  if (static_cast<int>(map.palette.size()) > s->config_.observer.colors) {
+    error = "map " + map.name + " has " + std::to_string(map.palette.size()) +
+            " colours but observer.colors is " + std::to_string(s->config_.observer.colors);
+    return nullptr;
+  }
+  s->sensing_ = s->config_.sensors;
+  // RLPR only looks at walls within d_rlpr: perceive no farther (occluders of a point are always
+  // nearer than it, so clipping the perception there changes nothing the observer sees).
+  if (s->config_.repr != "task-space" && s->config_.repr != "metric")
+    s->sensing_.segmentRange = std::min(s->sensing_.segmentRange, s->config_.observer.rlpr.dRlpr);
+  else
+    s->sensing_.segmentRange = 0.0;
+  auto sampler = engine::StartSampler::create(map, error);
+  if (!sampler) return nullptr;
+  s->testStarts_ = engine::makeTestStarts(*sampler, s->config_.eval.starts, s->config_.eval.seed);
+  sampler->exclude(s->testStarts_);
+  s->impl_ = std::make_unique<Impl>(map, s->config_, std::move(*sampler));
+  s->agent_ = std::make_unique<rl::Agent>(s->observer_->schema(), engine::kNumActions,
+                                          s->config_.agent);
+  return s;
+}
+
+void Session::setAgent(std::unique_ptr<rl::Agent> agent) { agent_ = std::move(agent); }
+
+engine::Pose Session::pose() const { return impl_->world.pose(); }
+
+void Session::observeAt(const engine::Pose& pose, engine::Percept& percept,
+                        rl::Observation& obs) const {
+  std::mt19937_64 rng(config_.seed ^ 0x0b5e7e);
+  engine::senseAt(impl_->world, pose, sensing_, rng, percept);
+  rl::Percept p;
+  toRlPercept(percept, pose, p);
+  observer_->observe(p, obs);
+}
+
+namespace {
+
+// Goal states, and collisions when they end the episode, are terminal states of the MDP.
+bool isTerminal(const engine::EpisodeStep& st, const engine::EpisodeConfig& c) {
+  return st.goal || (st.collision && c.collisionTerminal);
+}
+
+// Senses at the world's pose and observes into obs.
+void senseObserve(const engine::World& world, const engine::SensorConfig& sensing,
+                  const rl::Observer& observer, std::mt19937_64& rng, engine::Percept& percept,
+                  rl::Percept& rp, rl::Observation& obs) {
+  engine::sense(world, sensing, rng, percept);
+  toRlPercept(percept, world.pose(), rp);
+  observer.observe(rp, obs);
+}
+
+}  // namespace
+
+EpisodeRecord Session::trainEpisode() {
+  Impl& m = *impl_;
+  EpisodeRecord r;
+  r.episode = ++episodesDone_;
+  r.epsilon = agent_->epsilon();
+  m.episode.begin(m.sampler.sample(m.rng));
+  senseObserve(m.world, sensing_, *observer_, m.rng, m.percept, m.rlPercept, m.obs);
+  int action = agent_->beginEpisode(m.obs, m.rng);
+  for (;;) {
+    engine::EpisodeStep st = m.episode.step(action, m.rng);
+    bool terminal = isTerminal(st, config_.episode);
+    if (!terminal) senseObserve(m.world, sensing_, *observer_, m.rng, m.percept, m.rlPercept, m.obs);
+    // A timeout is not a terminal state of the MDP: it bootstraps from the last observation.
+    action = agent_->step(st.reward, m.obs, terminal, m.rng);
+    if (st.done) {
+      r.success = st.goal;
+      r.collision = st.collision;
+      break;
+    }
+  }
+  r.steps = m.episode.steps();
+  r.ret = m.episode.totalReward();
+  agent_->endEpisode();
+  r.statesSeen = agent_->distinctObservations();
+  r.wallSeconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - m.started).count();
+  return r;
+}
+
+EvalRecord Session::evaluate(const std::vector<engine::Pose>& starts) const {
+  // A separate world so evaluation never disturbs a running episode.
+  engine::World world(map_, config_.motion);
+  engine::Episode episode(world, config_.episode);
+  engine::Percept percept;
+  rl::Percept rp;
+  rl::Observation obs;
+  EvalRecord e;
+  e.episode = episodesDone_;
+  int successes = 0, collisions = 0;
+  double stepsSum = 0.0, retSum = 0.0;
+  for (size_t i = 0; i < starts.size(); ++i) {
+    // Each test start has its own generator: results do not depend on the order or count.
+    std::mt19937_64 rng(config_.eval.seed * 0x9E3779B97F4A7C15ull + i);
+    episode.begin(starts[i]);
+    for (;;) {
+      senseObserve(world, sensing_, *observer_, rng, percept, rp, obs);
+      engine::EpisodeStep st = episode.step(agent_->greedyAction(obs, rng), rng);
+      if (!st.done) continue;
+      if (st.goal) {
+        ++successes;
+        stepsSum += episode.steps();
+      }
+      if (st.collision) ++collisions;
+      retSum += episode.totalReward();
+      break;
+    }
+  }
+  double n = starts.empty() ? 1.0 : static_cast<double>(starts.size());
+  e.successRate = successes / n;
+  e.collisionRate = collisions / n;
+  e.meanSteps = successes > 0 ? stepsSum / successes : 0.0;
+  e.meanReturn = retSum / n;
+  e.statesSeen = agent_->distinctObservations();
+  return e;
+}
+
+void Session::beginEpisode(bool learn, const engine::Pose* start) {
+  Impl& m = *impl_;
+  m.learn = learn;
+  m.episode.begin(start ? *start : m.sampler.sample(m.rng));
+  senseObserve(m.world, sensing_, *observer_, m.rng, m.percept, m.rlPercept, m.obs);
+  m.action = learn ? agent_->beginEpisode(m.obs, m.rng) : agent_->greedyAction(m.obs, m.rng);
+  inEpisode_ = true;
+}
+
+StepInfo Session::stepEpisode() {
+  Impl& m = *impl_;
+  StepInfo info;
+  if (!inEpisode_) beginEpisode(false);
+  info.action = m.action;
+  info.before = m.world.pose();
+  engine::EpisodeStep st = m.episode.step(m.action, m.rng);
+  info.after = m.world.pose();
+  info.reward = st.reward;
+  info.collision = st.collision;
+  info.goal = st.goal;
+  info.timeout = st.timeout;
+  bool end = st.done;
+  bool terminal = isTerminal(st, config_.episode);
+  if (!terminal) senseObserve(m.world, sensing_, *observer_, m.rng, m.percept, m.rlPercept, m.obs);
+  if (m.learn) {
+    m.action = agent_->step(st.reward, m.obs, terminal, m.rng);
+    if (end) {
+      agent_->endEpisode();
+      ++episodesDone_;
+    }
+  } else if (!end) {
+    m.action = agent_->greedyAction(m.obs, m.rng);
+  }
+  if (end) inEpisode_ = false;
+  return info;
+}
+
+}  // namespace lab

@@ -1,0 +1,104 @@
+// One training run: world + sensors + observer + agent + statistics (DESIGN.md lab::Session).
+// Single-threaded and deterministic: the same map, config and seed give the same curve.
+#pragma once
+
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "app/lab/config.h"
+#include "engine/map/map.h"
+#include "engine/sim/percept.h"
+#include "rl/percept.h"
+
+namespace lab {
+
+/// One line of episodes.csv.
+struct EpisodeRecord {
+  int episode = 0;
+  double ret = 0.0;
+  int steps = 0;
+  bool success = false;
+  bool collision = false;
+  double epsilon = 0.0;
+  size_t statesSeen = 0;
+  double wallSeconds = 0.0;  ///< wall-clock time since the session started
+};
+
+/// One line of eval.csv: greedy evaluation from the fixed test starts.
+struct EvalRecord {
+  int episode = 0;             ///< training episodes done when evaluated
+  double successRate = 0.0;    ///< share of test starts that reached the goal
+  double collisionRate = 0.0;  ///< share that ended in a collision
+  double meanSteps = 0.0;      ///< mean steps of the successful episodes (0 if none)
+  double meanReturn = 0.0;
+  size_t statesSeen = 0;
+};
+
+/// The outcome of one action, for step-wise drivers (GUI, video, simulate).
+struct StepInfo {
+  engine::Pose before, after;
+  int action = 0;
+  double reward = 0.0;
+  bool collision = false;
+  bool goal = false;
+  bool timeout = false;
+  bool done() const { return collision || goal || timeout; }
+};
+
+/// Converts an engine percept (plus the pose) into the plain rl percept.
+void toRlPercept(const engine::Percept& in, const engine::Pose& pose, rl::Percept& out);
+
+class Session {
+ public:
+  /// Builds the world, observer and agent; fails with a message on a bad map or config.
+  static std::unique_ptr<Session> create(const engine::Map& map, const TrainConfig& config,
+                                         std::string& error);
+  ~Session();
+
+  /// Runs one learning episode from a random start (ε-greedy, learning on).
+  EpisodeRecord trainEpisode();
+  /// Greedy evaluation without learning from the given starts; deterministic per start.
+  EvalRecord evaluate(const std::vector<engine::Pose>& starts) const;
+  /// The fixed test set of start poses (EvalConfig).
+  const std::vector<engine::Pose>& testStarts() const { return testStarts_; }
+
+  /// Step-wise driving: start an episode (learning or greedy) at a pose or a random start.
+  void beginEpisode(bool learn, const engine::Pose* start = nullptr);
+  /// Takes one action of the current episode; returns what happened.
+  StepInfo stepEpisode();
+  /// True while an episode started with beginEpisode is running.
+  bool inEpisode() const { return inEpisode_; }
+  /// Current pose of the robot.
+  engine::Pose pose() const;
+
+  /// Senses and observes at a pose without moving the robot (views, observe command).
+  void observeAt(const engine::Pose& pose, engine::Percept& percept, rl::Observation& obs) const;
+
+  const engine::Map& map() const { return map_; }
+  const TrainConfig& config() const { return config_; }
+  rl::Agent& agent() { return *agent_; }
+  const rl::Agent& agent() const { return *agent_; }
+  const rl::Observer& observer() const { return *observer_; }
+  /// The sensor configuration actually used (segment range reduced to what the observer needs).
+  const engine::SensorConfig& sensing() const { return sensing_; }
+  int episodesDone() const { return episodesDone_; }
+  /// Replaces the agent (e.g. loaded from a table file); schema must match the observer.
+  void setAgent(std::unique_ptr<rl::Agent> agent);
+
+ private:
+  Session(const engine::Map& map, const TrainConfig& config);
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  engine::Map map_;
+  TrainConfig config_;
+  engine::SensorConfig sensing_;
+  std::unique_ptr<rl::Observer> observer_;
+  std::unique_ptr<rl::Agent> agent_;
+  std::vector<engine::Pose> testStarts_;
+  int episodesDone_ = 0;
+  bool inEpisode_ = false;
+};
+
+}  // namespace lab

@@ -1,0 +1,61 @@
+// Training runs and their run folders (DESIGN.md): config.json, episodes.csv, eval.csv, the
+// learned table (agent.bin + agent.csv), summary.json; several seeds in parallel with --runs.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/lab/config.h"
+#include "app/lab/session.h"
+
+namespace lab {
+
+/// Everything a finished run produced.
+struct TrainResult {
+  std::vector<EpisodeRecord> episodes;
+  std::vector<EvalRecord> evals;
+  long actions = 0;        ///< actions taken while learning
+  double seconds = 0.0;    ///< wall time of learning + evaluation
+  size_t statesSeen = 0;   ///< distinct exact observations at the end
+};
+
+/// Called after each episode: episodes done, the record, the last evaluation (or nullptr).
+using ProgressFn = std::function<void(int, const EpisodeRecord&, const EvalRecord*)>;
+
+/// Trains a session for config.episodes episodes with periodic greedy evaluation.
+TrainResult train(Session& session, const ProgressFn& progress = {});
+
+/// The summary line printed after training (success, collisions, steps, episodes, actions/s).
+std::string summaryLine(const TrainResult& result, const TrainConfig& config);
+
+/// Creates `dir` for a new run; refuses a folder that already holds a run unless `overwrite`.
+bool prepareRunFolder(const std::string& dir, bool overwrite, std::string& error);
+
+/// Writes config.json, episodes.csv, eval.csv, agent.bin, agent.csv and summary.json.
+bool writeRunFolder(const std::string& dir, const Session& session, const TrainResult& result,
+                    std::string& error);
+
+/// A run folder read back: its configuration and learned agent.
+struct LoadedRun {
+  TrainConfig config;
+  std::unique_ptr<rl::Agent> agent;
+};
+
+/// Reads config.json and agent.bin of a run folder; refuses other versions and broken files.
+bool loadRunFolder(const std::string& dir, LoadedRun& run, std::string& error);
+
+/// Loads the map of a config (path relative to the working directory, else to the source tree).
+bool loadConfigMap(const std::string& path, engine::Map& map, std::string& error);
+
+/// Trains `runs` seeds (config.seed + i) in parallel into dir/run-i and writes the mean and
+/// spread of the evaluation curves to dir/eval_summary.csv. Returns false on the first error.
+bool trainRuns(const TrainConfig& config, const engine::Map& map, int runs, int threads,
+               const std::string& dir, std::vector<TrainResult>& results, std::string& error,
+               const std::function<void(int run, int episode)>& progress = {});
+
+/// Mean, standard deviation, min and max of each eval column over runs, one row per eval point.
+std::string evalSummaryCsv(const std::vector<TrainResult>& results);
+
+}  // namespace lab

@@ -1,0 +1,183 @@
+// End-to-end runs of the rlpr-lab binary on a small map.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Run {
+  int code = 0;
+  std::string out;  // stdout and stderr together
+};
+
+Run run(const std::string& args) {
+  std::string cmd = std::string(RLPR_CLI) + " " + args + " 2>&1";
+  Run r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return {-1, "popen failed"};
+  std::array<char, 4096> buf;
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string readAll(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::path(RLPR_BINARY_DIR) / "test-cli" /
+           ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  std::string trainSmall(const std::string& name, const std::string& extra = "") {
+    std::string out = (dir_ / name).string();
+    Run r = run("train --map tests/app/data/small_room.json --episodes 300 --seed 3 "
+                "--set eval.every=100 --set eval.starts=20 --quiet --out " + out + " " + extra);
+    EXPECT_EQ(r.code, 0) << r.out;
+    return out;
+  }
+  fs::path dir_;
+};
+
+TEST_F(Cli, TrainWritesTheRunFolder) {
+  std::string out = trainSmall("run");
+  for (const char* f : {"config.json", "episodes.csv", "eval.csv", "agent.bin", "agent.csv",
+                        "summary.json"})
+    EXPECT_TRUE(fs::exists(fs::path(out) / f)) << f;
+  std::string episodes = readAll(fs::path(out) / "episodes.csv");
+  EXPECT_EQ(episodes.rfind("episode,return,steps,success,collision,epsilon,states_seen,wall_s\n", 0), 0u);
+  EXPECT_EQ(std::count(episodes.begin(), episodes.end(), '\n'), 301);
+  std::string eval = readAll(fs::path(out) / "eval.csv");
+  EXPECT_EQ(std::count(eval.begin(), eval.end(), '\n'), 5);  // header + episodes 0,100,200,300
+  auto summary = nlohmann::json::parse(readAll(fs::path(out) / "summary.json"));
+  EXPECT_EQ(summary["episodes"], 300);
+  EXPECT_EQ(summary["method"], "tstc");
+}
+
+TEST_F(Cli, SameSeedSameCurve) {
+  std::string a = trainSmall("a"), b = trainSmall("b");
+  EXPECT_EQ(readAll(fs::path(a) / "eval.csv"), readAll(fs::path(b) / "eval.csv"));
+  std::string ea = readAll(fs::path(a) / "episodes.csv"), eb = readAll(fs::path(b) / "episodes.csv");
+  // wall_s differs; compare everything before it.
+  auto strip = [](const std::string& s) {
+    std::stringstream in(s), out;
+    std::string line;
+    while (std::getline(in, line)) out << line.substr(0, line.rfind(',')) << "\n";
+    return out.str();
+  };
+  EXPECT_EQ(strip(ea), strip(eb));
+}
+
+TEST_F(Cli, RerunningTheConfigReproducesTheRun) {
+  std::string a = trainSmall("a");
+  std::string b = (dir_ / "b").string();
+  // config.json carries the version key: strip it to use it as --config input.
+  auto cfg = nlohmann::ordered_json::parse(readAll(fs::path(a) / "config.json"));
+  cfg.erase("rlpr_lab_version");
+  std::ofstream((dir_ / "cfg.json")) << cfg.dump(2);
+  Run r = run("train --config " + (dir_ / "cfg.json").string() + " --quiet --out " + b);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(readAll(fs::path(a) / "eval.csv"), readAll(fs::path(b) / "eval.csv"));
+}
+
+TEST_F(Cli, EvalReadsTheRun) {
+  std::string out = trainSmall("run");
+  Run r = run("eval --run " + out + " --starts 10 --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["starts"], 10);
+  EXPECT_GE(j["success_rate"].get<double>(), 0.0);
+  EXPECT_LE(j["success_rate"].get<double>(), 1.0);
+}
+
+TEST_F(Cli, RefusesToOverwriteARun) {
+  std::string out = trainSmall("run");
+  std::string before = readAll(fs::path(out) / "eval.csv");
+  Run r = run("train --map tests/app/data/small_room.json --episodes 5 --quiet --out " + out);
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.out.find("already holds a run"), std::string::npos) << r.out;
+  EXPECT_EQ(readAll(fs::path(out) / "eval.csv"), before);
+}
+
+TEST_F(Cli, BadInputIsAClearError) {
+  std::string out = (dir_ / "x").string();
+  Run r = run("train --repr coords --episodes 5 --quiet --out " + out);
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.out.find("repr: 'coords' is not one of"), std::string::npos) << r.out;
+  r = run("train --set agent.alpha=3 --episodes 5 --quiet --out " + out);
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.out.find("agent.alpha: 3 is outside [1e-09, 1]"), std::string::npos) << r.out;
+  r = run("train --map no/such/map.json --episodes 5 --quiet --out " + out);
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.out.find("no/such/map.json"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(fs::path(out) / "config.json"));
+}
+
+TEST_F(Cli, TruncatedTableIsRefused) {
+  std::string out = trainSmall("run");
+  fs::path bin = fs::path(out) / "agent.bin";
+  fs::resize_file(bin, fs::file_size(bin) / 2);
+  Run r = run("eval --run " + out);
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.out.find("agent.bin"), std::string::npos) << r.out;
+}
+
+TEST_F(Cli, RunOfAnotherVersionIsRefused) {
+  std::string out = trainSmall("run");
+  fs::path cfg = fs::path(out) / "config.json";
+  auto j = nlohmann::ordered_json::parse(readAll(cfg));
+  j["rlpr_lab_version"] = "0.0.1";
+  std::ofstream(cfg) << j.dump(2);
+  Run r = run("eval --run " + out);
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.out.find("written by rlpr-lab 0.0.1"), std::string::npos) << r.out;
+}
+
+TEST_F(Cli, ObserveJsonHasTheTeachingKeys) {
+  Run r = run("observe --map tests/app/data/small_room.json --pose 1.0,1.0,0 --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  auto j = nlohmann::json::parse(r.out);
+  for (const char* k : {"colors", "rlpr", "observation", "state_id", "segments"})
+    EXPECT_TRUE(j.contains(k)) << k;
+  EXPECT_EQ(j["colors"].size(), 7u);
+  EXPECT_EQ(j["rlpr"].size(), 13u);
+  EXPECT_EQ(j["observation"].size(), 20u);
+  // Heading +x from (1, 1): the first wall ahead is the partition at x = 3 (colour 5).
+  EXPECT_EQ(j["colors"][3], 5);
+}
+
+TEST_F(Cli, ObserveRejectsABadPose) {
+  Run r = run("observe --map tests/app/data/small_room.json --pose 1.0,abc,0");
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.out.find("--pose: 'abc' is not a number"), std::string::npos) << r.out;
+}
+
+TEST_F(Cli, SeveralRunsWriteMeanAndSpread) {
+  std::string out = (dir_ / "multi").string();
+  Run r = run("train --map tests/app/data/small_room.json --episodes 100 --seed 3 --runs 3 "
+              "--set eval.every=50 --set eval.starts=10 --quiet --out " + out);
+  ASSERT_EQ(r.code, 0) << r.out;
+  for (int i = 0; i < 3; ++i)
+    EXPECT_TRUE(fs::exists(fs::path(out) / ("run-" + std::to_string(i)) / "eval.csv"));
+  std::string s = readAll(fs::path(out) / "eval_summary.csv");
+  EXPECT_EQ(s.rfind("episode,runs,success_mean,success_sd", 0), 0u);
+  EXPECT_EQ(std::count(s.begin(), s.end(), '\n'), 4);
+}
+
+}  // namespace

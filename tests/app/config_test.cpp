@@ -1,0 +1,127 @@
+#include <gtest/gtest.h>
+
+#include "app/lab/config.h"
+
+namespace {
+
+TEST(Config, JsonRoundTripKeepsEveryField) {
+  lab::TrainConfig c;
+  c.seed = 42;
+  c.episodes = 123;
+  c.agent.alpha = 0.25;
+  c.motion.zeta = 0.05;
+  c.observer.rlpr.dRlpr = 3.0;
+  c.sensors.visibility = engine::Visibility::kAll;
+  c.agent.tiles.widths[2] = 15.0 * 3.14159265358979323846 / 180.0;
+  std::string json = lab::configToJson(c);
+  lab::TrainConfig d;
+  std::string error;
+  ASSERT_TRUE(lab::configFromJson(json, "x.json", d, error)) << error;
+  EXPECT_EQ(lab::configToJson(d), json);
+  EXPECT_EQ(d.seed, 42u);
+  EXPECT_EQ(d.episodes, 123);
+  EXPECT_DOUBLE_EQ(d.agent.alpha, 0.25);
+  EXPECT_EQ(d.sensors.visibility, engine::Visibility::kAll);
+  EXPECT_NEAR(d.agent.tiles.widths[2], c.agent.tiles.widths[2], 1e-12);
+}
+
+TEST(Config, DefaultsAreTheSpecDefaults) {
+  lab::TrainConfig c;
+  EXPECT_EQ(c.repr, "le-rlpr");
+  EXPECT_DOUBLE_EQ(c.agent.alpha, 0.1);
+  EXPECT_DOUBLE_EQ(c.agent.gamma, 0.98);
+  EXPECT_DOUBLE_EQ(c.agent.lambda, 0.9);
+  EXPECT_DOUBLE_EQ(c.agent.epsilon, 0.15);
+  EXPECT_DOUBLE_EQ(c.motion.zeta, 0.1);
+  EXPECT_DOUBLE_EQ(c.observer.rlpr.dRlpr, 2.5);
+  EXPECT_EQ(c.episode.maxSteps, 1500);
+  EXPECT_EQ(c.agent.tiles.numTilings, 10);
+}
+
+struct BadConfig {
+  const char* json;
+  const char* message;
+};
+
+class ConfigErrors : public ::testing::TestWithParam<BadConfig> {};
+
+TEST_P(ConfigErrors, NameTheFieldAndSource) {
+  lab::TrainConfig c;
+  std::string error;
+  EXPECT_FALSE(lab::configFromJson(GetParam().json, "cfg.json", c, error));
+  EXPECT_EQ(error, GetParam().message);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    All, ConfigErrors,
+    ::testing::Values(
+        BadConfig{R"({"agent": {"alpha": 1.5}})", "cfg.json: agent.alpha: 1.5 is outside [1e-09, 1]"},
+        BadConfig{R"({"agent": {"alpah": 0.1}})", "cfg.json: agent.alpah: unknown key"},
+        BadConfig{R"({"repr": "coords"})",
+                  "cfg.json: repr: 'coords' is not one of le-rlpr, rlpr, task-space, "
+                  "point-landmarks, metric"},
+        BadConfig{R"({"episodes": -3})", "cfg.json: episodes: -3 is outside [0, 100000000]"},
+        BadConfig{R"({"episodes": 2.5})", "cfg.json: episodes: expected an integer"},
+        BadConfig{R"({"motion": 3})", "cfg.json: motion: expected an object"},
+        BadConfig{R"({"sensors": {"visibility": "some"}})",
+                  "cfg.json: sensors.visibility: 'some' is not one of visible, all"},
+        BadConfig{R"({"episode": {"collision_terminal": 1}})",
+                  "cfg.json: episode.collision_terminal: expected true or false"},
+        BadConfig{R"({"seed": -1})", "cfg.json: seed: expected a non-negative integer"},
+        BadConfig{R"([1, 2])", "cfg.json: expected a JSON object"}));
+
+TEST(Config, BadJsonSyntaxNamesTheFile) {
+  lab::TrainConfig c;
+  std::string error;
+  EXPECT_FALSE(lab::configFromJson("{\"seed\": ", "cfg.json", c, error));
+  EXPECT_EQ(error.rfind("cfg.json: not valid JSON", 0), 0u) << error;
+}
+
+TEST(Config, FailedReadLeavesConfigUntouched) {
+  lab::TrainConfig c;
+  c.seed = 7;
+  std::string error;
+  EXPECT_FALSE(lab::configFromJson(R"({"seed": 9, "agent": {"gamma": 2}})", "c", c, error));
+  EXPECT_EQ(c.seed, 7u);
+}
+
+TEST(Config, SetFieldByPath) {
+  lab::TrainConfig c;
+  std::string error;
+  ASSERT_TRUE(lab::setConfigField(c, "agent.lambda=0.5", error)) << error;
+  EXPECT_DOUBLE_EQ(c.agent.lambda, 0.5);
+  ASSERT_TRUE(lab::setConfigField(c, "sensors.visibility=all", error)) << error;
+  EXPECT_EQ(c.sensors.visibility, engine::Visibility::kAll);
+  EXPECT_FALSE(lab::setConfigField(c, "agent.nope=1", error));
+  EXPECT_EQ(error, "--set: no configuration field 'agent.nope' (see --help-config for the list)");
+  EXPECT_FALSE(lab::setConfigField(c, "agent.gamma=7", error));
+  EXPECT_EQ(error, "--set: agent.gamma: 7 is outside [0, 1]");
+  EXPECT_FALSE(lab::setConfigField(c, "agent.gamma", error));
+  EXPECT_EQ(error, "--set: expected PATH=VALUE, got 'agent.gamma'");
+}
+
+TEST(Config, ResolveChoosesMethodAndRejectsMismatches) {
+  std::string error;
+  lab::TrainConfig c;
+  ASSERT_TRUE(lab::resolveConfig(c, error));
+  EXPECT_EQ(c.agent.method, "tstc");
+  c.repr = "metric";
+  ASSERT_TRUE(lab::resolveConfig(c, error));
+  EXPECT_EQ(c.agent.method, "tiles");
+  c.method = "tstc";
+  EXPECT_FALSE(lab::resolveConfig(c, error));
+  c.repr = "task-space";
+  EXPECT_FALSE(lab::resolveConfig(c, error));
+  EXPECT_NE(error.find("use --method plain"), std::string::npos);
+  c.method = "plain";
+  EXPECT_TRUE(lab::resolveConfig(c, error));
+}
+
+TEST(Config, DescribeListsEveryPath) {
+  std::string d = lab::describeConfig(lab::TrainConfig{});
+  EXPECT_NE(d.find("agent.alpha = 0.1"), std::string::npos);
+  EXPECT_NE(d.find("rlpr.d_rlpr = 2.5"), std::string::npos);
+  EXPECT_NE(d.find("sensors.visibility = \"visible\""), std::string::npos);
+}
+
+}  // namespace

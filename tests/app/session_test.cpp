@@ -1,0 +1,115 @@
+#include <gtest/gtest.h>
+
+#include "app/lab/session.h"
+#include "app/lab/training.h"
+
+namespace {
+
+engine::Map smallRoom() {
+  engine::Map m;
+  std::string error;
+  EXPECT_TRUE(lab::loadConfigMap("tests/app/data/small_room.json", m, error)) << error;
+  return m;
+}
+
+lab::TrainConfig smallConfig() {
+  lab::TrainConfig c;
+  c.map = "tests/app/data/small_room.json";
+  c.episodes = 200;
+  c.eval.every = 100;
+  c.eval.starts = 20;
+  c.seed = 5;
+  return c;
+}
+
+TEST(Session, SameSeedSameCurve) {
+  engine::Map map = smallRoom();
+  std::string error;
+  auto a = lab::Session::create(map, smallConfig(), error);
+  auto b = lab::Session::create(map, smallConfig(), error);
+  ASSERT_TRUE(a && b) << error;
+  lab::TrainResult ra = lab::train(*a), rb = lab::train(*b);
+  ASSERT_EQ(ra.episodes.size(), rb.episodes.size());
+  for (size_t i = 0; i < ra.episodes.size(); ++i) {
+    EXPECT_EQ(ra.episodes[i].steps, rb.episodes[i].steps) << i;
+    EXPECT_EQ(ra.episodes[i].ret, rb.episodes[i].ret) << i;
+  }
+  ASSERT_EQ(ra.evals.size(), rb.evals.size());
+  for (size_t i = 0; i < ra.evals.size(); ++i)
+    EXPECT_EQ(ra.evals[i].successRate, rb.evals[i].successRate);
+}
+
+TEST(Session, DifferentSeedsDiffer) {
+  engine::Map map = smallRoom();
+  std::string error;
+  lab::TrainConfig c2 = smallConfig();
+  c2.seed = 6;
+  auto a = lab::Session::create(map, smallConfig(), error);
+  auto b = lab::Session::create(map, c2, error);
+  ASSERT_TRUE(a && b) << error;
+  lab::TrainResult ra = lab::train(*a), rb = lab::train(*b);
+  long sa = 0, sb = 0;
+  for (const auto& e : ra.episodes) sa += e.steps;
+  for (const auto& e : rb.episodes) sb += e.steps;
+  EXPECT_NE(sa, sb);
+}
+
+TEST(Session, EvaluationIsRepeatableAndLearnsNothing) {
+  engine::Map map = smallRoom();
+  std::string error;
+  auto s = lab::Session::create(map, smallConfig(), error);
+  ASSERT_TRUE(s) << error;
+  for (int i = 0; i < 50; ++i) s->trainEpisode();
+  size_t seen = s->agent().distinctObservations();
+  lab::EvalRecord e1 = s->evaluate(s->testStarts());
+  lab::EvalRecord e2 = s->evaluate(s->testStarts());
+  EXPECT_EQ(e1.successRate, e2.successRate);
+  EXPECT_EQ(e1.meanSteps, e2.meanSteps);
+  EXPECT_EQ(s->agent().distinctObservations(), seen);
+  EXPECT_EQ(s->testStarts().size(), 20u);
+}
+
+TEST(Session, StepwiseEpisodeEndsAndCountsEpisodes) {
+  engine::Map map = smallRoom();
+  std::string error;
+  auto s = lab::Session::create(map, smallConfig(), error);
+  ASSERT_TRUE(s) << error;
+  s->beginEpisode(true);
+  int steps = 0;
+  while (s->inEpisode()) {
+    lab::StepInfo info = s->stepEpisode();
+    ++steps;
+    if (info.done()) {
+      EXPECT_FALSE(s->inEpisode());
+    }
+    ASSERT_LE(steps, 1500);
+  }
+  EXPECT_EQ(s->episodesDone(), 1);
+}
+
+TEST(Session, RejectsBadCombinations) {
+  engine::Map map = smallRoom();
+  std::string error;
+  lab::TrainConfig c = smallConfig();
+  c.repr = "task-space";
+  c.method = "tstc";
+  EXPECT_FALSE(lab::Session::create(map, c, error));
+  EXPECT_NE(error.find("tstc needs both task and structure space"), std::string::npos) << error;
+}
+
+TEST(Session, PerceptConversionKeepsEverything) {
+  engine::Percept p;
+  p.segments.push_back({engine::Vec2(1, 2), engine::Vec2(3, 4), 2, 5});
+  p.colors = {0, 1, 2};
+  p.landmarks.push_back({7, 3, 0.5, 2.0});
+  rl::Percept r;
+  lab::toRlPercept(p, engine::Pose{1.0, 2.0, 0.3}, r);
+  ASSERT_EQ(r.segments.size(), 1u);
+  EXPECT_EQ(r.segments[0].b, rl::Vec2(3, 4));
+  EXPECT_EQ(r.colors, (std::vector<int>{0, 1, 2}));
+  ASSERT_EQ(r.landmarks.size(), 1u);
+  EXPECT_EQ(r.landmarks[0].id, 7);
+  EXPECT_DOUBLE_EQ(r.theta, 0.3);
+}
+
+}  // namespace
