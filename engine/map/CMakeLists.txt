@@ -1,4 +1,17 @@
-# engine_map
-add_library(engine_map INTERFACE)
-target_include_directories(engine_map INTERFACE ${PROJECT_SOURCE_DIR})
-target_link_libraries(engine_map INTERFACE Eigen3::Eigen)
+# engine_map: the map model, its formats (rlpr-map JSON, ROS map_server, SVG) and free space.
+set(ENGINE_MAP_SOURCES
+  atomic_file.cpp
+  free_space.cpp
+  gray_image.cpp
+  map_check.cpp
+  map_info.cpp
+  map_io.cpp
+  ros_map.cpp
+  svg_export.cpp
+  wall_extraction.cpp
+)
+list(TRANSFORM ENGINE_MAP_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+rlpr_library(engine_map SOURCES ${ENGINE_MAP_SOURCES} DEPS Eigen3::Eigen)
+# nlohmann-json and libpng are implementation details: no public header includes them.
+target_link_libraries(engine_map PRIVATE nlohmann_json::nlohmann_json PNG::PNG)
+

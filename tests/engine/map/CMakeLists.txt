@@ -1,0 +1,13 @@
+# engine_map tests
+rlpr_test(engine_map_tests
+  SOURCES
+    ${CMAKE_CURRENT_SOURCE_DIR}/atomic_file_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/free_space_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/map_check_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/map_io_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/map_malformed_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/ros_map_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/shipped_maps_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/svg_export_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/wall_extraction_test.cpp
+  DEPS engine_map nlohmann_json::nlohmann_json)
