@@ -10,6 +10,7 @@ set(CLI_SOURCES
   app/cli/main.cpp
   app/cli/common.cpp
   app/cli/commands.cpp
+  app/cli/cmd_map.cpp
 )
 list(TRANSFORM CLI_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/)
 add_executable(rlpr-lab ${CLI_SOURCES})

@@ -2,6 +2,6 @@
 
 namespace cli {
 
-void addCommands(CLI::App& app) { (void)app; }
+void addCommands(CLI::App& app) { addMapCommands(app); }
 
 }  // namespace cli

@@ -8,4 +8,7 @@ namespace cli {
 /// Registers every subcommand on the application.
 void addCommands(CLI::App& app);
 
+/// Registers `map` with validate, info, export, import and convert (app/cli/cmd_map.cpp).
+void addMapCommands(CLI::App& app);
+
 }  // namespace cli

@@ -1,0 +1,184 @@
+// `rlpr-lab map ...`: validate, summarise, export, import and convert map files.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "app/cli/commands.h"
+#include "app/cli/common.h"
+#include "engine/map/map_check.h"
+#include "engine/map/map_info.h"
+#include "engine/map/map_io.h"
+#include "engine/map/ros_map.h"
+#include "engine/map/svg_export.h"
+
+namespace cli {
+
+namespace {
+
+// Flags of all map subcommands; one instance lives as long as the CLI::App.
+struct MapArgs {
+  std::vector<std::string> files;
+  std::string file;
+  std::string out;
+  std::string format;
+  std::string goal;
+  std::string image;
+  std::string title;
+  double resolution = engine::MapInfoConfig{}.resolution;
+  bool json = false;
+};
+
+engine::Map loadOrFail(const std::string& path, bool requireGoal) {
+  std::string error;
+  engine::MapReadOptions options;
+  options.requireGoal = requireGoal;
+  std::optional<engine::Map> map = engine::loadMap(path, error, options);
+  if (!map) fail(error);
+  return *map;
+}
+
+// "X,Y,R" in metres -> a goal disc.
+engine::Region parseGoal(const std::string& text) {
+  std::stringstream ss(text);
+  std::string part;
+  std::vector<double> v;
+  while (std::getline(ss, part, ',')) {
+    try {
+      size_t used = 0;
+      v.push_back(std::stod(part, &used));
+      if (used != part.size()) throw std::invalid_argument(part);
+    } catch (const std::exception&) {
+      fail("--goal: '" + part + "' is not a number in '" + text + "'");
+    }
+  }
+  if (v.size() != 3) fail("--goal: expected X,Y,R (metres), got '" + text + "'");
+  engine::Region r;
+  r.kind = engine::Region::Kind::kDisc;
+  r.center = engine::Vec2(v[0], v[1]);
+  r.radius = v[2];
+  return r;
+}
+
+void runValidate(const MapArgs& args) {
+  int invalid = 0;
+  for (const std::string& path : args.files) {
+    std::string error;
+    std::optional<engine::Map> map = engine::loadMap(path, error);
+    if (!map) {
+      std::printf("%s\n", error.c_str());
+      ++invalid;
+      continue;
+    }
+    const std::vector<engine::MapProblem> problems = engine::checkMap(*map);
+    const bool ok = engine::noErrors(problems);
+    if (ok) std::printf("%s: ok\n", path.c_str());
+    invalid += ok ? 0 : 1;
+    for (const engine::MapProblem& p : problems)
+      std::printf("%s: %s\n", path.c_str(), engine::formatProblem(p).c_str());
+  }
+  if (invalid > 0) {
+    fail(std::to_string(invalid) + " of " + std::to_string(args.files.size()) +
+         " maps are invalid");
+  }
+}
+
+void runInfo(const MapArgs& args) {
+  const engine::Map map = loadOrFail(args.file, false);
+  engine::MapInfoConfig config;
+  config.resolution = args.resolution;
+  const engine::MapInfo info = engine::mapInfo(map, config);
+  const std::string text = args.json ? engine::mapInfoToJson(info) : engine::mapInfoToText(info);
+  std::fputs(text.c_str(), stdout);
+}
+
+void runExport(const MapArgs& args) {
+  const engine::Map map = loadOrFail(args.file, false);
+  std::string error;
+  if (args.format == "svg") {
+    engine::SvgOptions options;
+    options.title = args.title;
+    if (!engine::saveSvg(map, args.out, options, error)) fail(error);
+  } else {
+    engine::RosExportOptions options;
+    options.resolution = args.resolution;
+    options.imageName = args.image;
+    if (!engine::exportRosMap(map, args.out, options, error)) fail(error);
+  }
+  std::printf("wrote %s\n", args.out.c_str());
+}
+
+void runImport(const MapArgs& args) {
+  std::string error;
+  std::optional<engine::Map> map = engine::importRosMap(args.file, error);
+  if (!map) fail(error);
+  if (!args.goal.empty()) map->goals.push_back(parseGoal(args.goal));
+  const std::vector<engine::MapProblem> problems = engine::checkMapStructure(*map, false);
+  if (!problems.empty())
+    fail("--goal " + args.goal + ": " + engine::formatProblem(problems.front()));
+  if (!engine::saveMap(*map, args.out, error)) fail(error);
+  std::printf("wrote %s: %zu walls\n", args.out.c_str(), map->walls.size());
+  if (map->goals.empty()) {
+    std::fprintf(stderr,
+                 "rlpr-lab: note: %s has no goal yet and will not validate until one is placed "
+                 "(--goal X,Y,R or the editor)\n",
+                 args.out.c_str());
+  }
+}
+
+void runConvert(const MapArgs& args) {
+  const engine::Map map = loadOrFail(args.file, false);
+  std::string error;
+  if (!engine::saveMap(map, args.out, error)) fail(error);
+  std::printf("wrote %s\n", args.out.c_str());
+}
+
+}  // namespace
+
+void addMapCommands(CLI::App& app) {
+  auto args = std::make_shared<MapArgs>();
+  CLI::App* map = app.add_subcommand("map", "Validate, summarise, export, import, convert maps");
+  map->require_subcommand(1);
+
+  CLI::App* validate = map->add_subcommand("validate",
+                                           "Check map files; non-zero exit if any "
+                                           "is invalid");
+  validate->add_option("files", args->files, "rlpr-map JSON files")->required();
+  validate->callback([args] { runValidate(*args); });
+
+  CLI::App* info = map->add_subcommand("info", "Summarise a map: walls, colours, free area");
+  info->add_option("file", args->file, "rlpr-map JSON file")->required();
+  info->add_flag("--json", args->json, "print JSON instead of text");
+  info->add_option("--resolution", args->resolution, "free-space grid cell, metres")
+      ->capture_default_str();
+  info->callback([args] { runInfo(*args); });
+
+  CLI::App* exp = map->add_subcommand("export", "Write a map as ROS map_server YAML+image or SVG");
+  exp->add_option("file", args->file, "rlpr-map JSON file")->required();
+  exp->add_option("--format", args->format, "ros or svg")
+      ->required()
+      ->check(CLI::IsMember({"ros", "svg"}));
+  exp->add_option("--out", args->out, "output path (.yaml for ros, .svg for svg)")->required();
+  exp->add_option("--resolution", args->resolution, "ros: metres per pixel")->capture_default_str();
+  exp->add_option("--image", args->image, "ros: image file name (.pgm or .png)");
+  exp->add_option("--title", args->title, "svg: title (default: the map's name)");
+  exp->callback([args] { runExport(*args); });
+
+  CLI::App* imp = map->add_subcommand("import", "Read a ROS map_server map into an rlpr-map");
+  imp->add_option("yaml", args->file, "map_server YAML file")->required();
+  imp->add_option("--format", args->format, "input format")
+      ->required()
+      ->check(CLI::IsMember({"ros"}));
+  imp->add_option("--out", args->out, "rlpr-map JSON file to write")->required();
+  imp->add_option("--goal", args->goal, "goal disc X,Y,R in metres");
+  imp->callback([args] { runImport(*args); });
+
+  CLI::App* convert = map->add_subcommand("convert", "Rewrite a map in the canonical format");
+  convert->add_option("in", args->file, "rlpr-map JSON file")->required();
+  convert->add_option("out", args->out, "file to write")->required();
+  convert->callback([args] { runConvert(*args); });
+}
+
+}  // namespace cli
