@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <initializer_list>
 #include <span>
 #include <string>
 #include <string_view>
@@ -183,8 +184,17 @@ class DrawList {
   /// Connected lines through points with mitred joins; closed joins the last to the first.
   void polyline(std::span<const Vec2> points, const Color& color, float widthPx = 1.0f,
                 bool closed = false);
+  /// polyline() of a braced list: dl.polyline({a, b, c}, color).
+  void polyline(std::initializer_list<Vec2> points, const Color& color, float widthPx = 1.0f,
+                bool closed = false) {
+    polyline(std::span<const Vec2>(points.begin(), points.size()), color, widthPx, closed);
+  }
   /// A filled simple polygon (either winding, concave allowed), edges anti-aliased.
   void polygon(std::span<const Vec2> points, const Color& fill);
+  /// polygon() of a braced list: dl.polygon({a, b, c}, fill).
+  void polygon(std::initializer_list<Vec2> points, const Color& fill) {
+    polygon(std::span<const Vec2>(points.begin(), points.size()), fill);
+  }
   /// A filled disc.
   void disc(const Vec2& center, double radius, const Color& fill);
   /// A circle outline.

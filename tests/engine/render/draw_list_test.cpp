@@ -27,7 +27,10 @@ TEST(DrawList, RecordsCommandsInOrderWithTheirSpace) {
   const std::vector<Vec2> tri = {{0, 0}, {1, 0}, {0, 1}};
   dl.polygon(tri, colors::kWhite);
   dl.polygon(std::vector<Vec2>{{0, 0}, {1, 1}}, colors::kWhite);  // too few points: ignored
-  ASSERT_EQ(dl.commands().size(), 3u);
+  dl.polyline({Vec2(0, 0), Vec2(2, 0), Vec2(2, 2)}, colors::kBlack, 2.0f, true);
+  ASSERT_EQ(dl.commands().size(), 4u);
+  EXPECT_TRUE(dl.commands()[3].closed);
+  EXPECT_EQ(dl.points()[dl.commands()[3].first + 1], Vec2(2, 0));
   const auto& line = dl.commands()[0];
   EXPECT_EQ(line.kind, DrawList::Kind::kLine);
   EXPECT_EQ(line.space, Space::kWorld);
