@@ -17,8 +17,9 @@ namespace engine {
 /// Renderer settings.
 struct RendererConfig {
   /// MSAA samples of the drawing framebuffer, resolved into the readable one; 0 or 1 turns it
-  /// off (edges are anti-aliased by feathering anyway; MSAA smooths the mitred joins and
-  /// triangle seams further at about 1 ms per 1280x720 frame on llvmpipe).
+  /// off. Off by default: every edge is already anti-aliased by the tessellator, 4x MSAA made
+  /// the 1280x720 bench frame 3.5x dearer on llvmpipe (50 vs 14 ms of CPU), and llvmpipe 22.3
+  /// widens scissor rectangles by half a pixel to the left and top under MSAA.
   int samples = 0;
   /// Framebuffer size before the first resize(), pixels.
   int width = 640;

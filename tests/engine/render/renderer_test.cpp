@@ -137,6 +137,26 @@ TEST_F(RendererTest, ResizeChangesTheReadback) {
   EXPECT_NE(renderer_->framebuffer(), 0u);
 }
 
+TEST_F(RendererTest, MultisamplingResolvesIntoTheReadableFramebuffer) {
+  RendererConfig cfg;
+  cfg.samples = 4;
+  cfg.width = 128;
+  cfg.height = 96;
+  Renderer msaa(cfg);
+  std::string error;
+  ASSERT_TRUE(msaa.init(error)) << error;
+  EXPECT_EQ(msaa.samples(), 4);
+  DrawList dl;
+  dl.setSpace(Space::kScreen);
+  dl.disc(Vec2(64, 48), 30.0, colors::kWhite);
+  msaa.render(dl, Camera(Vec2(0, 0), 1.0, 128, 96), colors::kBlack);
+  std::vector<uint8_t> img;
+  msaa.readPixels(img);
+  ASSERT_EQ(img.size(), 128u * 96u * 4u);
+  EXPECT_NEAR(test::channelSum(img, 128, 0, 0, 0, 128, 96), kPi * 900.0, 0.01 * kPi * 900.0);
+  EXPECT_EQ(pixel(img, 128, 64, 48)[0], 255);
+}
+
 TEST(RendererInit, FailsClearlyWithoutACurrentContext) {
   std::string error;
   ASSERT_NE(test::sharedRenderer(error), nullptr) << error;
