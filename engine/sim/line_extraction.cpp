@@ -83,7 +83,8 @@ class Extractor {
     double lambda = degToRad(config_.breakAngleDeg);
     if (lambda <= step_) return false;
     double r = std::min(p.norm(), q.norm());
-    double dMax = r * std::sin(step_) / std::sin(lambda - step_) + config_.breakNoiseFactor * noise_;
+    double dMax =
+        r * std::sin(step_) / std::sin(lambda - step_) + config_.breakNoiseFactor * noise_;
     return (q - p).norm() > dMax;
   }
 

@@ -27,7 +27,7 @@ struct LineExtractionConfig {
   int minPoints = 5;             ///< a line needs at least this many scan points
   double minLength = 0.1;        ///< shorter extracted lines are dropped, metres
   double mergeTolerance = 0.04;  ///< merge neighbours whose joint fit has all points within, m
-  double breakAngleDeg = 5.0;   ///< adaptive break point: a gap between neighbouring points
+  double breakAngleDeg = 5.0;    ///< adaptive break point: a gap between neighbouring points
                                  ///< wider than a wall seen at this incidence splits the scan
   double breakNoiseFactor = 3.0; ///< ... plus this many range-noise std devs
   double cornerJoin = 0.15;      ///< neighbouring lines meet at their intersection if it is
@@ -39,8 +39,8 @@ struct LineExtractionConfig {
 struct SensorConfig {
   double range = 10.0;          ///< d_max: colour views, landmarks and laser, metres
   double segmentRange = 10.0;   ///< walls are reported clipped to this disc, metres
-  Visibility visibility = Visibility::kVisible;
-  SensorSource source = SensorSource::kGroundTruth;
+  Visibility visibility = Visibility::kVisible;      ///< which wall parts are reported
+  SensorSource source = SensorSource::kGroundTruth;  ///< map walls or laser-extracted lines
   double minSegmentLength = 1e-6;  ///< visible pieces shorter than this are dropped, metres
 
   int numColorRays = 7;         ///< n colour views
@@ -50,11 +50,11 @@ struct SensorConfig {
 
   int laserBeams = 360;         ///< beams evenly over 360°, the first pointing backwards
   double laserRangeNoise = 0.0; ///< Gaussian range noise std dev, metres
-  LineExtractionConfig lines;
+  LineExtractionConfig lines;   ///< laser line extraction
 
   double sigma = 0.0;    ///< σ: each colour view / landmark colour replaced with this probability
   double rho = 0.0;      ///< ρ: segment endpoints moved by up to ρ·length
-  double rhoSplit = 1.0; ///< a segment is split at a random point with probability min(1, rhoSplit·ρ)
+  double rhoSplit = 1.0; ///< split probability per segment: min(1, rhoSplit·ρ), at a random point
 };
 
 /// Angle β_i (radians, CCW from the heading) of colour view i = 0..n-1.

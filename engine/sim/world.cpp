@@ -49,7 +49,8 @@ class NearestHit : public b2RayCastCallback {
     // Refine Box2D's float fraction to an exact double distance along the ray.
     const Wall& w = map_.walls[static_cast<size_t>(wall)];
     double t = 0.0;
-    if (!raySegment(origin_, dir_, w.a, w.b, t)) t = from_ + static_cast<double>(fraction) * length_;
+    if (!raySegment(origin_, dir_, w.a, w.b, t))
+      t = from_ + static_cast<double>(fraction) * length_;
     if (wall_ < 0 || t < distance_) {
       distance_ = t;
       wall_ = wall;
