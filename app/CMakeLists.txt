@@ -11,6 +11,7 @@ set(CLI_SOURCES
   app/cli/common.cpp
   app/cli/commands.cpp
   app/cli/cmd_map.cpp
+  app/cli/cmd_simulate.cpp
 )
 list(TRANSFORM CLI_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/)
 add_executable(rlpr-lab ${CLI_SOURCES})

@@ -2,6 +2,9 @@
 
 namespace cli {
 
-void addCommands(CLI::App& app) { addMapCommands(app); }
+void addCommands(CLI::App& app) {
+  addMapCommands(app);
+  addSimulateCommand(app);
+}
 
 }  // namespace cli

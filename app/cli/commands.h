@@ -11,4 +11,7 @@ void addCommands(CLI::App& app);
 /// Registers `map` with validate, info, export, import and convert (app/cli/cmd_map.cpp).
 void addMapCommands(CLI::App& app);
 
+/// Registers `simulate` (app/cli/cmd_simulate.cpp).
+void addSimulateCommand(CLI::App& app);
+
 }  // namespace cli
