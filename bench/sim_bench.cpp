@@ -2,15 +2,17 @@
 //   Box2dStep   the bare Box2D world step in the same setup (walls as edges, one dynamic disc),
 //   WorldStep   one action (motion noise, exact swept collision test, Box2D step),
 //   SimStep     one full simulation step with all default sensing: action + colour views +
-//               visible segments within 2.5 m + point landmarks (target >= 200 000 items/s),
+//               visible segments within 2.5 m + point landmarks (target >= 200 000 items/s on
+//               the office; also on the large real office),
 //   SenseLaser  one 360-beam laser scan with line extraction (for reference).
-// Run: build/<dir>/bench/sim_bench  (or --benchmark_filter=SimStep).
+// Run: build/<dir>/bench/sim_bench  (or --benchmark_filter=SimStep/office).
 #include <benchmark/benchmark.h>
 #include <box2d/box2d.h>
 
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
 #include <random>
 #include <string>
 #include <vector>
@@ -24,18 +26,21 @@ namespace {
 using engine::Map;
 using engine::Pose;
 
-const Map& office() {
-  static const Map map = [] {
-    std::string error;
-    auto m = engine::loadMap(std::string(RLPR_SOURCE_DIR) + "/maps/office.json", error);
-    if (!m) {
-      std::fprintf(stderr, "sim_bench: %s\n", error.c_str());
-      std::exit(1);
-    }
-    return *m;
-  }();
-  return map;
+// A shipped map by name, loaded once.
+const Map& shippedMap(const std::string& name) {
+  static std::map<std::string, Map> maps;
+  auto it = maps.find(name);
+  if (it != maps.end()) return it->second;
+  std::string error;
+  auto m = engine::loadMap(std::string(RLPR_SOURCE_DIR) + "/maps/" + name + ".json", error);
+  if (!m) {
+    std::fprintf(stderr, "sim_bench: %s\n", error.c_str());
+    std::exit(1);
+  }
+  return maps.emplace(name, std::move(*m)).first->second;
 }
+
+const Map& office() { return shippedMap("office"); }
 
 // Collision-free poses spread over the office, to restart from after a collision.
 std::vector<Pose> freePoses(const engine::World& world, int n) {
@@ -116,8 +121,8 @@ void WorldStep(benchmark::State& state) {
 }
 BENCHMARK(WorldStep);
 
-void SimStep(benchmark::State& state) {
-  engine::World world(office(), engine::MotionConfig{});
+void SimStep(benchmark::State& state, const char* mapName) {
+  engine::World world(shippedMap(mapName), engine::MotionConfig{});
   engine::SensorConfig sensing;
   sensing.segmentRange = 2.5;  // the RLPR range the training session uses
   std::vector<Pose> starts = freePoses(world, 256);
@@ -136,7 +141,9 @@ void SimStep(benchmark::State& state) {
   state.counters["segments"] =
       static_cast<double>(segments) / static_cast<double>(state.iterations());
 }
-BENCHMARK(SimStep);
+BENCHMARK_CAPTURE(SimStep, office, "office");
+// The same on the 48 × 24 m "real office" (153 walls): the grid keeps the cost flat.
+BENCHMARK_CAPTURE(SimStep, real_office, "real-office");
 
 void SenseLaser(benchmark::State& state) {
   engine::World world(office(), engine::MotionConfig{});
