@@ -1,5 +1,6 @@
 // `rlpr-lab map ...`: validate, summarise, export, import and convert map files.
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <sstream>
@@ -86,6 +87,8 @@ void runValidate(const MapArgs& args) {
 }
 
 void runInfo(const MapArgs& args) {
+  if (!(args.resolution > 0.0) || !std::isfinite(args.resolution))
+    fail("--resolution: must be a finite number > 0, got " + std::to_string(args.resolution));
   const engine::Map map = loadOrFail(args.file, false);
   engine::MapInfoConfig config;
   config.resolution = args.resolution;
