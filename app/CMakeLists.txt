@@ -1,15 +1,23 @@
 # app: lab (sessions, experiments, views), cli (headless commands), gui (editor, live view).
 set(LAB_SOURCES
   app/lab/version.cpp
+  app/lab/config.cpp
+  app/lab/config_io.cpp
+  app/lab/session.cpp
+  app/lab/training.cpp
 )
 list(TRANSFORM LAB_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/)
 rlpr_library(lab SOURCES ${LAB_SOURCES} DEPS rl engine nlohmann_json::nlohmann_json Threads::Threads)
-target_compile_definitions(lab PRIVATE RLPR_VERSION="${RLPR_VERSION}")
+target_compile_definitions(lab PRIVATE RLPR_VERSION="${RLPR_VERSION}"
+  RLPR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 set(CLI_SOURCES
   app/cli/main.cpp
   app/cli/common.cpp
   app/cli/commands.cpp
+  app/cli/progress.cpp
+  app/cli/cmd_train.cpp
+  app/cli/cmd_observe.cpp
   app/cli/cmd_map.cpp
   app/cli/cmd_simulate.cpp
 )

@@ -4,6 +4,8 @@ namespace cli {
 
 void addCommands(CLI::App& app) {
   addMapCommands(app);
+  addTrainCommands(app);
+  addObserveCommand(app);
   addSimulateCommand(app);
 }
 

@@ -11,6 +11,12 @@ void addCommands(CLI::App& app);
 /// Registers `map` with validate, info, export, import and convert (app/cli/cmd_map.cpp).
 void addMapCommands(CLI::App& app);
 
+/// Registers `train` and `eval` (app/cli/cmd_train.cpp).
+void addTrainCommands(CLI::App& app);
+
+/// Registers `observe` (app/cli/cmd_observe.cpp).
+void addObserveCommand(CLI::App& app);
+
 /// Registers `simulate` (app/cli/cmd_simulate.cpp).
 void addSimulateCommand(CLI::App& app);
 

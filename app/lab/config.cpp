@@ -44,6 +44,10 @@ void visitConfig(TrainConfig& c, ConfigVisitor& v) {
     v.integer("starts", c.eval.starts, 1, 1000000);
     v.seed("seed", c.eval.seed);
   });
+  v.section("extended_actions", [&] {
+    v.flag("enabled", c.extended.enabled);
+    v.integer("max_repeat", c.extended.maxRepeat, 1, 1000);
+  });
   v.section("motion", [&] {
     v.number("forward", c.motion.forward, 0.001, 5.0);
     v.number("turn_deg", c.motion.turnDeg, 0.0, 180.0);

@@ -23,6 +23,13 @@ struct EvalConfig {
   uint64_t seed = 0x7e57;     ///< seed of the test set (separate stream from training)
 };
 
+/// Temporally extended actions (book §4.5.3, SPEC §5 option): the chosen action is repeated
+/// until the observation changes or maxRepeat actions were taken; learning sees one SMDP step.
+struct ExtendedActionConfig {
+  bool enabled = false;  ///< off: every action is a decision
+  int maxRepeat = 8;     ///< most repetitions of one decision
+};
+
 /// Everything needed to reproduce one training run.
 struct TrainConfig {
   std::string map = "maps/office.json";  ///< map file (recorded as given)
@@ -31,6 +38,7 @@ struct TrainConfig {
   uint64_t seed = 1;                     ///< seed of the run's generator
   int episodes = 20000;                  ///< training episodes
   EvalConfig eval;
+  ExtendedActionConfig extended;
   engine::MotionConfig motion;
   engine::EpisodeConfig episode;
   engine::SensorConfig sensors;

@@ -112,6 +112,33 @@ void senseObserve(const engine::World& world, const engine::SensorConfig& sensin
 
 }  // namespace
 
+// One decision: the action, repeated while extended actions are on and the observation stays
+// the same (book §4.5.3). Returns the discounted reward sum; obs holds the new observation.
+struct Decision {
+  engine::EpisodeStep last;
+  double reward = 0.0;
+  int duration = 0;
+  bool terminal = false;
+};
+
+Decision Session::decide(int action, std::mt19937_64& rng, engine::World& world,
+                         engine::Episode& episode, engine::Percept& percept, rl::Percept& rp,
+                         rl::Observation& obs) const {
+  Decision d;
+  double discount = 1.0;
+  const int repeats = config_.extended.enabled ? config_.extended.maxRepeat : 1;
+  const rl::Observation before = obs;
+  for (;;) {
+    d.last = episode.step(action, rng);
+    d.reward += discount * d.last.reward;
+    discount *= config_.agent.gamma;
+    ++d.duration;
+    d.terminal = isTerminal(d.last, config_.episode);
+    if (!d.terminal) senseObserve(world, sensing_, *observer_, rng, percept, rp, obs);
+    if (d.last.done || d.duration >= repeats || !(obs == before)) return d;
+  }
+}
+
 EpisodeRecord Session::trainEpisode() {
   Impl& m = *impl_;
   EpisodeRecord r;
@@ -121,14 +148,12 @@ EpisodeRecord Session::trainEpisode() {
   senseObserve(m.world, sensing_, *observer_, m.rng, m.percept, m.rlPercept, m.obs);
   int action = agent_->beginEpisode(m.obs, m.rng);
   for (;;) {
-    engine::EpisodeStep st = m.episode.step(action, m.rng);
-    bool terminal = isTerminal(st, config_.episode);
-    if (!terminal) senseObserve(m.world, sensing_, *observer_, m.rng, m.percept, m.rlPercept, m.obs);
+    Decision d = decide(action, m.rng, m.world, m.episode, m.percept, m.rlPercept, m.obs);
     // A timeout is not a terminal state of the MDP: it bootstraps from the last observation.
-    action = agent_->step(st.reward, m.obs, terminal, m.rng);
-    if (st.done) {
-      r.success = st.goal;
-      r.collision = st.collision;
+    action = agent_->step(d.reward, m.obs, d.terminal, m.rng, d.duration);
+    if (d.last.done) {
+      r.success = d.last.goal;
+      r.collision = d.last.collision;
       break;
     }
   }
@@ -156,9 +181,10 @@ EvalRecord Session::evaluate(const std::vector<engine::Pose>& starts) const {
     // Each test start has its own generator: results do not depend on the order or count.
     std::mt19937_64 rng(config_.eval.seed * 0x9E3779B97F4A7C15ull + i);
     episode.begin(starts[i]);
+    senseObserve(world, sensing_, *observer_, rng, percept, rp, obs);
     for (;;) {
-      senseObserve(world, sensing_, *observer_, rng, percept, rp, obs);
-      engine::EpisodeStep st = episode.step(agent_->greedyAction(obs, rng), rng);
+      Decision d = decide(agent_->greedyAction(obs, rng), rng, world, episode, percept, rp, obs);
+      const engine::EpisodeStep& st = d.last;
       if (!st.done) continue;
       if (st.goal) {
         ++successes;

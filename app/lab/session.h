@@ -10,6 +10,11 @@
 #include "app/lab/config.h"
 #include "engine/map/map.h"
 #include "engine/sim/percept.h"
+
+namespace engine {
+class World;
+class Episode;
+}  // namespace engine
 #include "rl/percept.h"
 
 namespace lab {
@@ -50,6 +55,8 @@ struct StepInfo {
 /// Converts an engine percept (plus the pose) into the plain rl percept.
 void toRlPercept(const engine::Percept& in, const engine::Pose& pose, rl::Percept& out);
 
+struct Decision;
+
 class Session {
  public:
   /// Builds the world, observer and agent; fails with a message on a bad map or config.
@@ -89,6 +96,9 @@ class Session {
 
  private:
   Session(const engine::Map& map, const TrainConfig& config);
+  Decision decide(int action, std::mt19937_64& rng, engine::World& world,
+                  engine::Episode& episode, engine::Percept& percept, rl::Percept& rp,
+                  rl::Observation& obs) const;
   struct Impl;
   std::unique_ptr<Impl> impl_;
   engine::Map map_;

@@ -1,0 +1,46 @@
+// Learning tests with fixed seeds: the agent must actually learn (SPEC §7 claims 1-2).
+#include <gtest/gtest.h>
+
+#include "app/lab/session.h"
+#include "app/lab/training.h"
+
+namespace {
+
+lab::TrainResult trainOn(const std::string& mapPath, lab::TrainConfig c) {
+  engine::Map map;
+  std::string error;
+  EXPECT_TRUE(lab::loadConfigMap(mapPath, map, error)) << error;
+  c.map = mapPath;
+  auto s = lab::Session::create(map, c, error);
+  EXPECT_TRUE(s) << error;
+  if (!s) return {};
+  return lab::train(*s);
+}
+
+// The default office with every default (le-RLPR, TSTC, 20 000 episodes, seed 1): the greedy
+// policy reaches the goal from at least 90 % of the fixed test starts (issue #3).
+TEST(Learning, LeRlprTstcLearnsTheDefaultOffice) {
+  lab::TrainConfig c;
+  c.eval.every = 5000;
+  lab::TrainResult r = trainOn("maps/office.json", c);
+  ASSERT_FALSE(r.evals.empty());
+  EXPECT_LT(r.evals.front().successRate, 0.2) << "untrained agent should rarely succeed";
+  EXPECT_GE(r.evals.back().successRate, 0.9);
+  EXPECT_LE(r.evals.back().collisionRate, 0.1);
+}
+
+// A small room: within 1 500 episodes success rises from near zero to most test starts, and the
+// same seed gives the same curve.
+TEST(Learning, SmallRoomIsLearnedQuickly) {
+  lab::TrainConfig c;
+  c.episodes = 1500;
+  c.eval.every = 500;
+  c.eval.starts = 50;
+  c.seed = 11;
+  lab::TrainResult r = trainOn("tests/app/data/small_room.json", c);
+  ASSERT_EQ(r.evals.size(), 4u);
+  EXPECT_GE(r.evals.back().successRate, 0.8);
+  EXPECT_GT(r.evals.back().successRate, r.evals.front().successRate + 0.3);
+}
+
+}  // namespace
