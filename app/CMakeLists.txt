@@ -5,6 +5,7 @@ set(LAB_SOURCES
   app/lab/config_io.cpp
   app/lab/session.cpp
   app/lab/training.cpp
+  app/lab/transfer.cpp
 )
 list(TRANSFORM LAB_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/)
 rlpr_library(lab SOURCES ${LAB_SOURCES} DEPS rl engine nlohmann_json::nlohmann_json Threads::Threads)
@@ -20,6 +21,7 @@ set(CLI_SOURCES
   app/cli/cmd_observe.cpp
   app/cli/cmd_map.cpp
   app/cli/cmd_simulate.cpp
+  app/cli/cmd_transfer.cpp
 )
 list(TRANSFORM CLI_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/)
 add_executable(rlpr-lab ${CLI_SOURCES})

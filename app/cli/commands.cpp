@@ -7,6 +7,7 @@ void addCommands(CLI::App& app) {
   addTrainCommands(app);
   addObserveCommand(app);
   addSimulateCommand(app);
+  addTransferCommands(app);
 }
 
 }  // namespace cli

@@ -20,4 +20,7 @@ void addObserveCommand(CLI::App& app);
 /// Registers `simulate` (app/cli/cmd_simulate.cpp).
 void addSimulateCommand(CLI::App& app);
 
+/// Registers `analyze` and `transfer` (app/cli/cmd_transfer.cpp).
+void addTransferCommands(CLI::App& app);
+
 }  // namespace cli

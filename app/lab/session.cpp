@@ -83,6 +83,10 @@ std::unique_ptr<Session> Session::create(const engine::Map& map, const TrainConf
 
 void Session::setAgent(std::unique_ptr<rl::Agent> agent) { agent_ = std::move(agent); }
 
+void Session::setObservationTransform(std::shared_ptr<const rl::SitsaTransform> transform) {
+  transform_ = std::move(transform);
+}
+
 engine::Pose Session::pose() const { return impl_->world.pose(); }
 
 void Session::observeAt(const engine::Pose& pose, engine::Percept& percept,
@@ -101,13 +105,14 @@ bool isTerminal(const engine::EpisodeStep& st, const engine::EpisodeConfig& c) {
   return st.goal || (st.collision && c.collisionTerminal);
 }
 
-// Senses at the world's pose and observes into obs.
+// Senses at the world's pose and observes into obs (through Theta when one is set).
 void senseObserve(const engine::World& world, const engine::SensorConfig& sensing,
                   const rl::Observer& observer, std::mt19937_64& rng, engine::Percept& percept,
-                  rl::Percept& rp, rl::Observation& obs) {
+                  rl::Percept& rp, rl::Observation& obs, const rl::SitsaTransform* theta) {
   engine::sense(world, sensing, rng, percept);
   toRlPercept(percept, world.pose(), rp);
   observer.observe(rp, obs);
+  if (theta) obs = theta->apply(obs);
 }
 
 }  // namespace
@@ -134,7 +139,8 @@ Decision Session::decide(int action, std::mt19937_64& rng, engine::World& world,
     discount *= config_.agent.gamma;
     ++d.duration;
     d.terminal = isTerminal(d.last, config_.episode);
-    if (!d.terminal) senseObserve(world, sensing_, *observer_, rng, percept, rp, obs);
+    if (!d.terminal)
+      senseObserve(world, sensing_, *observer_, rng, percept, rp, obs, transform_.get());
     if (d.last.done || d.duration >= repeats || !(obs == before)) return d;
   }
 }
@@ -145,7 +151,8 @@ EpisodeRecord Session::trainEpisode() {
   r.episode = ++episodesDone_;
   r.epsilon = agent_->epsilon();
   m.episode.begin(m.sampler.sample(m.rng));
-  senseObserve(m.world, sensing_, *observer_, m.rng, m.percept, m.rlPercept, m.obs);
+  senseObserve(m.world, sensing_, *observer_, m.rng, m.percept, m.rlPercept, m.obs,
+               transform_.get());
   int action = agent_->beginEpisode(m.obs, m.rng);
   for (;;) {
     Decision d = decide(action, m.rng, m.world, m.episode, m.percept, m.rlPercept, m.obs);
@@ -181,7 +188,7 @@ EvalRecord Session::evaluate(const std::vector<engine::Pose>& starts) const {
     // Each test start has its own generator: results do not depend on the order or count.
     std::mt19937_64 rng(config_.eval.seed * 0x9E3779B97F4A7C15ull + i);
     episode.begin(starts[i]);
-    senseObserve(world, sensing_, *observer_, rng, percept, rp, obs);
+    senseObserve(world, sensing_, *observer_, rng, percept, rp, obs, transform_.get());
     for (;;) {
       Decision d = decide(agent_->greedyAction(obs, rng), rng, world, episode, percept, rp, obs);
       const engine::EpisodeStep& st = d.last;
@@ -208,7 +215,8 @@ void Session::beginEpisode(bool learn, const engine::Pose* start) {
   Impl& m = *impl_;
   m.learn = learn;
   m.episode.begin(start ? *start : m.sampler.sample(m.rng));
-  senseObserve(m.world, sensing_, *observer_, m.rng, m.percept, m.rlPercept, m.obs);
+  senseObserve(m.world, sensing_, *observer_, m.rng, m.percept, m.rlPercept, m.obs,
+               transform_.get());
   m.action = learn ? agent_->beginEpisode(m.obs, m.rng) : agent_->greedyAction(m.obs, m.rng);
   inEpisode_ = true;
 }
@@ -227,7 +235,9 @@ StepInfo Session::stepEpisode() {
   info.timeout = st.timeout;
   bool end = st.done;
   bool terminal = isTerminal(st, config_.episode);
-  if (!terminal) senseObserve(m.world, sensing_, *observer_, m.rng, m.percept, m.rlPercept, m.obs);
+  if (!terminal)
+    senseObserve(m.world, sensing_, *observer_, m.rng, m.percept, m.rlPercept, m.obs,
+               transform_.get());
   if (m.learn) {
     m.action = agent_->step(st.reward, m.obs, terminal, m.rng);
     if (end) {

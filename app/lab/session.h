@@ -16,6 +16,7 @@ class World;
 class Episode;
 }  // namespace engine
 #include "rl/percept.h"
+#include "rl/sitsa.h"
 
 namespace lab {
 
@@ -93,6 +94,8 @@ class Session {
   int episodesDone() const { return episodesDone_; }
   /// Replaces the agent (e.g. loaded from a table file); schema must match the observer.
   void setAgent(std::unique_ptr<rl::Agent> agent);
+  /// SITSA's Theta applied to every observation before the agent sees it (nullptr: none).
+  void setObservationTransform(std::shared_ptr<const rl::SitsaTransform> transform);
 
  private:
   Session(const engine::Map& map, const TrainConfig& config);
@@ -106,6 +109,7 @@ class Session {
   engine::SensorConfig sensing_;
   std::unique_ptr<rl::Observer> observer_;
   std::unique_ptr<rl::Agent> agent_;
+  std::shared_ptr<const rl::SitsaTransform> transform_;
   std::vector<engine::Pose> testStarts_;
   int episodesDone_ = 0;
   bool inEpisode_ = false;

@@ -1,0 +1,258 @@
+#include "app/lab/transfer.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "engine/map/atomic_file.h"
+#include "engine/sim/episode.h"
+#include "engine/sim/sensors.h"
+#include "engine/sim/world.h"
+#include "rl/table_io.h"
+
+namespace fs = std::filesystem;
+
+namespace lab {
+
+RunAnalysis analyzeAgent(const rl::Agent& agent, const rl::SitsaConfig& sitsa) {
+  rl::ApsstResult r = rl::computeApsst(agent);
+  RunAnalysis a;
+  a.conf = r.conf;
+  a.skipped = r.skipped;
+  a.distinctObservations = agent.distinctObservations();
+  a.structures = r.structures;
+  // Most visited first; equal visits keep the index order so the listing is reproducible.
+  std::stable_sort(a.structures.begin(), a.structures.end(),
+                   [](const rl::StructureStats& x, const rl::StructureStats& y) {
+                     return x.visits > y.visits;
+                   });
+  for (const rl::StructureStats& s : a.structures) {
+    a.visits += s.visits;
+    if (rl::certainty(s, sitsa) >= sitsa.certThreshold)
+      ++a.nonDecision;
+    else
+      ++a.decision;
+  }
+  return a;
+}
+
+std::string analysisJson(const RunAnalysis& a, const rl::Schema& schema,
+                         const rl::SitsaConfig& sitsa) {
+  nlohmann::ordered_json j;
+  j["conf"] = a.conf;
+  j["structures"] = a.structures.size();
+  j["decision_structures"] = a.decision;
+  j["non_decision_structures"] = a.nonDecision;
+  j["cert_threshold"] = sitsa.certThreshold;
+  j["min_samples"] = sitsa.minSamples;
+  j["distinct_observations"] = a.distinctObservations;
+  j["skipped_observations"] = a.skipped;
+  j["visits"] = a.visits;
+  nlohmann::ordered_json names = nlohmann::ordered_json::array();
+  for (int d : schema.structureDims) names.push_back(schema.names[static_cast<size_t>(d)]);
+  j["structure_dims"] = names;
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (const rl::StructureStats& s : a.structures) {
+    nlohmann::ordered_json e;
+    std::vector<int> values(s.structure.v.begin(), s.structure.v.begin() + s.structure.n);
+    e["structure"] = values;
+    e["action"] = s.action;
+    e["conf"] = s.conf;
+    e["cert"] = rl::certainty(s, sitsa);
+    e["samples"] = s.samples;
+    e["visits"] = s.visits;
+    e["decision"] = rl::certainty(s, sitsa) < sitsa.certThreshold;
+    list.push_back(e);
+  }
+  j["per_structure"] = list;
+  return j.dump(2) + "\n";
+}
+
+namespace {
+
+std::string paletteText(const engine::Rgb& c) {
+  return "(" + std::to_string(c[0]) + ", " + std::to_string(c[1]) + ", " + std::to_string(c[2]) +
+         ")";
+}
+
+}  // namespace
+
+std::string transferIncompatibility(const TrainConfig& source, const engine::Map& sourceMap,
+                                    const TrainConfig& target, const engine::Map& targetMap) {
+  if (source.repr != target.repr)
+    return "different representations: the source run uses repr " + source.repr +
+           ", the target uses " + target.repr;
+  const std::string from = source.map + " (" + sourceMap.name + ")";
+  const std::string to = target.map + " (" + targetMap.name + ")";
+  if (sourceMap.palette.size() != targetMap.palette.size())
+    return "different palette sizes: " + from + " has " +
+           std::to_string(sourceMap.palette.size()) + " colours, " + to + " has " +
+           std::to_string(targetMap.palette.size());
+  for (size_t i = 0; i < sourceMap.palette.size(); ++i)
+    if (sourceMap.palette[i] != targetMap.palette[i])
+      return "different palettes: colour " + std::to_string(i + 1) + " is " +
+             paletteText(sourceMap.palette[i]) + " in " + from + " but " +
+             paletteText(targetMap.palette[i]) + " in " + to;
+  // The same repr can still observe differently (colour views, RLPR variant): compare schemas.
+  TrainConfig s = source, t = target;
+  std::string error;
+  if (!resolveConfig(s, error) || !resolveConfig(t, error)) return error;
+  auto os = rl::makeObserver(s.repr, s.observer, error);
+  if (!os) return "source run: " + error;
+  auto ot = rl::makeObserver(t.repr, t.observer, error);
+  if (!ot) return "target: " + error;
+  std::string diff = rl::schemaDifference(ot->schema(), os->schema());
+  if (!diff.empty()) return "different observation schemas: " + diff;
+  return {};
+}
+
+EvalRecord evaluatePolicy(const Session& session, const std::vector<engine::Pose>& starts,
+                          const PolicyFn& policy) {
+  const TrainConfig& c = session.config();
+  engine::World world(session.map(), c.motion);
+  engine::Episode episode(world, c.episode);
+  engine::Percept percept;
+  rl::Percept rp;
+  rl::Observation obs;
+  auto observe = [&](std::mt19937_64& rng) {
+    engine::sense(world, session.sensing(), rng, percept);
+    toRlPercept(percept, world.pose(), rp);
+    session.observer().observe(rp, obs);
+  };
+  EvalRecord e;
+  e.episode = session.episodesDone();
+  int successes = 0, collisions = 0;
+  double stepsSum = 0.0, retSum = 0.0;
+  const int repeats = c.extended.enabled ? c.extended.maxRepeat : 1;
+  for (size_t i = 0; i < starts.size(); ++i) {
+    // The same per-start generator as Session::evaluate, so both see the same noise.
+    std::mt19937_64 rng(c.eval.seed * 0x9E3779B97F4A7C15ull + i);
+    episode.begin(starts[i]);
+    observe(rng);
+    for (bool done = false; !done;) {
+      const int action = policy(obs, rng);
+      const rl::Observation before = obs;
+      // One decision: the action repeated while extended actions keep the observation.
+      for (int k = 1;; ++k) {
+        engine::EpisodeStep st = episode.step(action, rng);
+        const bool terminal = st.goal || (st.collision && c.episode.collisionTerminal);
+        if (!terminal) observe(rng);
+        if (st.done) {
+          if (st.goal) {
+            ++successes;
+            stepsSum += episode.steps();
+          }
+          if (st.collision) ++collisions;
+          retSum += episode.totalReward();
+          done = true;
+        }
+        if (st.done || k >= repeats || !(obs == before)) break;
+      }
+    }
+  }
+  const double n = starts.empty() ? 1.0 : static_cast<double>(starts.size());
+  e.successRate = successes / n;
+  e.collisionRate = collisions / n;
+  e.meanSteps = successes > 0 ? stepsSum / successes : 0.0;
+  e.meanReturn = retSum / n;
+  e.statesSeen = session.agent().distinctObservations();
+  return e;
+}
+
+int episodesTo(const std::vector<EvalRecord>& evals, double level) {
+  for (const EvalRecord& e : evals)
+    if (e.successRate >= level) return e.episode;
+  return -1;
+}
+
+namespace {
+
+nlohmann::ordered_json evalJson(const EvalRecord& e) {
+  nlohmann::ordered_json j;
+  j["success_rate"] = e.successRate;
+  j["collision_rate"] = e.collisionRate;
+  j["mean_steps"] = e.meanSteps;
+  j["mean_return"] = e.meanReturn;
+  return j;
+}
+
+// The success level whose first crossing transfer.json reports.
+constexpr double kReportLevel = 0.8;
+
+}  // namespace
+
+bool runTransfer(LoadedRun& source, const engine::Map& sourceMap, const TrainConfig& target,
+                 const engine::Map& targetMap, const TransferOptions& options,
+                 const std::string& outDir, TransferOutcome& out, std::string& error) {
+  std::string diff = transferIncompatibility(source.config, sourceMap, target, targetMap);
+  if (!diff.empty()) {
+    error = "cannot transfer: " + diff;
+    return false;
+  }
+  if (options.method != "apsst" && options.method != "tstc") {
+    error = "transfer method " + options.method + " is unknown (apsst or tstc)";
+    return false;
+  }
+  if (options.method == "tstc" && source.agent->method() != rl::Method::kTstc) {
+    error = "cannot transfer with tstc: the source run learned with method " +
+            source.config.agent.method + ", which has no structure part";
+    return false;
+  }
+  if (options.method == "apsst" && source.agent->method() == rl::Method::kTiles) {
+    error = "cannot transfer with apsst: the source run learned with tiles (no observations)";
+    return false;
+  }
+  auto transfer = Session::create(targetMap, target, error);
+  if (!transfer) return false;
+  auto scratch = Session::create(targetMap, target, error);
+  if (!scratch) return false;
+  const std::vector<engine::Pose>& starts = transfer->testStarts();
+
+  // Zero shot: the untrained agent first (a fresh session agent), then the transferred policy.
+  out.untrained = scratch->evaluate(starts);
+  if (options.method == "apsst") {
+    rl::ApsstResult apsst = rl::computeApsst(*source.agent);
+    rl::StructurePolicy policy(apsst, options.apsst);
+    out.zeroShot = evaluatePolicy(*transfer, starts, [&](const rl::Observation& o,
+                                                          std::mt19937_64& rng) {
+      return policy.act(o, rng);
+    });
+    if (!rl::initFromStructure(transfer->agent(), apsst, options.apsst)) {
+      error = "cannot seed the new agent from the structure statistics (method " +
+              transfer->config().agent.method + ")";
+      return false;
+    }
+  } else {
+    source.agent->resetTaskPart();
+    transfer->setAgent(std::move(source.agent));
+    out.zeroShot = transfer->evaluate(starts);
+  }
+
+  // Continued learning against learning from scratch, same seed and budget.
+  out.transfer = train(*transfer);
+  out.scratch = train(*scratch);
+  out.transferTo80 = episodesTo(out.transfer.evals, kReportLevel);
+  out.scratchTo80 = episodesTo(out.scratch.evals, kReportLevel);
+
+  const std::string tDir = (fs::path(outDir) / "transfer").string();
+  const std::string sDir = (fs::path(outDir) / "scratch").string();
+  if (!prepareRunFolder(tDir, true, error) || !writeRunFolder(tDir, *transfer, out.transfer, error))
+    return false;
+  if (!prepareRunFolder(sDir, true, error) || !writeRunFolder(sDir, *scratch, out.scratch, error))
+    return false;
+  nlohmann::ordered_json j;
+  j["method"] = options.method;
+  j["from_map"] = source.config.map;
+  j["map"] = target.map;
+  j["seed"] = target.seed;
+  j["episodes"] = target.episodes;
+  j["test_starts"] = starts.size();
+  j["zero_shot"]["transferred"] = evalJson(out.zeroShot);
+  j["zero_shot"]["untrained"] = evalJson(out.untrained);
+  j["episodes_to_80"]["transfer"] = out.transferTo80;
+  j["episodes_to_80"]["scratch"] = out.scratchTo80;
+  return engine::writeFileAtomic((fs::path(outDir) / "transfer.json").string(), j.dump(2) + "\n",
+                                 error);
+}
+
+}  // namespace lab

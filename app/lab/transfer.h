@@ -1,0 +1,75 @@
+// Knowledge reuse across maps (book ch. 5; SPEC 6): APSST statistics of a learned run, the
+// compatibility check between a source run and a new map, zero-shot evaluation of structure
+// policies and transfer-versus-scratch learning runs.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "app/lab/session.h"
+#include "app/lab/training.h"
+#include "rl/apsst.h"
+#include "rl/sitsa.h"
+
+namespace lab {
+
+/// APSST statistics of one learned agent (book 5.4, 5.6).
+struct RunAnalysis {
+  double conf = 0.0;                         ///< Conf, visit-weighted mean of conf, [0, 1]
+  std::vector<rl::StructureStats> structures;  ///< every structure, most visited first
+  size_t decision = 0;                       ///< structures with cert < theta_cert
+  size_t nonDecision = 0;                    ///< |O_NDesc|: cert >= theta_cert (n_min samples)
+  size_t distinctObservations = 0;           ///< exact observations the agent stored
+  size_t skipped = 0;                        ///< observations left out (Q all zero)
+  uint64_t visits = 0;                       ///< sum of the structures' visits
+};
+
+/// APSST of `agent` sorted by visits, with SITSA's decision / non-decision split.
+RunAnalysis analyzeAgent(const rl::Agent& agent, const rl::SitsaConfig& sitsa = {});
+
+/// The analysis as JSON (all structures; structure values as arrays of ints).
+std::string analysisJson(const RunAnalysis& a, const rl::Schema& schema,
+                         const rl::SitsaConfig& sitsa = {});
+
+/// Empty if a policy learned with `source` on `sourceMap` can act with `target` on `targetMap`
+/// (same repr, same observation schema, same palette), else a message saying what differs.
+std::string transferIncompatibility(const TrainConfig& source, const engine::Map& sourceMap,
+                                    const TrainConfig& target, const engine::Map& targetMap);
+
+/// A policy on observations (no learning): observation, generator -> action.
+using PolicyFn = std::function<int(const rl::Observation&, std::mt19937_64&)>;
+
+/// Greedy-style evaluation of `policy` from `starts` on the session's map, exactly as
+/// Session::evaluate does it for the agent (same per-start generators, extended actions).
+EvalRecord evaluatePolicy(const Session& session, const std::vector<engine::Pose>& starts,
+                          const PolicyFn& policy);
+
+/// What `transfer` does (our choices, docs/learning.md).
+struct TransferOptions {
+  std::string method = "apsst";  ///< apsst (structure policy, initFromStructure) | tstc
+  rl::ApsstConfig apsst;         ///< seeding and structure-policy fallback
+};
+
+/// Zero-shot numbers and both learning runs of one transfer.
+struct TransferOutcome {
+  EvalRecord zeroShot;         ///< the transferred policy on the new map's test starts
+  EvalRecord untrained;        ///< an untrained agent on the same starts
+  TrainResult transfer;        ///< learning on the new map from the transferred knowledge
+  TrainResult scratch;         ///< learning from scratch, same seed and budget
+  int transferTo80 = -1;       ///< first evaluated episode with success >= 80 % (-1: never)
+  int scratchTo80 = -1;        ///< the same for scratch
+};
+
+/// Runs a whole transfer of `source` (its agent is consumed) to `target` (map, seed, episodes
+/// already set) and writes outDir/transfer, outDir/scratch and outDir/transfer.json.
+/// False with a message on incompatible runs or I/O errors.
+bool runTransfer(LoadedRun& source, const engine::Map& sourceMap, const TrainConfig& target,
+                 const engine::Map& targetMap, const TransferOptions& options,
+                 const std::string& outDir, TransferOutcome& out, std::string& error);
+
+/// First evaluation episode with success rate >= `level`, -1 if none.
+int episodesTo(const std::vector<EvalRecord>& evals, double level);
+
+}  // namespace lab

@@ -1,0 +1,256 @@
+// Knowledge reuse (SPEC 6, claim 6): APSST analysis of a learned run, refusal of incompatible
+// transfers, zero-shot structure policies in an unseen map, transfer runs and SITSA's Theta.
+#include "app/lab/transfer.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* kRoom = "tests/app/data/small_room.json";
+const char* kUnseen = "tests/app/data/small_room_unseen.json";
+const char* kFiveColours = "tests/app/data/small_room_five_colours.json";
+
+engine::Map loadMap(const std::string& path) {
+  engine::Map m;
+  std::string error;
+  EXPECT_TRUE(lab::loadConfigMap(path, m, error)) << error;
+  return m;
+}
+
+lab::TrainConfig smallConfig(const std::string& map) {
+  lab::TrainConfig c;
+  c.map = map;
+  c.episodes = 1500;
+  c.eval.every = 500;
+  c.eval.starts = 50;
+  c.seed = 11;
+  return c;
+}
+
+// One le-RLPR (TSTC) run on the small room, learned once for the whole suite.
+class Transfer : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    std::string error;
+    room_ = new engine::Map(loadMap(kRoom));
+    session_ = lab::Session::create(*room_, smallConfig(kRoom), error).release();
+    ASSERT_NE(session_, nullptr) << error;
+    lab::train(*session_);
+  }
+  static void TearDownTestSuite() {
+    delete session_;
+    delete room_;
+  }
+  static lab::LoadedRun copyRun() {
+    lab::LoadedRun r;
+    r.config = session_->config();
+    r.agent = std::make_unique<rl::Agent>(session_->agent());
+    return r;
+  }
+  static engine::Map* room_;
+  static lab::Session* session_;
+};
+engine::Map* Transfer::room_ = nullptr;
+lab::Session* Transfer::session_ = nullptr;
+
+// Conf and per-structure conf lie in [0, 1]; structure visits add up to the visits of the
+// observations APSST used; samples and skipped observations add up to the stored ones.
+TEST_F(Transfer, AnalysisNumbersAreConsistent) {
+  const rl::Agent& agent = session_->agent();
+  lab::RunAnalysis a = lab::analyzeAgent(agent);
+  ASSERT_GT(a.structures.size(), 10u);
+  EXPECT_GE(a.conf, 0.0);
+  EXPECT_LE(a.conf, 1.0);
+  uint64_t used = 0, samples = 0;
+  std::array<double, rl::kMaxActions> q{};
+  for (size_t i = 0; i < agent.learnedCount(); ++i) {
+    agent.learnedQValues(i, q.data());
+    bool allZero = true;
+    for (int k = 0; k < agent.numActions(); ++k)
+      allZero = allZero && q[static_cast<size_t>(k)] == 0.0;
+    if (!allZero) used += agent.learnedVisits(i);
+  }
+  for (size_t i = 0; i < a.structures.size(); ++i) {
+    const rl::StructureStats& s = a.structures[i];
+    EXPECT_GE(s.conf, 0.0);
+    EXPECT_LE(s.conf, 1.0);
+    samples += s.samples;
+    if (i > 0) {
+      EXPECT_LE(s.visits, a.structures[i - 1].visits) << "not sorted by visits";
+    }
+  }
+  EXPECT_EQ(a.visits, used);
+  EXPECT_EQ(samples + a.skipped, agent.learnedCount());
+  EXPECT_EQ(a.distinctObservations, agent.distinctObservations());
+  EXPECT_EQ(a.decision + a.nonDecision, a.structures.size());
+  EXPECT_GT(a.nonDecision, 0u);
+  EXPECT_GT(a.decision, 0u);
+
+  auto j = nlohmann::json::parse(lab::analysisJson(a, agent.schema()));
+  EXPECT_EQ(j["per_structure"].size(), a.structures.size());
+  EXPECT_EQ(j["visits"].get<uint64_t>(), used);
+  EXPECT_EQ(j["non_decision_structures"].get<size_t>(), a.nonDecision);
+  EXPECT_EQ(j["structure_dims"].size(), agent.schema().structureDims.size());
+}
+
+// evaluatePolicy with the agent's greedy policy gives exactly Session::evaluate's numbers.
+TEST_F(Transfer, EvaluatePolicyMatchesSessionEvaluate) {
+  const rl::Agent& agent = session_->agent();
+  lab::EvalRecord a = session_->evaluate(session_->testStarts());
+  lab::EvalRecord b = lab::evaluatePolicy(
+      *session_, session_->testStarts(),
+      [&](const rl::Observation& o, std::mt19937_64& rng) { return agent.greedyAction(o, rng); });
+  EXPECT_EQ(a.successRate, b.successRate);
+  EXPECT_EQ(a.collisionRate, b.collisionRate);
+  EXPECT_EQ(a.meanSteps, b.meanSteps);
+  EXPECT_EQ(a.meanReturn, b.meanReturn);
+  EXPECT_GT(a.successRate, 0.5);
+}
+
+// Claim 6: in an unseen room the APSST structure policy collides far less than an untrained
+// agent from the first episode (no learning there).
+TEST_F(Transfer, StructurePolicyAvoidsWallsInAnUnseenMap) {
+  engine::Map unseen = loadMap(kUnseen);
+  std::string error;
+  lab::TrainConfig c = smallConfig(kUnseen);
+  c.eval.starts = 100;
+  auto target = lab::Session::create(unseen, c, error);
+  ASSERT_TRUE(target) << error;
+  lab::EvalRecord untrained = target->evaluate(target->testStarts());
+  rl::StructurePolicy policy(rl::computeApsst(session_->agent()));
+  lab::EvalRecord apsst = lab::evaluatePolicy(
+      *target, target->testStarts(),
+      [&](const rl::Observation& o, std::mt19937_64& rng) { return policy.act(o, rng); });
+  EXPECT_GT(untrained.collisionRate, 0.6);
+  EXPECT_LT(apsst.collisionRate, 0.5 * untrained.collisionRate)
+      << "apsst " << apsst.collisionRate << " untrained " << untrained.collisionRate;
+}
+
+TEST_F(Transfer, RefusesADifferentRepresentation) {
+  lab::TrainConfig target = smallConfig(kUnseen);
+  target.repr = "rlpr";
+  engine::Map unseen = loadMap(kUnseen);
+  EXPECT_EQ(lab::transferIncompatibility(session_->config(), *room_, target, unseen),
+            "different representations: the source run uses repr le-rlpr, the target uses rlpr");
+}
+
+TEST_F(Transfer, RefusesADifferentPaletteSize) {
+  engine::Map five = loadMap(kFiveColours);
+  lab::LoadedRun run = copyRun();
+  lab::TransferOutcome out;
+  std::string error;
+  EXPECT_FALSE(lab::runTransfer(run, *room_, smallConfig(kFiveColours), five, {},
+                                (fs::temp_directory_path() / "rlpr_transfer_refused").string(),
+                                out, error));
+  EXPECT_EQ(error,
+            "cannot transfer: different palette sizes: tests/app/data/small_room.json "
+            "(small-room) has 7 colours, tests/app/data/small_room_five_colours.json "
+            "(small-room-five-colours) has 5");
+}
+
+TEST_F(Transfer, RefusesADifferentPaletteColour) {
+  engine::Map unseen = loadMap(kUnseen);
+  unseen.palette[2] = {1, 2, 3};
+  EXPECT_EQ(lab::transferIncompatibility(session_->config(), *room_, smallConfig(kUnseen), unseen),
+            "different palettes: colour 3 is (255, 225, 25) in tests/app/data/small_room.json "
+            "(small-room) but (1, 2, 3) in tests/app/data/small_room_unseen.json "
+            "(small-room-unseen)");
+}
+
+TEST_F(Transfer, RefusesTstcFromAPlainRun) {
+  lab::TrainConfig plain = smallConfig(kRoom);
+  plain.method = "plain";
+  plain.episodes = 5;
+  std::string error;
+  auto s = lab::Session::create(*room_, plain, error);
+  ASSERT_TRUE(s) << error;
+  lab::train(*s);
+  lab::LoadedRun run;
+  run.config = s->config();
+  run.agent = std::make_unique<rl::Agent>(s->agent());
+  lab::TransferOptions options;
+  options.method = "tstc";
+  lab::TransferOutcome out;
+  engine::Map unseen = loadMap(kUnseen);
+  EXPECT_FALSE(lab::runTransfer(run, *room_, smallConfig(kUnseen), unseen, options,
+                                (fs::temp_directory_path() / "rlpr_transfer_plain").string(), out,
+                                error));
+  EXPECT_EQ(error, "cannot transfer with tstc: the source run learned with method plain, which "
+                   "has no structure part");
+}
+
+// A whole transfer writes both run folders and transfer.json with the zero-shot numbers.
+TEST_F(Transfer, RunTransferWritesBothRunsAndTheSummary) {
+  for (const char* method : {"apsst", "tstc"}) {
+    SCOPED_TRACE(method);
+    fs::path dir = fs::temp_directory_path() / (std::string("rlpr_transfer_") + method);
+    fs::remove_all(dir);
+    lab::TrainConfig target = smallConfig(kUnseen);
+    target.episodes = 200;
+    target.eval.every = 100;
+    engine::Map unseen = loadMap(kUnseen);
+    lab::LoadedRun run = copyRun();
+    lab::TransferOptions options;
+    options.method = method;
+    lab::TransferOutcome out;
+    std::string error;
+    ASSERT_TRUE(lab::runTransfer(run, *room_, target, unseen, options, dir.string(), out, error))
+        << error;
+    EXPECT_TRUE(fs::exists(dir / "transfer" / "agent.bin"));
+    EXPECT_TRUE(fs::exists(dir / "scratch" / "eval.csv"));
+    EXPECT_LT(out.zeroShot.collisionRate, out.untrained.collisionRate);
+    EXPECT_EQ(out.transfer.episodes.size(), 200u);
+    EXPECT_EQ(out.scratch.episodes.size(), 200u);
+    // Scratch starts untrained: its first evaluation is the untrained agent's.
+    EXPECT_EQ(out.scratch.evals.front().collisionRate, out.untrained.collisionRate);
+    std::ifstream in(dir / "transfer.json");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    auto j = nlohmann::json::parse(ss.str());
+    EXPECT_EQ(j["method"], method);
+    EXPECT_EQ(j["zero_shot"]["transferred"]["collision_rate"].get<double>(),
+              out.zeroShot.collisionRate);
+    EXPECT_EQ(j["zero_shot"]["untrained"]["collision_rate"].get<double>(),
+              out.untrained.collisionRate);
+    EXPECT_EQ(j["episodes_to_80"]["transfer"].get<int>(), out.transferTo80);
+    EXPECT_EQ(j["episodes_to_80"]["scratch"].get<int>(), out.scratchTo80);
+    fs::remove_all(dir);
+  }
+}
+
+// SITSA's Theta through the session hook: the agent stores non-decision observations with
+// their task part dropped, and fewer distinct observations than without Theta.
+TEST_F(Transfer, SessionAppliesTheObservationTransform) {
+  engine::Map unseen = loadMap(kUnseen);
+  lab::TrainConfig c = smallConfig(kUnseen);
+  c.episodes = 300;
+  std::string error;
+  auto plain = lab::Session::create(unseen, c, error);
+  auto sitsa = lab::Session::create(unseen, c, error);
+  ASSERT_TRUE(plain && sitsa) << error;
+  auto theta = std::make_shared<const rl::SitsaTransform>(
+      sitsa->observer().schema(), rl::computeApsst(session_->agent()));
+  sitsa->setObservationTransform(theta);
+  lab::train(*plain);
+  lab::train(*sitsa);
+  const rl::Agent& agent = sitsa->agent();
+  const rl::Schema& schema = agent.schema();
+  size_t dropped = 0;
+  for (size_t i = 0; i < agent.learnedCount(); ++i) {
+    const rl::Observation& o = agent.learnedObservation(i);
+    if (theta->isDecisionState(o)) continue;
+    ++dropped;
+    for (int d : schema.taskDims) EXPECT_EQ(o.v[static_cast<size_t>(d)], rl::kBottom);
+  }
+  EXPECT_GT(dropped, 0u);
+  EXPECT_LT(agent.distinctObservations(), plain->agent().distinctObservations());
+}
+
+}  // namespace
