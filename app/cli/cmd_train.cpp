@@ -11,6 +11,7 @@
 #include "app/cli/common.h"
 #include "app/cli/progress.h"
 #include "app/lab/training.h"
+#include "app/lab/transfer.h"
 #include "engine/map/atomic_file.h"
 
 namespace fs = std::filesystem;
@@ -33,7 +34,7 @@ struct ConfigFlags {
     cmd->add_option("--config", configFile, "JSON file with any configuration fields");
     cmd->add_option("--map", map, "map file (default maps/office.json)");
     cmd->add_option("--repr", repr, "representation: le-rlpr, rlpr, task-space, point-landmarks, metric");
-    cmd->add_option("--method", method, "auto, tstc, plain or tiles");
+    cmd->add_option("--method", method, "auto, tstc, plain or tiles (train: also sitsa)");
     cmd->add_option("--seed", seed, "seed of the run");
     cmd->add_option("--episodes", episodes, "training episodes");
     cmd->add_option("--set", sets, "PATH=VALUE: set any configuration field (repeatable)");
@@ -80,8 +81,18 @@ std::string defaultOut(const lab::TrainConfig& c) {
 }
 
 void runTrain(const ConfigFlags& flags, std::string out, int runs, int threads, bool quiet,
-              bool force) {
-  lab::TrainConfig c = flags.build();
+              bool force, const std::string& init, const std::string& from) {
+  // Reuse of an earlier run (book ch. 5): --init apsst and/or --method sitsa with --from DIR.
+  lab::ReuseOptions reuse;
+  reuse.from = from;
+  reuse.initApsst = init == "apsst";
+  reuse.sitsa = flags.method == "sitsa";
+  const bool reusing = reuse.initApsst || reuse.sitsa;
+  if (reusing == from.empty()) fail("--from DIR goes with --init apsst or --method sitsa");
+  if (reusing && runs > 1) fail("--from works with a single run (no --runs)");
+  ConfigFlags own = flags;
+  if (reuse.sitsa) own.method.clear();  // SITSA learns with the configured method on Theta(O)
+  lab::TrainConfig c = own.build();
   if (out.empty()) out = defaultOut(c);
   engine::Map map = loadMapOrFail(c.map);
   std::string error;
@@ -116,6 +127,8 @@ void runTrain(const ConfigFlags& flags, std::string out, int runs, int threads, 
   }
   auto session = lab::Session::create(map, c, error);
   if (!session) fail(error);
+  lab::ReuseReport reused;
+  if (reusing && !lab::applyReuse(*session, reuse, reused, error)) fail(error);
   Progress progress(bar, c.episodes);
   long actions = 0;
   double lastEval = 0.0;
@@ -132,8 +145,15 @@ void runTrain(const ConfigFlags& flags, std::string out, int runs, int threads, 
   });
   progress.finish();
   if (!lab::writeRunFolder(out, *session, result, error)) fail(error);
+  if (reusing && !engine::writeFileAtomic((fs::path(out) / "reuse.json").string(),
+                                          lab::reuseJson(reuse, reused), error))
+    fail(error);
   if (!quiet) {
     std::printf("%s\n", lab::summaryLine(result, session->config()).c_str());
+    if (reuse.sitsa)
+      std::printf("SITSA from %s: %zu non-decision structures; %zu distinct observations of "
+                  "Theta(O)\n",
+                  from.c_str(), reused.nonDecision, result.statesSeen);
     std::printf("wrote %s/{config.json,episodes.csv,eval.csv,agent.bin,agent.csv,summary.json}\n",
                 out.c_str());
   }
@@ -187,7 +207,12 @@ void addTrainCommands(CLI::App& app) {
   train->add_option("--threads", *threads, "parallel runs (default: cores)")->check(CLI::Range(1, 256));
   train->add_flag("--quiet", *quiet, "print nothing but errors");
   train->add_flag("--force", *force, "replace an existing run folder");
-  train->callback([=] { runTrain(*flags, *out, *runs, *threads, *quiet, *force); });
+  auto init = std::make_shared<std::string>();
+  auto from = std::make_shared<std::string>();
+  train->add_option("--init", *init, "apsst: seed the agent from --from's structure policy")
+      ->check(CLI::IsMember({"apsst"}));
+  train->add_option("--from", *from, "earlier run for --init apsst or --method sitsa");
+  train->callback([=] { runTrain(*flags, *out, *runs, *threads, *quiet, *force, *init, *from); });
 
   auto run = std::make_shared<std::string>();
   auto map = std::make_shared<std::string>();

@@ -255,4 +255,50 @@ bool runTransfer(LoadedRun& source, const engine::Map& sourceMap, const TrainCon
                                  error);
 }
 
+bool applyReuse(Session& session, const ReuseOptions& options, ReuseReport& report,
+                std::string& error) {
+  LoadedRun source;
+  if (!loadRunFolder(options.from, source, error)) return false;
+  engine::Map sourceMap;
+  if (!loadConfigMap(source.config.map, sourceMap, error)) return false;
+  std::string diff =
+      transferIncompatibility(source.config, sourceMap, session.config(), session.map());
+  if (!diff.empty()) {
+    error = "cannot reuse " + options.from + ": " + diff;
+    return false;
+  }
+  if (source.agent->method() == rl::Method::kTiles) {
+    error = "cannot reuse " + options.from + ": it learned with tiles (no observations)";
+    return false;
+  }
+  rl::ApsstResult apsst = rl::computeApsst(*source.agent);
+  report.sourceStructures = apsst.structures.size();
+  report.sourceConf = apsst.conf;
+  if (options.initApsst && !rl::initFromStructure(session.agent(), apsst, options.apsst)) {
+    error = "cannot seed method " + session.config().agent.method + " from structure statistics";
+    return false;
+  }
+  if (options.sitsa) {
+    auto theta = std::make_shared<const rl::SitsaTransform>(session.observer().schema(), apsst,
+                                                            options.sitsaConfig);
+    report.nonDecision = theta->nonDecision().size();
+    session.setObservationTransform(std::move(theta));
+  }
+  return true;
+}
+
+std::string reuseJson(const ReuseOptions& options, const ReuseReport& report) {
+  nlohmann::ordered_json j;
+  j["from"] = options.from;
+  j["init"] = options.initApsst ? "apsst" : "none";
+  j["sitsa"] = options.sitsa;
+  j["seed_scale"] = options.apsst.seedScale;
+  j["cert_threshold"] = options.sitsaConfig.certThreshold;
+  j["min_samples"] = options.sitsaConfig.minSamples;
+  j["source_structures"] = report.sourceStructures;
+  j["source_conf"] = report.sourceConf;
+  j["non_decision_structures"] = report.nonDecision;
+  return j.dump(2) + "\n";
+}
+
 }  // namespace lab

@@ -69,6 +69,30 @@ bool runTransfer(LoadedRun& source, const engine::Map& sourceMap, const TrainCon
                  const engine::Map& targetMap, const TransferOptions& options,
                  const std::string& outDir, TransferOutcome& out, std::string& error);
 
+/// How a new training run reuses an earlier one (train --init apsst / --method sitsa --from DIR).
+struct ReuseOptions {
+  std::string from;         ///< the earlier run folder
+  bool initApsst = false;   ///< seed the new agent with initFromStructure (book 5.4)
+  bool sitsa = false;       ///< learn on Theta(O) built from the earlier run's APSST (book 5.6)
+  rl::ApsstConfig apsst;    ///< seeding scale
+  rl::SitsaConfig sitsaConfig;  ///< theta_cert, n_min
+};
+
+/// What reuse did, for the report and reuse.json.
+struct ReuseReport {
+  size_t sourceStructures = 0;  ///< structures with APSST statistics in the earlier run
+  size_t nonDecision = 0;       ///< |O_NDesc| (sitsa)
+  double sourceConf = 0.0;      ///< Conf of the earlier run
+};
+
+/// Applies `options` to a fresh session (before training): loads the earlier run, checks that
+/// it is compatible (transferIncompatibility), seeds the agent and/or sets Theta.
+bool applyReuse(Session& session, const ReuseOptions& options, ReuseReport& report,
+                std::string& error);
+
+/// reuse.json text for a run folder: the options and the report.
+std::string reuseJson(const ReuseOptions& options, const ReuseReport& report);
+
 /// First evaluation episode with success rate >= `level`, -1 if none.
 int episodesTo(const std::vector<EvalRecord>& evals, double level);
 

@@ -42,9 +42,14 @@ class Transfer : public ::testing::Test {
     room_ = new engine::Map(loadMap(kRoom));
     session_ = lab::Session::create(*room_, smallConfig(kRoom), error).release();
     ASSERT_NE(session_, nullptr) << error;
-    lab::train(*session_);
+    lab::TrainResult result = lab::train(*session_);
+    runDir_ = new std::string((fs::temp_directory_path() / "rlpr_transfer_source").string());
+    ASSERT_TRUE(lab::prepareRunFolder(*runDir_, true, error)) << error;
+    ASSERT_TRUE(lab::writeRunFolder(*runDir_, *session_, result, error)) << error;
   }
   static void TearDownTestSuite() {
+    fs::remove_all(*runDir_);
+    delete runDir_;
     delete session_;
     delete room_;
   }
@@ -56,7 +61,9 @@ class Transfer : public ::testing::Test {
   }
   static engine::Map* room_;
   static lab::Session* session_;
+  static std::string* runDir_;
 };
+std::string* Transfer::runDir_ = nullptr;
 engine::Map* Transfer::room_ = nullptr;
 lab::Session* Transfer::session_ = nullptr;
 
@@ -251,6 +258,59 @@ TEST_F(Transfer, SessionAppliesTheObservationTransform) {
   }
   EXPECT_GT(dropped, 0u);
   EXPECT_LT(agent.distinctObservations(), plain->agent().distinctObservations());
+}
+
+// train --init apsst --from DIR: the seeded agent avoids walls in the unseen room before learning.
+TEST_F(Transfer, ReuseSeedsTheAgentFromARunFolder) {
+  engine::Map unseen = loadMap(kUnseen);
+  std::string error;
+  auto seeded = lab::Session::create(unseen, smallConfig(kUnseen), error);
+  auto fresh = lab::Session::create(unseen, smallConfig(kUnseen), error);
+  ASSERT_TRUE(seeded && fresh) << error;
+  lab::ReuseOptions options;
+  options.from = *runDir_;
+  options.initApsst = true;
+  lab::ReuseReport report;
+  ASSERT_TRUE(lab::applyReuse(*seeded, options, report, error)) << error;
+  EXPECT_EQ(report.sourceStructures, rl::computeApsst(session_->agent()).structures.size());
+  EXPECT_EQ(report.nonDecision, 0u);
+  lab::EvalRecord a = seeded->evaluate(seeded->testStarts());
+  lab::EvalRecord b = fresh->evaluate(fresh->testStarts());
+  EXPECT_LT(a.collisionRate, 0.5 * b.collisionRate);
+  auto j = nlohmann::json::parse(lab::reuseJson(options, report));
+  EXPECT_EQ(j["init"], "apsst");
+  EXPECT_EQ(j["from"], *runDir_);
+}
+
+// train --method sitsa --from DIR sets Theta; an incompatible map is refused with the reason.
+TEST_F(Transfer, ReuseSetsSitsaAndRefusesIncompatibleMaps) {
+  engine::Map unseen = loadMap(kUnseen);
+  std::string error;
+  auto s = lab::Session::create(unseen, smallConfig(kUnseen), error);
+  ASSERT_TRUE(s) << error;
+  lab::ReuseOptions options;
+  options.from = *runDir_;
+  options.sitsa = true;
+  lab::ReuseReport report;
+  ASSERT_TRUE(lab::applyReuse(*s, options, report, error)) << error;
+  EXPECT_EQ(report.nonDecision, lab::analyzeAgent(session_->agent()).nonDecision);
+  rl::SitsaTransform theta(s->observer().schema(), rl::computeApsst(session_->agent()));
+  // The first learning episodes already see Theta(O): every stored observation is a fixed point.
+  for (int k = 0; k < 5; ++k) s->trainEpisode();
+  size_t nonDecision = 0;
+  for (size_t i = 0; i < s->agent().learnedCount(); ++i) {
+    const rl::Observation& o = s->agent().learnedObservation(i);
+    EXPECT_TRUE(theta.apply(o) == o);
+    if (!theta.isDecisionState(o)) ++nonDecision;
+  }
+  EXPECT_GT(nonDecision, 0u);
+
+  engine::Map five = loadMap(kFiveColours);
+  auto bad = lab::Session::create(five, smallConfig(kFiveColours), error);
+  ASSERT_TRUE(bad) << error;
+  EXPECT_FALSE(lab::applyReuse(*bad, options, report, error));
+  EXPECT_EQ(error.rfind("cannot reuse " + *runDir_ + ": different palette sizes: ", 0), 0u)
+      << error;
 }
 
 }  // namespace
