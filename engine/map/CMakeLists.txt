@@ -15,3 +15,7 @@ rlpr_library(engine_map SOURCES ${ENGINE_MAP_SOURCES} DEPS Eigen3::Eigen)
 # nlohmann-json and libpng are implementation details: no public header includes them.
 target_link_libraries(engine_map PRIVATE nlohmann_json::nlohmann_json PNG::PNG)
 
+# engine_mesh: floor plans as 3D meshes through assimp (export of extruded walls, slice import);
+# a library of its own so that only its users link assimp.
+rlpr_library(engine_mesh SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/mesh_io.cpp DEPS engine_map)
+target_link_libraries(engine_mesh PRIVATE assimp::assimp)

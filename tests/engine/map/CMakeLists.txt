@@ -11,3 +11,5 @@ rlpr_test(engine_map_tests
     ${CMAKE_CURRENT_SOURCE_DIR}/svg_export_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/wall_extraction_test.cpp
   DEPS engine_map nlohmann_json::nlohmann_json)
+# engine_mesh (assimp): export of extruded walls, slice import
+rlpr_test(engine_mesh_io_tests SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/mesh_io_test.cpp DEPS engine_mesh)
