@@ -1,0 +1,55 @@
+// rlpr-lab gui [MAP]: the editor and live view in a window, with flags for automation
+// (screenshots under Xvfb, the frame-rate benchmark).
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+
+#include "app/cli/commands.h"
+#include "app/gui/gui_main.h"
+
+namespace cli {
+
+void addGuiCommand(CLI::App& app) {
+  auto o = std::make_shared<gui::GuiOptions>();
+  auto size = std::make_shared<std::string>("1280x800");
+  CLI::App* cmd = app.add_subcommand("gui", "Open the map editor and live view (needs a display)");
+  cmd->add_option("map", o->mapPath, "Map file to open (default: a new map)");
+  cmd->add_option("--screenshot", o->screenshot,
+                  "Write the window (after ImGui) to this PNG after --frames frames and exit");
+  cmd->add_option("--frames", o->frames, "Frames to run before the screenshot or exit (0: until closed)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--seconds", o->seconds,
+                  "Run at least this long (wall time) before the screenshot or exit")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--panel", o->panel, "Side panel to show: live, observation, problems, views")
+      ->check(CLI::IsMember({"live", "observation", "problems", "views"}));
+  cmd->add_option("--benchmark-seconds", o->benchmarkSeconds,
+                  "Train at full speed for N seconds (after a 1 s warm-up, vsync off) and print "
+                  "the window's frames/s and the training actions/s")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--train", o->train, "Start live training at once");
+  cmd->add_option("--preset", o->preset,
+                  "Classroom preset: le-rlpr-explained, tstc-vs-plain, q-field, le-rlpr-vs-metric");
+  cmd->add_option("--ui-scale", o->uiScale, "UI scale (fonts, widgets, view lines)")
+      ->check(CLI::Range(0.5f, 4.0f));
+  cmd->add_option("--size", *size, "Window size WIDTHxHEIGHT in screen coordinates");
+  cmd->add_option("--captures", o->captureDir, "Folder for screenshots (F12) and videos");
+  cmd->add_option("--repr", o->repr, "Representation of the live view");
+  cmd->add_option("--method", o->method, "Learner of the live view: auto, tstc, plain, tiles");
+  cmd->add_option("--seed", o->seed, "Seed of the live training run");
+  auto noVsync = std::make_shared<bool>(false);
+  cmd->add_flag("--no-vsync", *noVsync, "Do not wait for vertical sync");
+  cmd->callback([o, size, noVsync] {
+    o->vsync = !*noVsync;
+    if (std::sscanf(size->c_str(), "%dx%d", &o->width, &o->height) != 2 || o->width < 320 ||
+        o->height < 240) {
+      std::fprintf(stderr, "rlpr-lab: --size: expected WIDTHxHEIGHT of at least 320x240, got '%s'\n",
+                   size->c_str());
+      std::exit(2);
+    }
+    int code = gui::runGui(*o);
+    if (code != 0) std::exit(code);
+  });
+}
+
+}  // namespace cli

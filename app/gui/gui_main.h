@@ -1,0 +1,38 @@
+// The windowed face of rlpr-lab: a GLFW window running EditorApp, plus automation flags for
+// screenshots and a benchmark. No ImGui or GLFW types here: the CLI includes this header.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace gui {
+
+/// What `rlpr-lab gui` was asked to do.
+struct GuiOptions {
+  std::string mapPath;            ///< map to open ("" = new map)
+  std::string screenshot;         ///< write the window to this PNG after `frames` frames, exit
+  int frames = 0;                 ///< frames to run (0 = until the window is closed)
+  double seconds = 0.0;           ///< ... and at least this much wall time (live training)
+  std::string panel;              ///< side panel to show: live, observation, problems, views
+  double benchmarkSeconds = 0.0;  ///< > 0: train at full speed this long, print frames/s, exit
+  bool train = false;             ///< start training at once
+  std::string preset;             ///< classroom preset to apply
+  float uiScale = 1.0f;
+  int width = 1280;               ///< window size, screen coordinates
+  int height = 800;
+  bool vsync = true;              ///< off for the benchmark (measures what the window can do)
+  std::string captureDir = "captures";
+  std::string repr = "le-rlpr";   ///< live view representation
+  std::string method = "auto";
+  uint64_t seed = 1;
+};
+
+/// True if a display is there: DISPLAY or WAYLAND_DISPLAY is set and GLFW initialises.
+/// Otherwise false with the reason in `why`.
+bool displayAvailable(std::string& why);
+
+/// Opens the window and runs the editor until it is closed (or the automation ends); returns
+/// the process exit code. Errors go to stderr; the benchmark prints its numbers to stdout.
+int runGui(const GuiOptions& options);
+
+}  // namespace gui

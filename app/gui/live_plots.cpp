@@ -1,0 +1,117 @@
+#include "app/gui/live_plots.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "app/lab/views/plot_view.h"
+#include "imgui.h"
+
+namespace gui {
+
+namespace {
+
+// The panel is narrow: plot text smaller than the map's so that tick labels do not collide.
+constexpr float kPlotScale = 0.72f;
+
+// A moving average of value(record) over `window` episodes, at most maxPoints points.
+lab::views::Series movingAverage(const std::vector<lab::EpisodeRecord>& eps, const std::string& label,
+                                 int window, int maxPoints,
+                                 double (*value)(const lab::EpisodeRecord&)) {
+  lab::views::Series s;
+  s.label = label;
+  const size_t n = eps.size();
+  if (n == 0) return s;
+  std::vector<double> prefix(n + 1, 0.0);
+  for (size_t i = 0; i < n; ++i) prefix[i + 1] = prefix[i] + value(eps[i]);
+  size_t step = std::max<size_t>(1, (n + static_cast<size_t>(maxPoints) - 1) /
+                                        static_cast<size_t>(maxPoints));
+  for (size_t end = std::min(n, step); ; end = std::min(n, end + step)) {
+    size_t w = std::min(end, static_cast<size_t>(std::max(1, window)));
+    s.x.push_back(eps[end - 1].episode);
+    s.y.push_back((prefix[end] - prefix[end - w]) / static_cast<double>(w));
+    if (end == n) break;
+  }
+  return s;
+}
+
+}  // namespace
+
+std::vector<lab::views::Plot> livePlots(const std::vector<PlotRun>& runs,
+                                        const LivePlotsConfig& config) {
+  struct Metric {
+    const char* title;
+    const char* yLabel;
+    bool rate;
+    double (*value)(const lab::EpisodeRecord&);
+  };
+  const Metric metrics[] = {
+      {"success (moving average)", "success rate", true,
+       [](const lab::EpisodeRecord& r) { return r.success ? 1.0 : 0.0; }},
+      {"steps per episode", "steps", false,
+       [](const lab::EpisodeRecord& r) { return static_cast<double>(r.steps); }},
+      {"return per episode", "return", false, [](const lab::EpisodeRecord& r) { return r.ret; }},
+      {"distinct observations", "observations", false,
+       [](const lab::EpisodeRecord& r) { return static_cast<double>(r.statesSeen); }},
+  };
+  std::vector<lab::views::Plot> plots;
+  for (const Metric& m : metrics) {
+    lab::views::Plot p;
+    p.title = m.title;
+    p.yLabel = m.yLabel;
+    p.unitRange = m.rate;
+    // Observations seen is a running count: no averaging.
+    int window = std::string(m.yLabel) == "observations" ? 1 : config.window;
+    for (const PlotRun& r : runs)
+      if (r.episodes != nullptr && !r.episodes->empty())
+        p.series.push_back(movingAverage(*r.episodes, r.label, window, config.maxPoints, m.value));
+    plots.push_back(std::move(p));
+  }
+  return plots;
+}
+
+LivePlots::LivePlots(const LivePlotsConfig& config) : config_(config) {}
+LivePlots::~LivePlots() = default;
+
+bool LivePlots::init(std::string& error) {
+  engine::RendererConfig rc;
+  rc.samples = 0;
+  renderer_ = std::make_unique<engine::Renderer>(rc);
+  return renderer_->init(error);
+}
+
+void LivePlots::show(const std::vector<PlotRun>& runs, float width, float pixelScale,
+                     const lab::views::ViewStyle& style, double now) {
+  size_t total = 0;
+  for (const PlotRun& r : runs)
+    if (r.episodes) total += r.episodes->size();
+  if (total == 0) {
+    ImGui::TextDisabled("No finished episodes yet.");
+    return;
+  }
+  const int w = std::max(1, static_cast<int>(std::lround(width * pixelScale)));
+  const int plotH = static_cast<int>(std::lround(0.62 * w));
+  const int h = 4 * plotH;
+  bool stale = total != drawnEpisodes_ || w != drawnWidth_;
+  if (stale && (now - drawnAt_ >= config_.refreshSeconds || w != drawnWidth_)) {
+    lab::views::ViewStyle s = style;
+    s.scale = style.scale * kPlotScale;
+    engine::DrawList list;
+    list.setSpace(engine::Space::kScreen);
+    std::vector<lab::views::Plot> plots = livePlots(runs, config_);
+    for (size_t i = 0; i < plots.size(); ++i) {
+      engine::Vec2 a(0.0, static_cast<double>(plotH) * static_cast<double>(i));
+      lab::views::drawPlot(plots[i], a, a + engine::Vec2(w, plotH), s, list);
+    }
+    renderer_->resize(w, h);
+    engine::Camera cam(engine::Vec2::Zero(), 1.0, w, h);
+    renderer_->render(list, cam, s.background);
+    drawnEpisodes_ = total;
+    drawnWidth_ = w;
+    drawnAt_ = now;
+    height_ = static_cast<float>(h) / pixelScale;
+  }
+  ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(renderer_->framebufferTexture())),
+               ImVec2(width, height_));
+}
+
+}  // namespace gui

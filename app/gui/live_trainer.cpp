@@ -1,0 +1,404 @@
+#include "app/gui/live_trainer.h"
+
+#include <chrono>
+#include <random>
+
+#include "engine/sim/world.h"
+
+namespace gui {
+
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double secondsSince(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+}  // namespace
+
+// State only the worker thread touches.
+struct LiveTrainer::Work {
+  engine::Map map;
+  lab::TrainConfig config;
+  std::unique_ptr<lab::Session> session;
+  std::unique_ptr<engine::World> handWorld;  // moves the robot for hand driving
+  std::mt19937_64 handRng{1};
+  uint64_t generation = 0;
+  std::string error;
+  std::string notice;
+  std::string videoPath;
+  bool busy = false;
+  bool needBegin = true;  // the next training action starts a new learning episode
+  // The shown pose when inspecting or driving by hand.
+  bool probe = false;
+  engine::Pose probePose;
+  bool probeCollision = false;
+  lab::views::Trail trail;
+  // Statistics.
+  long actions = 0;
+  int episodeSteps = 0;
+  double episodeReturn = 0.0;
+  double episodeEpsilon = 0.0;
+  int lastAction = -1;
+  std::vector<lab::EpisodeRecord> finished;
+  Clock::time_point started = Clock::now();
+  Clock::time_point lastPublish;
+  Clock::time_point rateStart = Clock::now();
+  long rateActions = 0;
+  double rate = 0.0;
+  bool running = false;
+  // The Q field and what it was sampled from.
+  std::shared_ptr<const lab::views::QField> field;
+  int fieldEpisodes = -1;
+  size_t fieldStates = 0;
+  bool fieldProbe = false;
+  Clock::time_point fieldTime;
+};
+
+LiveTrainer::LiveTrainer(const engine::Map& map, const lab::TrainConfig& config,
+                         const LiveConfig& live)
+    : live_(live), map_(map), config_(config) {
+  thread_ = std::thread([this] { run(); });
+}
+
+LiveTrainer::~LiveTrainer() {
+  {
+    std::lock_guard<std::mutex> lk(mutex_);
+    quit_ = true;
+  }
+  wake_.notify_all();
+  thread_.join();
+}
+
+void LiveTrainer::setRunning(bool on) {
+  std::lock_guard<std::mutex> lk(mutex_);
+  running_ = on;
+  credits_ = 0;
+  wake_.notify_all();
+}
+
+void LiveTrainer::setSpeed(int actionsPerFrame) {
+  std::lock_guard<std::mutex> lk(mutex_);
+  speed_ = std::max(0, actionsPerFrame);
+  credits_ = 0;
+  wake_.notify_all();
+}
+
+void LiveTrainer::frameTick() {
+  std::lock_guard<std::mutex> lk(mutex_);
+  if (!running_ || speed_ == 0) return;
+  credits_ = std::min<long>(credits_ + speed_, static_cast<long>(speed_) * live_.maxCreditFrames);
+  wake_.notify_all();
+}
+
+void LiveTrainer::step(int n) {
+  std::lock_guard<std::mutex> lk(mutex_);
+  steps_ += std::max(0, n);
+  wake_.notify_all();
+}
+
+void LiveTrainer::reset() {
+  std::lock_guard<std::mutex> lk(mutex_);
+  rebuild_ = true;
+  rebuildNotice_ = "reset: a new agent";
+  wake_.notify_all();
+}
+
+void LiveTrainer::setMap(const engine::Map& map) {
+  std::lock_guard<std::mutex> lk(mutex_);
+  map_ = map;
+  rebuild_ = true;
+  rebuildNotice_ = "the map was edited: training restarted";
+  wake_.notify_all();
+}
+
+void LiveTrainer::setConfig(const lab::TrainConfig& config) {
+  std::lock_guard<std::mutex> lk(mutex_);
+  config_ = config;
+  rebuild_ = true;
+  rebuildNotice_ = "new settings: training restarted";
+  wake_.notify_all();
+}
+
+void LiveTrainer::drive(int action) {
+  std::lock_guard<std::mutex> lk(mutex_);
+  running_ = false;
+  drives_.push_back(action);
+  wake_.notify_all();
+}
+
+void LiveTrainer::inspect(const engine::Pose& pose) {
+  std::lock_guard<std::mutex> lk(mutex_);
+  running_ = false;
+  drives_.clear();
+  inspect_ = pose;
+  wake_.notify_all();
+}
+
+void LiveTrainer::wantField(bool on) {
+  std::lock_guard<std::mutex> lk(mutex_);
+  if (wantField_ == on) return;
+  wantField_ = on;
+  wake_.notify_all();
+}
+
+void LiveTrainer::recordVideo(const std::string& path, const lab::VideoExportConfig& config) {
+  std::lock_guard<std::mutex> lk(mutex_);
+  video_ = std::make_pair(path, config);
+  wake_.notify_all();
+}
+
+bool LiveTrainer::snapshot(LiveSnapshot& out) const {
+  std::lock_guard<std::mutex> lk(mutex_);
+  if (published_.serial == out.serial) return false;
+  out = published_;
+  return true;
+}
+
+void LiveTrainer::takeEpisodes(std::vector<lab::EpisodeRecord>& out) {
+  std::lock_guard<std::mutex> lk(mutex_);
+  out.insert(out.end(), pending_.begin(), pending_.end());
+  pending_.clear();
+}
+
+bool LiveTrainer::update(LiveSnapshot& out, std::vector<lab::EpisodeRecord>& history) {
+  std::lock_guard<std::mutex> lk(mutex_);
+  if (published_.generation != out.generation) history.clear();
+  history.insert(history.end(), pending_.begin(), pending_.end());
+  pending_.clear();
+  if (published_.serial == out.serial) return false;
+  out = published_;
+  return true;
+}
+
+lab::TrainConfig LiveTrainer::config() const {
+  std::lock_guard<std::mutex> lk(mutex_);
+  return config_;
+}
+
+void LiveTrainer::run() {
+  Work w;
+  std::unique_lock<std::mutex> lk(mutex_);
+  while (!quit_) {
+    if (rebuild_) {
+      rebuild_ = false;
+      w.map = map_;
+      w.config = config_;
+      w.notice = rebuildNotice_;
+      pending_.clear();  // records of the old run must not reach the new one's plots
+      lk.unlock();
+      rebuild(w);
+      publish(w, true);
+      lk.lock();
+      continue;
+    }
+    // Take the commands.
+    std::vector<int> drives;
+    drives.swap(drives_);
+    std::optional<engine::Pose> inspect = inspect_;
+    inspect_.reset();
+    auto video = std::move(video_);
+    video_.reset();
+    long budget = steps_;
+    steps_ = 0;
+    w.running = running_ && w.session;
+    if (w.running) {
+      if (speed_ == 0) {
+        budget = -1;
+      } else {
+        budget += credits_;
+        credits_ = 0;
+      }
+    }
+    bool field = wantField_ && w.session &&
+                 (!w.field || w.fieldProbe != w.probe ||
+                  ((w.fieldEpisodes != w.session->episodesDone() ||
+                    w.fieldStates != w.session->agent().distinctObservations()) &&
+                   secondsSince(w.fieldTime) >= live_.qFieldSeconds));
+    bool idle = drives.empty() && !inspect && !video && budget == 0 && !field;
+    if (idle) {
+      // Publish once more when stopping so the rate reads 0, then sleep until a command.
+      if (w.rate != 0.0) {
+        lk.unlock();
+        publish(w, true);
+        lk.lock();
+        continue;
+      }
+      wake_.wait(lk);
+      continue;
+    }
+    lk.unlock();
+    if (inspect && w.session) {
+      w.probe = true;
+      w.probePose = *inspect;
+      w.probeCollision = false;
+      w.trail.beginEpisode(engine::Vec2(inspect->x, inspect->y));
+    }
+    for (int a : drives) probeAction(w, a);
+    if (video && w.session) {
+      w.busy = true;
+      publish(w, true);
+      lab::VideoExportResult result;
+      std::string error;
+      if (lab::exportVideo(*w.session, video->second, video->first, result, error)) {
+        w.videoPath = video->first;
+        w.notice = "video written: " + video->first + " (" + std::to_string(result.frames) +
+                   " frames)";
+      } else {
+        w.notice = "video failed: " + error;
+      }
+      w.busy = false;
+      w.needBegin = true;
+    }
+    if (budget != 0 && w.session) trainSome(w, budget);
+    if (field) {
+      auto f = std::make_shared<lab::views::QField>();
+      lab::views::sampleQField(*w.session, live_.field, *f);
+      w.field = std::move(f);
+      w.fieldEpisodes = w.session->episodesDone();
+      w.fieldStates = w.session->agent().distinctObservations();
+      w.fieldProbe = w.probe;
+      w.fieldTime = Clock::now();
+    }
+    publish(w, budget >= 0);
+    lk.lock();
+  }
+}
+
+void LiveTrainer::rebuild(Work& w) {
+  w.session.reset();
+  w.error.clear();
+  w.session = lab::Session::create(w.map, w.config, w.error);
+  w.handWorld = std::make_unique<engine::World>(w.map, w.config.motion);
+  w.handRng.seed(w.config.seed ^ 0x4a9d);
+  ++w.generation;
+  w.needBegin = true;
+  w.probe = false;
+  w.probeCollision = false;
+  w.trail = lab::views::Trail(live_.trail);
+  w.actions = 0;
+  w.episodeSteps = 0;
+  w.episodeReturn = 0.0;
+  w.lastAction = -1;
+  w.finished.clear();
+  w.started = Clock::now();
+  w.rateStart = w.started;
+  w.rateActions = 0;
+  w.rate = 0.0;
+  w.field.reset();
+  w.fieldEpisodes = -1;
+}
+
+void LiveTrainer::trainSome(Work& w, long budget) {
+  lab::Session& s = *w.session;
+  w.probe = false;
+  const Clock::time_point deadline =
+      Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                         std::chrono::duration<double>(live_.publishSeconds));
+  for (long done = 0; budget < 0 || done < budget; ++done) {
+    if (w.needBegin || !s.inEpisode()) {
+      w.episodeEpsilon = s.agent().epsilon();
+      s.beginEpisode(true);
+      w.needBegin = false;
+      w.episodeSteps = 0;
+      w.episodeReturn = 0.0;
+      engine::Pose p = s.pose();
+      w.trail.beginEpisode(engine::Vec2(p.x, p.y));
+    }
+    lab::StepInfo info = s.stepEpisode();
+    ++w.actions;
+    ++w.episodeSteps;
+    w.episodeReturn += info.reward;
+    w.lastAction = info.action;
+    w.trail.add(engine::Vec2(info.after.x, info.after.y));
+    if (info.done()) {
+      lab::EpisodeRecord r;
+      r.episode = s.episodesDone();
+      r.ret = w.episodeReturn;
+      r.steps = w.episodeSteps;
+      r.success = info.goal;
+      r.collision = info.collision;
+      r.epsilon = w.episodeEpsilon;
+      r.statesSeen = s.agent().distinctObservations();
+      r.wallSeconds = secondsSince(w.started);
+      w.finished.push_back(r);
+    }
+    // At full speed look at the clock every 64 actions only: it is not free.
+    if (budget < 0 && (done & 63) == 63 && Clock::now() >= deadline) break;
+  }
+}
+
+void LiveTrainer::probeAction(Work& w, int action) {
+  if (!w.session || action < 0 || action >= engine::kNumActions) return;
+  if (!w.probe) {
+    w.probe = true;
+    w.probePose = w.session->pose();
+    w.trail.beginEpisode(engine::Vec2(w.probePose.x, w.probePose.y));
+  }
+  w.handWorld->setPose(w.probePose);
+  engine::StepResult r = w.handWorld->step(action, w.handRng);
+  w.probePose = r.after;
+  w.probeCollision = r.collision;
+  w.lastAction = action;
+  ++w.actions;
+  w.trail.add(engine::Vec2(r.after.x, r.after.y));
+}
+
+void LiveTrainer::publish(Work& w, bool force) {
+  Clock::time_point now = Clock::now();
+  double since = std::chrono::duration<double>(now - w.lastPublish).count();
+  if (!force && since < live_.publishSeconds) return;
+  w.lastPublish = now;
+  double windowSeconds = std::chrono::duration<double>(now - w.rateStart).count();
+  if (!w.running) {
+    w.rate = 0.0;
+    w.rateStart = now;
+    w.rateActions = w.actions;
+  } else if (windowSeconds >= live_.rateWindowSeconds) {
+    w.rate = static_cast<double>(w.actions - w.rateActions) / windowSeconds;
+    w.rateStart = now;
+    w.rateActions = w.actions;
+  }
+
+  LiveSnapshot s;
+  s.ready = w.session != nullptr;
+  s.error = w.error;
+  s.notice = w.notice;
+  s.running = w.running;
+  s.busy = w.busy;
+  s.actions = w.actions;
+  s.actionsPerSecond = w.rate;
+  s.episodeSteps = w.episodeSteps;
+  s.episodeReturn = w.episodeReturn;
+  s.probe = w.probe;
+  s.probeCollision = w.probeCollision;
+  s.trail = w.trail;
+  s.lastAction = w.lastAction;
+  s.field = w.field;
+  s.videoPath = w.videoPath;
+  s.repr = w.config.repr;
+  s.generation = w.generation;
+  if (w.session) {
+    const lab::Session& ses = *w.session;
+    s.method = ses.config().agent.method;
+    s.episodes = ses.episodesDone();
+    s.statesSeen = ses.agent().distinctObservations();
+    s.epsilon = ses.agent().epsilon();
+    s.schema = ses.observer().schema();
+    lab::views::captureScene(ses, w.probe ? w.probePose : ses.pose(), s.scene);
+    ses.agent().qValues(s.scene.observation, s.q.data());
+    s.known = ses.agent().known(s.scene.observation);
+    s.greedyAction = 0;
+    for (int a = 1; a < engine::kNumActions; ++a)
+      if (s.q[static_cast<size_t>(a)] > s.q[static_cast<size_t>(s.greedyAction)])
+        s.greedyAction = a;
+  }
+  std::lock_guard<std::mutex> lk(mutex_);
+  s.serial = published_.serial + 1;
+  published_ = std::move(s);
+  pending_.insert(pending_.end(), w.finished.begin(), w.finished.end());
+  w.finished.clear();
+}
+
+}  // namespace gui

@@ -1,0 +1,62 @@
+// A map viewport inside the ImGui layout: an invisible button that takes the mouse, a Renderer
+// whose framebuffer texture is shown there, zoom on the wheel about the cursor, pan with the
+// right or middle button, and the background image under the map.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "app/gui/background_image.h"
+#include "app/gui/tool.h"
+#include "engine/render/draw_list.h"
+#include "engine/render/renderer.h"
+
+namespace gui {
+
+/// Viewport settings (our choices).
+struct ViewportConfig {
+  double wheelZoom = 1.15;  ///< zoom factor per wheel step
+  int samples = 0;          ///< MSAA samples (0: off; edges are feathered, and MSAA doubles the
+                            ///< frame time on llvmpipe)
+};
+
+/// One viewport and its renderer.
+class MapViewport {
+ public:
+  explicit MapViewport(const ViewportConfig& config = {});
+  ~MapViewport();
+
+  /// Creates the renderer; needs the GUI's current GL context.
+  bool init(std::string& error);
+  /// Places the viewport (size in screen coordinates) at the ImGui cursor, applies zoom and pan
+  /// to `camera` (resized to the viewport), and returns what the mouse and keys did. `keys`
+  /// says whether keyboard input belongs to the map (no text field active).
+  ViewportInput interact(const char* id, float width, float height, float pixelScale,
+                         engine::Camera& camera, bool keys);
+  /// Renders `list` through `camera` into the framebuffer texture.
+  void render(const engine::DrawList& list, const engine::Camera& camera,
+              const engine::Color& clear);
+  /// Adds the background image (if any) and the rendered texture to the window's draw list.
+  /// `premultiplied`: the map was rendered over a transparent clear colour.
+  void show(const BackgroundImage* background, const engine::Camera& camera,
+            bool premultiplied) const;
+  /// Top-left corner of the viewport in window coordinates (last interact()).
+  Vec2 origin() const { return origin_; }
+  /// Size in screen coordinates (last interact()).
+  Vec2 size() const { return size_; }
+  /// Screen coordinates in the window of a world point.
+  Vec2 worldToWindow(const engine::Camera& camera, const Vec2& world) const;
+  /// The renderer (after init()).
+  engine::Renderer& renderer() { return *renderer_; }
+
+ private:
+  ViewportConfig config_;
+  std::unique_ptr<engine::Renderer> renderer_;
+  Vec2 origin_ = Vec2::Zero();
+  Vec2 size_ = Vec2::Zero();
+  float pixelScale_ = 1.0f;
+  bool pressed_ = false;  // the left button went down inside
+  Vec2 pressWorld_ = Vec2::Zero();
+};
+
+}  // namespace gui

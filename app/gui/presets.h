@@ -1,0 +1,40 @@
+// Classroom presets: one click loads a map, a representation and the views for a lecture demo.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "app/lab/views/frame.h"
+#include "engine/geom/geometry.h"
+
+namespace gui {
+
+/// One preset (our choices of what each demo shows).
+struct Preset {
+  std::string name;                    ///< id for --preset ("le-rlpr-explained")
+  std::string title;                   ///< menu text
+  std::string description;             ///< tooltip
+  std::string map = "maps/office.json";
+  std::string repr = "le-rlpr";
+  std::string method = "auto";
+  bool compare = false;                ///< a second run side by side
+  std::string compareRepr;
+  std::string compareMethod = "auto";
+  lab::views::ViewSet views;
+  bool train = false;                  ///< start training
+  int speed = 0;                       ///< actions per frame (0 = as fast as possible)
+  bool inspect = false;                ///< place the robot at `pose` and explain its observation
+  engine::Pose pose;                   ///< metres, radians
+  bool observationPanel = false;       ///< show the observation panel (else the live panel)
+  bool focus = false;                  ///< zoom to focusCenter instead of the whole map
+  engine::Vec2 focusCenter = engine::Vec2::Zero();  ///< metres
+  double focusWidth = 10.0;            ///< metres across the view
+};
+
+/// The shipped presets, in menu order.
+const std::vector<Preset>& presets();
+
+/// The preset called `name`, or nullptr.
+const Preset* findPreset(const std::string& name);
+
+}  // namespace gui

@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# Screenshots of the editor and of live training for docs/screenshots/, taken with rlpr-lab's
+# own automation flags (gui --screenshot/--frames/--seconds) in a virtual X server (Xvfb).
+# RLPR_LAB=path/to/rlpr-lab uses an existing binary; otherwise the release preset is built.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+command -v xvfb-run >/dev/null || { echo "screenshots: xvfb-run is missing (apt-get install xvfb xauth)"; exit 1; }
+BIN=${RLPR_LAB:-}
+if [ -z "$BIN" ]; then
+  cmake --preset release >/dev/null
+  cmake --build --preset release --target rlpr-lab
+  BIN=./build/release/rlpr-lab
+fi
+OUT=docs/screenshots
+mkdir -p "$OUT"
+TMP=$(mktemp -d)
+trap 'rm -rf "$TMP"' EXIT
+
+shot() {  # shot NAME ARGS...: one window, 1280x800, written to $OUT/NAME.png
+  local name=$1
+  shift
+  xvfb-run -a -s "-screen 0 1280x800x24" "$BIN" gui "$@" --captures "$TMP" \
+    --screenshot "$OUT/$name.png"
+}
+
+# The editor on the default map, and the same map with validation problems (no goal, a wall
+# through the start region) listed in the Problems panel and marked on the map.
+shot editor maps/office.json --frames 30
+python3 - "$TMP/broken.json" <<'PY'
+import json, sys
+m = json.load(open("maps/office.json"))
+m["name"] = "office-broken"
+m["goals"] = []
+m["starts"] = [{"polygon": [[1.0, 1.0], [3.5, 1.0], [3.5, 3.0], [1.0, 3.0]]}]
+m["walls"].append({"a": [0.5, 2.0], "b": [3.0, 2.0], "color": 0})
+open(sys.argv[1], "w").write(json.dumps(m, indent=2))
+PY
+shot problems "$TMP/broken.json" --panel problems --frames 30
+
+# The classroom presets: le-RLPR explained (the observation panel), live training with the
+# Q field, and TSTC against plain le-RLPR side by side, each after some training.
+shot le-rlpr-explained --preset le-rlpr-explained --frames 60
+shot live-training --preset q-field --seconds 45
+shot tstc-vs-plain --preset tstc-vs-plain --seconds 45
+echo "screenshots written to $OUT/"
+ls -l "$OUT"
