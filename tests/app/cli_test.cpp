@@ -12,14 +12,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Run {
+struct CmdResult {
   int code = 0;
   std::string out;  // stdout and stderr together
 };
 
-Run run(const std::string& args) {
+CmdResult run(const std::string& args) {
   std::string cmd = std::string(RLPR_CLI) + " " + args + " 2>&1";
-  Run r;
+  CmdResult r;
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return {-1, "popen failed"};
   std::array<char, 4096> buf;
@@ -47,7 +47,7 @@ class Cli : public ::testing::Test {
   }
   std::string trainSmall(const std::string& name, const std::string& extra = "") {
     std::string out = (dir_ / name).string();
-    Run r = run("train --map tests/app/data/small_room.json --episodes 300 --seed 3 "
+    CmdResult r = run("train --map tests/app/data/small_room.json --episodes 300 --seed 3 "
                 "--set eval.every=100 --set eval.starts=20 --quiet --out " + out + " " + extra);
     EXPECT_EQ(r.code, 0) << r.out;
     return out;
@@ -91,14 +91,14 @@ TEST_F(Cli, RerunningTheConfigReproducesTheRun) {
   auto cfg = nlohmann::ordered_json::parse(readAll(fs::path(a) / "config.json"));
   cfg.erase("rlpr_lab_version");
   std::ofstream((dir_ / "cfg.json")) << cfg.dump(2);
-  Run r = run("train --config " + (dir_ / "cfg.json").string() + " --quiet --out " + b);
+  CmdResult r = run("train --config " + (dir_ / "cfg.json").string() + " --quiet --out " + b);
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_EQ(readAll(fs::path(a) / "eval.csv"), readAll(fs::path(b) / "eval.csv"));
 }
 
 TEST_F(Cli, EvalReadsTheRun) {
   std::string out = trainSmall("run");
-  Run r = run("eval --run " + out + " --starts 10 --json");
+  CmdResult r = run("eval --run " + out + " --starts 10 --json");
   ASSERT_EQ(r.code, 0) << r.out;
   auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["starts"], 10);
@@ -109,7 +109,7 @@ TEST_F(Cli, EvalReadsTheRun) {
 TEST_F(Cli, RefusesToOverwriteARun) {
   std::string out = trainSmall("run");
   std::string before = readAll(fs::path(out) / "eval.csv");
-  Run r = run("train --map tests/app/data/small_room.json --episodes 5 --quiet --out " + out);
+  CmdResult r = run("train --map tests/app/data/small_room.json --episodes 5 --quiet --out " + out);
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.out.find("already holds a run"), std::string::npos) << r.out;
   EXPECT_EQ(readAll(fs::path(out) / "eval.csv"), before);
@@ -117,7 +117,7 @@ TEST_F(Cli, RefusesToOverwriteARun) {
 
 TEST_F(Cli, BadInputIsAClearError) {
   std::string out = (dir_ / "x").string();
-  Run r = run("train --repr coords --episodes 5 --quiet --out " + out);
+  CmdResult r = run("train --repr coords --episodes 5 --quiet --out " + out);
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.out.find("repr: 'coords' is not one of"), std::string::npos) << r.out;
   r = run("train --set agent.alpha=3 --episodes 5 --quiet --out " + out);
@@ -133,7 +133,7 @@ TEST_F(Cli, TruncatedTableIsRefused) {
   std::string out = trainSmall("run");
   fs::path bin = fs::path(out) / "agent.bin";
   fs::resize_file(bin, fs::file_size(bin) / 2);
-  Run r = run("eval --run " + out);
+  CmdResult r = run("eval --run " + out);
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.out.find("agent.bin"), std::string::npos) << r.out;
 }
@@ -144,13 +144,13 @@ TEST_F(Cli, RunOfAnotherVersionIsRefused) {
   auto j = nlohmann::ordered_json::parse(readAll(cfg));
   j["rlpr_lab_version"] = "0.0.1";
   std::ofstream(cfg) << j.dump(2);
-  Run r = run("eval --run " + out);
+  CmdResult r = run("eval --run " + out);
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.out.find("written by rlpr-lab 0.0.1"), std::string::npos) << r.out;
 }
 
 TEST_F(Cli, ObserveJsonHasTheTeachingKeys) {
-  Run r = run("observe --map tests/app/data/small_room.json --pose 1.0,1.0,0 --json");
+  CmdResult r = run("observe --map tests/app/data/small_room.json --pose 1.0,1.0,0 --json");
   ASSERT_EQ(r.code, 0) << r.out;
   auto j = nlohmann::json::parse(r.out);
   for (const char* k : {"colors", "rlpr", "observation", "state_id", "segments"})
@@ -163,14 +163,14 @@ TEST_F(Cli, ObserveJsonHasTheTeachingKeys) {
 }
 
 TEST_F(Cli, ObserveRejectsABadPose) {
-  Run r = run("observe --map tests/app/data/small_room.json --pose 1.0,abc,0");
+  CmdResult r = run("observe --map tests/app/data/small_room.json --pose 1.0,abc,0");
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.out.find("--pose: 'abc' is not a number"), std::string::npos) << r.out;
 }
 
 TEST_F(Cli, SeveralRunsWriteMeanAndSpread) {
   std::string out = (dir_ / "multi").string();
-  Run r = run("train --map tests/app/data/small_room.json --episodes 100 --seed 3 --runs 3 "
+  CmdResult r = run("train --map tests/app/data/small_room.json --episodes 100 --seed 3 --runs 3 "
               "--set eval.every=50 --set eval.starts=10 --quiet --out " + out);
   ASSERT_EQ(r.code, 0) << r.out;
   for (int i = 0; i < 3; ++i)
