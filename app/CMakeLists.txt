@@ -6,6 +6,19 @@ set(LAB_SOURCES
   app/lab/session.cpp
   app/lab/training.cpp
   app/lab/transfer.cpp
+  app/lab/video_export.cpp
+  app/lab/views/frame.cpp
+  app/lab/views/map_view.cpp
+  app/lab/views/offscreen.cpp
+  app/lab/views/perception_view.cpp
+  app/lab/views/plot_data.cpp
+  app/lab/views/plot_view.cpp
+  app/lab/views/qfield.cpp
+  app/lab/views/qfield_view.cpp
+  app/lab/views/rlpr_view.cpp
+  app/lab/views/robot_view.cpp
+  app/lab/views/scene.cpp
+  app/lab/views/view_common.cpp
 )
 list(TRANSFORM LAB_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/)
 rlpr_library(lab SOURCES ${LAB_SOURCES} DEPS rl engine nlohmann_json::nlohmann_json Threads::Threads)
@@ -19,12 +32,30 @@ set(CLI_SOURCES
   app/cli/progress.cpp
   app/cli/cmd_train.cpp
   app/cli/cmd_observe.cpp
+  app/cli/cmd_demo.cpp
   app/cli/cmd_map.cpp
   app/cli/cmd_simulate.cpp
   app/cli/cmd_transfer.cpp
+  app/cli/cmd_render.cpp
 )
 list(TRANSFORM CLI_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/)
 add_executable(rlpr-lab ${CLI_SOURCES})
 target_link_libraries(rlpr-lab PRIVATE lab CLI11::CLI11 rlpr_warnings)
 target_compile_definitions(rlpr-lab PRIVATE RLPR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(rlpr-lab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# gui: the ImGui editor and live view (the only code that includes ImGui or GLFW).
+set(GUI_SOURCES
+  background_image.cpp document.cpp edit_history.cpp editor_app.cpp editor_files.cpp
+  editor_live.cpp editor_menus.cpp file_browser.cpp glfw_input.cpp gui_command.cpp gui_main.cpp
+  headless_host.cpp imgui_layer.cpp live_plots.cpp live_trainer.cpp map_edit.cpp map_viewport.cpp
+  observation_panel.cpp presets.cpp recent_files.cpp snapping.cpp tool.cpp tool_calibrate.cpp
+  tool_common.cpp tool_door.cpp tool_inspect.cpp tool_paint.cpp tool_region.cpp tool_select.cpp
+  tool_wall.cpp
+)
+list(TRANSFORM GUI_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/app/gui/)
+rlpr_library(gui SOURCES ${GUI_SOURCES}
+  DEPS lab engine_mesh PkgConfig::IMGUI glfw OpenGL::OpenGL OpenGL::EGL CLI11::CLI11)
+target_link_libraries(gui PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(gui PRIVATE RLPR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(rlpr-lab PRIVATE gui)

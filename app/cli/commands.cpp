@@ -6,8 +6,11 @@ void addCommands(CLI::App& app) {
   addMapCommands(app);
   addTrainCommands(app);
   addObserveCommand(app);
+  addDemoCommand(app);
   addSimulateCommand(app);
   addTransferCommands(app);
+  addRenderCommands(app);
+  addGuiCommand(app);
 }
 
 }  // namespace cli

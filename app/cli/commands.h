@@ -23,4 +23,18 @@ void addSimulateCommand(CLI::App& app);
 /// Registers `analyze` and `transfer` (app/cli/cmd_transfer.cpp).
 void addTransferCommands(CLI::App& app);
 
+/// Registers `render`, `plot` and `video` (app/cli/cmd_render.cpp).
+void addRenderCommands(CLI::App& app);
+
+/// Registers `gui [MAP]`, the editor and live view in a window (app/gui/gui_command.cpp).
+void addGuiCommand(CLI::App& app);
+
+/// Registers `demo`, the headless main job (app/cli/cmd_demo.cpp).
+void addDemoCommand(CLI::App& app);
+
+/// The headless main job: trains le-RLPR (TSTC) on mapPath (empty: the default office) into
+/// out/, then writes learning curves, pictures and a video of greedy episodes there.
+void runDemo(const std::string& mapPath, const std::string& out = "runs/demo", int episodes = -1,
+             long long seed = 1, int videoEpisodes = 3);
+
 }  // namespace cli

@@ -1,16 +1,22 @@
 // rlpr-lab: with a command, runs it headless; without one, opens the editor (when a display
-// is there) or says how to run headless.
+// is there) or says so and runs the headless demo.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 
 #include "app/cli/commands.h"
+#include "app/cli/common.h"
+#include "app/gui/gui_main.h"
 #include "app/lab/version.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"rlpr-lab: reinforcement learning with qualitative spatial abstraction (le-RLPR)"};
   app.set_version_flag("--version", lab::version());
   app.require_subcommand(0, 1);
+  std::string mapPath;
+  app.add_option("map", mapPath,
+                 "Without a command: the map to open in the editor (default: the office)");
   cli::addCommands(app);
   try {
     app.parse(argc, argv);
@@ -18,7 +24,21 @@ int main(int argc, char** argv) {
     return app.exit(e);
   }
   if (app.get_subcommands().empty()) {
-    std::printf("%s\n", app.help().c_str());
+    std::string why;
+    if (gui::displayAvailable(why)) {
+      gui::GuiOptions options;
+      options.mapPath = mapPath.empty() ? cli::defaultMapPath() : mapPath;
+      return gui::runGui(options);
+    }
+    std::printf("rlpr-lab: no display (%s): running the headless demo instead.\n"
+                "  (rlpr-lab demo does the same; rlpr-lab --help lists all headless commands)\n",
+                why.c_str());
+    std::fflush(stdout);
+    try {
+      cli::runDemo(mapPath);
+    } catch (const CLI::Error& e) {
+      return e.get_exit_code();
+    }
     return 0;
   }
   return 0;

@@ -41,6 +41,7 @@ struct EditorConfig {
   std::string compareRepr = "metric";  ///< the second representation of the side-by-side view
   std::string compareMethod = "auto";
   LiveConfig live;
+  lab::VideoExportConfig video;        ///< videos of greedy episodes (views and style: the window's)
   LivePlotsConfig plots;
   ImGuiLayerConfig imgui;
   ViewportConfig viewport;

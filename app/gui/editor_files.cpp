@@ -269,7 +269,7 @@ void EditorApp::recordVideo() {
   std::error_code ec;
   fs::create_directories(config_.captureDir, ec);
   std::string path = captureName(config_.captureDir, "video", ".mp4");
-  lab::VideoExportConfig vc;
+  lab::VideoExportConfig vc = config_.video;
   vc.views = views_;
   vc.views.robot = true;
   vc.style = style_;

@@ -210,6 +210,7 @@ void EditorApp::drawLivePanel() {
   }
   ImGui::Text("window %.0f frames/s", static_cast<double>(ImGui::GetIO().Framerate));
   if (ImGui::Button("Record video of a greedy episode")) recordVideo();
+  rememberItem("Record video");
   if (!s.videoPath.empty()) ImGui::TextDisabled("last video: %s", s.videoPath.c_str());
 
   ImGui::Separator();

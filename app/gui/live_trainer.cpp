@@ -48,6 +48,7 @@ struct LiveTrainer::Work {
   long rateActions = 0;
   double rate = 0.0;
   bool running = false;
+  bool publishedRunning = false;  // `running` as last published
   // The Q field and what it was sampled from.
   std::shared_ptr<const lab::views::QField> field;
   int fieldEpisodes = -1;
@@ -218,8 +219,8 @@ void LiveTrainer::run() {
                    secondsSince(w.fieldTime) >= live_.qFieldSeconds));
     bool idle = drives.empty() && !inspect && !video && budget == 0 && !field;
     if (idle) {
-      // Publish once more when stopping so the rate reads 0, then sleep until a command.
-      if (w.rate != 0.0) {
+      // Publish once more when stopping (running off, rate 0), then sleep until a command.
+      if (w.rate != 0.0 || w.publishedRunning != w.running) {
         lk.unlock();
         publish(w, true);
         lk.lock();
@@ -361,6 +362,7 @@ void LiveTrainer::publish(Work& w, bool force) {
     w.rateActions = w.actions;
   }
 
+  w.publishedRunning = w.running;
   LiveSnapshot s;
   s.ready = w.session != nullptr;
   s.error = w.error;

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 namespace gui::test {
 
@@ -116,6 +117,8 @@ bool GuiDriver::waitFor(const std::function<bool()>& cond, double seconds) {
     if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > seconds)
       return false;
     frames(1);
+    // A window waits for vsync between frames: leave the CPU to the worker threads too.
+    std::this_thread::sleep_for(std::chrono::milliseconds(8));
   }
   return true;
 }

@@ -56,7 +56,8 @@ class GuiDriver {
   void type(const std::string& text);
   /// Clicks the centre of a named widget of the last frame; false if it was not drawn.
   bool clickItem(const std::string& name);
-  /// Runs frames until cond() holds or `seconds` of wall time passed; true if it held.
+  /// Runs frames (about 100 per second at most, like a window with vsync) until cond() holds
+  /// or `seconds` of wall time passed; true if it held.
   bool waitFor(const std::function<bool()>& cond, double seconds);
   /// Holds Alt (snapping off) for the following input.
   void setAlt(bool on) { in_.alt = on; }

@@ -145,6 +145,32 @@ TEST_F(LiveTest, F12WritesAScreenshotOfTheWindow) {
   EXPECT_GT(static_cast<double>(same) / static_cast<double>(fb.size() / 4), 0.95);
 }
 
+TEST(LiveVideo, RecordsAGreedyEpisodeIntoTheCaptureFolder) {
+  std::string dir = tempDir("video");
+  EditorConfig c = testConfig(dir);
+  c.mapPath = std::string(RLPR_SOURCE_DIR) + "/tests/app/data/small_room.json";
+  // A small, short video: the test checks the plumbing, not the encoder.
+  c.video.width = 320;
+  c.video.height = 180;
+  c.video.framesPerAction = 1;
+  c.video.titleSeconds = 0.1;
+  c.video.resultSeconds = 0.1;
+  c.training.episode.maxSteps = 200;
+  GuiDriver g(c);
+  ASSERT_EQ(g.error(), "");
+  g.app().startLive();
+  ASSERT_TRUE(g.waitFor([&] { return g.app().live().ready; }, 30.0));
+  ASSERT_TRUE(g.clickItem("Record video"));
+  ASSERT_TRUE(g.waitFor([&] { return !g.app().live().videoPath.empty(); }, 120.0))
+      << g.app().notice();
+  const std::string path = g.app().live().videoPath;
+  EXPECT_EQ(std::filesystem::path(path).parent_path().string(), dir + "/captures");
+  EXPECT_EQ(std::filesystem::path(path).extension(), ".mp4");
+  ASSERT_TRUE(std::filesystem::exists(path));
+  EXPECT_GT(std::filesystem::file_size(path), 1000u);
+  EXPECT_NE(g.app().notice().find("video written"), std::string::npos) << g.app().notice();
+}
+
 TEST_F(LiveTest, PresetLoadsMapReprAndViews) {
   GuiDriver& g = *gui_;
   std::string error;

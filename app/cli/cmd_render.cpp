@@ -1,0 +1,309 @@
+// rlpr-lab render | plot | video: the views as PNG pictures, learning curves as PNG, greedy
+// episodes as H.264 MP4, all headless (EGL surfaceless).
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/cli/commands.h"
+#include "app/cli/common.h"
+#include "app/lab/session.h"
+#include "app/lab/training.h"
+#include "app/lab/video_export.h"
+#include "app/lab/views/frame.h"
+#include "app/lab/views/offscreen.h"
+#include "app/lab/views/plot_view.h"
+
+namespace cli {
+namespace {
+
+namespace views = lab::views;
+
+// Flags shared by the picture commands.
+struct PictureFlags {
+  std::string size = "1280x720";
+  std::string out;
+  float scale = 1.0f;
+  bool quiet = false;
+};
+
+// "WxH" in pixels; fails naming the flag.
+void parseSize(const std::string& text, int& w, int& h) {
+  size_t x = text.find('x');
+  try {
+    if (x == std::string::npos) throw std::invalid_argument(text);
+    size_t used = 0;
+    w = std::stoi(text.substr(0, x), &used);
+    if (used != x) throw std::invalid_argument(text);
+    h = std::stoi(text.substr(x + 1), &used);
+    if (used != text.size() - x - 1) throw std::invalid_argument(text);
+  } catch (const std::exception&) {
+    fail("--size: expected WIDTHxHEIGHT in pixels (e.g. 1280x720), got '" + text + "'");
+  }
+  if (w < 16 || h < 16 || w > 8192 || h > 8192)
+    fail("--size: " + text + " is outside 16x16 .. 8192x8192");
+}
+
+// The parent folder of an output file, created if missing.
+void prepareOutput(const std::string& path) {
+  std::filesystem::path p(path);
+  if (p.has_parent_path()) {
+    std::error_code ec;
+    std::filesystem::create_directories(p.parent_path(), ec);
+    if (ec) fail(p.parent_path().string() + ": cannot create folder (" + ec.message() + ")");
+  }
+}
+
+// A session for a run folder (config + agent), optionally on another map, or a fresh one.
+std::unique_ptr<lab::Session> openSession(const std::string& runDir, const std::string& mapPath,
+                                          const uint64_t* seed) {
+  lab::TrainConfig config;
+  std::unique_ptr<rl::Agent> agent;
+  std::string error;
+  if (!runDir.empty()) {
+    lab::LoadedRun run;
+    if (!lab::loadRunFolder(runDir, run, error)) fail(error);
+    config = run.config;
+    agent = std::move(run.agent);
+  } else {
+    config.episodes = 0;
+    config.eval.starts = 1;
+  }
+  if (!mapPath.empty()) config.map = mapPath;
+  if (seed) config.seed = *seed;
+  engine::Map map;
+  if (!lab::loadConfigMap(config.map, map, error)) fail(error);
+  auto session = lab::Session::create(map, config, error);
+  if (!session) fail(error);
+  if (agent) session->setAgent(std::move(agent));
+  return session;
+}
+
+// --heading DEG|best into the Q-field configuration.
+void parseHeading(const std::string& text, views::QFieldConfig& field) {
+  if (text == "best") {
+    field.bestHeading = true;
+    return;
+  }
+  try {
+    size_t used = 0;
+    field.headingDeg = std::stod(text, &used);
+    if (used != text.size() || !std::isfinite(field.headingDeg))
+      throw std::invalid_argument(text);
+  } catch (const std::exception&) {
+    fail("--heading: expected degrees or 'best', got '" + text + "'");
+  }
+  field.bestHeading = false;
+}
+
+// ---------------------------------------------------------------------------------------------
+// render
+
+struct RenderFlags {
+  PictureFlags picture;
+  std::string map;
+  std::string run;
+  std::string pose;
+  std::string views = "map";
+  std::string heading = "best";
+  uint64_t seed = 1;
+  bool seedGiven = false;
+};
+
+void runRender(const RenderFlags& f) {
+  views::ViewSet set;
+  std::string error;
+  if (!views::parseViewSet(f.views, set, error)) fail("--views: " + error);
+  if ((set.q || set.decision) && f.run.empty())
+    fail("--views q and decision show a learned agent: give its run folder with --run DIR");
+  if ((set.robot || set.perception || set.rlpr) && f.pose.empty())
+    fail("--views robot, perception and rlpr need the robot's pose: --pose X,Y,THETA");
+  int w, h;
+  parseSize(f.picture.size, w, h);
+  views::QFieldConfig fieldConfig;
+  parseHeading(f.heading, fieldConfig);
+  auto session = openSession(f.run, f.map, f.seedGiven ? &f.seed : nullptr);
+
+  views::ViewStyle style;
+  style.scale = f.picture.scale;
+  views::Scene scene;
+  views::FrameContent content;
+  content.map = &session->map();
+  if (!f.pose.empty()) {
+    double x, y, thetaDeg;
+    parsePose(f.pose, "--pose", x, y, thetaDeg);
+    views::captureScene(*session, engine::Pose{x, y, engine::degToRad(thetaDeg)}, scene);
+    content.scene = &scene;
+  }
+  views::QFieldCache cache;
+  if (set.q || set.decision) content.field = &cache.get(*session, fieldConfig);
+
+  views::Offscreen screen;
+  if (!screen.init(w, h, error)) fail(error);
+  engine::Camera camera = views::frameCamera(content, set, w, h, style);
+  engine::DrawList list;
+  views::composeFrame(content, set, views::FrameConfig{}, style, camera, list);
+  prepareOutput(f.picture.out);
+  if (!screen.renderPng(list, camera, style.background, f.picture.out, error)) fail(error);
+  if (!f.picture.quiet)
+    std::printf("wrote %s (%dx%d, views %s)\n", f.picture.out.c_str(), w, h,
+                views::viewSetToString(set).c_str());
+}
+
+// ---------------------------------------------------------------------------------------------
+// plot
+
+struct PlotFlags {
+  PictureFlags picture;
+  std::vector<std::string> runs;
+  std::string metric = "success";
+  std::string title;
+};
+
+void runPlot(const PlotFlags& f) {
+  views::PlotMetric metric;
+  if (!views::parsePlotMetric(f.metric, metric)) fail("--metric: unknown '" + f.metric + "'");
+  int w, h;
+  parseSize(f.picture.size, w, h);
+  views::Plot plot;
+  std::string error;
+  if (!views::loadRunPlot(f.runs, metric, plot, error)) fail(error);
+  if (!f.title.empty()) plot.title = f.title;
+  views::ViewStyle style;
+  style.scale = f.picture.scale;
+  views::Offscreen screen;
+  if (!screen.init(w, h, error)) fail(error);
+  engine::DrawList list;
+  views::drawPlot(plot, engine::Vec2(0, 0), engine::Vec2(w, h), style, list);
+  engine::Camera camera(engine::Vec2::Zero(), 1.0, w, h);
+  prepareOutput(f.picture.out);
+  if (!screen.renderPng(list, camera, style.background, f.picture.out, error)) fail(error);
+  if (!f.picture.quiet)
+    std::printf("wrote %s (%dx%d, %s of %zu curve%s)\n", f.picture.out.c_str(), w, h,
+                f.metric.c_str(), plot.series.size(), plot.series.size() == 1 ? "" : "s");
+}
+
+// ---------------------------------------------------------------------------------------------
+// video
+
+struct VideoFlags {
+  PictureFlags picture;
+  std::string run;
+  std::string map;
+  std::string views = "map,robot,perception,rlpr";
+  std::string heading = "best";
+  int episodes = 1;
+  int firstStart = 0;
+  int fps = 30;
+  int framesPerAction = 4;
+  double titleSeconds = 1.0;
+  uint64_t seed = 1;
+  bool seedGiven = false;
+};
+
+void runVideo(const VideoFlags& f) {
+  lab::VideoExportConfig vc;
+  std::string error;
+  if (!views::parseViewSet(f.views, vc.views, error)) fail("--views: " + error);
+  parseSize(f.picture.size, vc.width, vc.height);
+  if (vc.width % 2 || vc.height % 2) fail("--size: H.264 needs an even width and height");
+  parseHeading(f.heading, vc.field);
+  vc.episodes = f.episodes;
+  vc.firstStart = f.firstStart;
+  vc.fps = f.fps;
+  vc.framesPerAction = f.framesPerAction;
+  vc.titleSeconds = f.titleSeconds;
+  vc.style.scale = f.picture.scale;
+  auto session = openSession(f.run, f.map, f.seedGiven ? &f.seed : nullptr);
+  prepareOutput(f.picture.out);
+  lab::VideoExportResult result;
+  auto progress = [&](const lab::VideoEpisode& e) {
+    if (f.picture.quiet) return;
+    std::printf("episode %d (test start %d): %s after %d actions\n",
+                static_cast<int>(result.episodes.size()) + 1, e.start + 1,
+                e.success ? "goal" : e.collision ? "collision" : "step cap", e.actions);
+    std::fflush(stdout);
+  };
+  if (!lab::exportVideo(*session, vc, f.picture.out, result, error, progress)) fail(error);
+  if (!f.picture.quiet) {
+    int goals = 0;
+    for (const auto& e : result.episodes) goals += e.success ? 1 : 0;
+    std::printf("wrote %s (%dx%d, %d frames, %.1f s at %d fps; %d of %zu episodes reached the "
+                "goal; %.1f frames/s)\n",
+                f.picture.out.c_str(), vc.width, vc.height, result.frames,
+                static_cast<double>(result.frames) / vc.fps, vc.fps, goals,
+                result.episodes.size(),
+                result.seconds > 0 ? result.frames / result.seconds : 0.0);
+  }
+}
+
+void addPictureFlags(CLI::App* cmd, PictureFlags& p, const char* outHelp) {
+  cmd->add_option("--out", p.out, outHelp)->required();
+  cmd->add_option("--size", p.size, "WIDTHxHEIGHT in pixels (default 1280x720)");
+  cmd->add_option("--scale", p.scale, "UI scale of lines and text (e.g. 1.5 for a lecture hall)")
+      ->check(CLI::Range(0.25, 8.0));
+  cmd->add_flag("--quiet", p.quiet, "print nothing on success");
+}
+
+std::string viewHelp() {
+  std::string s;
+  for (const std::string& v : views::viewNames()) {
+    s += s.empty() ? "" : ", ";
+    s += v;
+  }
+  return "comma-separated views: " + s;
+}
+
+}  // namespace
+
+void addRenderCommands(CLI::App& app) {
+  auto r = std::make_shared<RenderFlags>();
+  CLI::App* render = app.add_subcommand("render", "draw the views of a map (and run) as PNG");
+  addPictureFlags(render, r->picture, "PNG file to write");
+  render->add_option("--map", r->map, "map file (default: the run's map, else maps/office.json)");
+  render->add_option("--run", r->run, "run folder with the learned agent (for q, decision)");
+  render->add_option("--pose", r->pose, "robot pose X,Y,THETA (metres, metres, degrees)");
+  render->add_option("--views", r->views, viewHelp() + " (default map)");
+  render->add_option("--heading", r->heading,
+                     "Q field heading in degrees, or 'best' of 12 (default best)");
+  render->add_option("--seed", r->seed, "seed of the sensor noise (default: the run's)")
+      ->each([r](const std::string&) { r->seedGiven = true; });
+  render->callback([r] { runRender(*r); });
+
+  auto p = std::make_shared<PlotFlags>();
+  CLI::App* plot = app.add_subcommand("plot", "draw learning curves of run folders as PNG");
+  addPictureFlags(plot, p->picture, "PNG file to write");
+  plot->add_option("--run", p->runs,
+                   "run or experiment folder (eval.csv, eval_summary.csv); repeat to compare")
+      ->required();
+  plot->add_option("--metric", p->metric, "success, collision, steps or return (default success)")
+      ->check(CLI::IsMember(views::plotMetricNames()));
+  plot->add_option("--title", p->title, "plot title (default: the metric)");
+  plot->callback([p] { runPlot(*p); });
+
+  auto v = std::make_shared<VideoFlags>();
+  CLI::App* video = app.add_subcommand("video", "record greedy episodes of a run as H.264 MP4");
+  addPictureFlags(video, v->picture, "MP4 file to write");
+  video->add_option("--run", v->run, "run folder with the learned agent")->required();
+  video->add_option("--map", v->map, "map to run on (default: the run's map)");
+  video->add_option("--episodes", v->episodes, "greedy episodes from the test starts (default 1)")
+      ->check(CLI::Range(1, 1000));
+  video->add_option("--first-start", v->firstStart, "index of the first test start (default 0)")
+      ->check(CLI::NonNegativeNumber);
+  video->add_option("--fps", v->fps, "frames per second (default 30)")->check(CLI::Range(1, 240));
+  video->add_option("--frames-per-action", v->framesPerAction,
+                    "frames per action, motion interpolated (default 4)")
+      ->check(CLI::Range(1, 120));
+  video->add_option("--title-seconds", v->titleSeconds,
+                    "title card before each episode, seconds (default 1)")
+      ->check(CLI::Range(0.0, 60.0));
+  video->add_option("--views", v->views, viewHelp() + " (default map,robot,perception,rlpr)");
+  video->add_option("--heading", v->heading, "Q field heading in degrees, or 'best'");
+  video->add_option("--seed", v->seed, "seed of the motion noise (default: the run's)")
+      ->each([v](const std::string&) { v->seedGiven = true; });
+  video->callback([v] { runVideo(*v); });
+}
+
+}  // namespace cli

@@ -1,0 +1,67 @@
+// Videos of greedy episodes (DESIGN.md: framed in simulation time): from the session's test
+// starts, each episode after a title card, a fixed number of frames per action with the motion
+// interpolated between the poses, and the outcome held at the end; H.264 via VideoEncoder.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "app/lab/session.h"
+#include "app/lab/views/frame.h"
+#include "app/lab/views/qfield.h"
+#include "engine/video/video_encoder.h"
+
+namespace lab {
+
+/// What a video shows and how it is timed (our choices).
+struct VideoExportConfig {
+  int episodes = 1;            ///< greedy episodes, from test starts firstStart, firstStart+1, …
+  int firstStart = 0;          ///< index of the first test start used
+  int fps = 30;                ///< frames per second of the file
+  int framesPerAction = 4;     ///< frames per action (simulation time, not wall time)
+  double titleSeconds = 1.0;   ///< title card before each episode
+  double resultSeconds = 1.0;  ///< the last frame held with the outcome after each episode
+  int width = 1280;            ///< frame width, pixels (even)
+  int height = 720;            ///< frame height, pixels (even)
+  views::ViewSet views = {true, true, true, true, false, false, true};
+  views::ViewStyle style;
+  views::FrameConfig frame;
+  views::QFieldConfig field;   ///< the Q field of the q / decision views
+  engine::VideoOptions video;
+};
+
+/// One episode of the video.
+struct VideoEpisode {
+  int start = 0;               ///< index into the session's test starts
+  engine::Pose startPose;
+  int actions = 0;
+  bool success = false;
+  bool collision = false;
+  bool timeout = false;
+};
+
+/// What exportVideo wrote.
+struct VideoExportResult {
+  int frames = 0;               ///< frames in the file
+  int titleFrames = 0;          ///< frames of one title card
+  int resultFrames = 0;         ///< frames of one outcome hold
+  std::vector<VideoEpisode> episodes;
+  double seconds = 0.0;         ///< wall time of the export
+};
+
+/// Title-card frames of a config (round(titleSeconds * fps), at least 1 if titleSeconds > 0).
+int titleFrameCount(const VideoExportConfig& config);
+/// Outcome-hold frames of a config (round(resultSeconds * fps)).
+int resultFrameCount(const VideoExportConfig& config);
+
+/// Called after each episode with its record (for progress output).
+using VideoProgressFn = std::function<void(const VideoEpisode&)>;
+
+/// Runs config.episodes greedy episodes of the session (no learning) and writes them to path
+/// (atomically: a temporary file renamed into place). False with a message on failure.
+bool exportVideo(Session& session, const VideoExportConfig& config, const std::string& path,
+                 VideoExportResult& result, std::string& error,
+                 const VideoProgressFn& progress = {});
+
+}  // namespace lab

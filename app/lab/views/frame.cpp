@@ -1,0 +1,191 @@
+#include "app/lab/views/frame.h"
+
+#include <algorithm>
+#include <sstream>
+
+namespace lab::views {
+
+using engine::DrawList;
+using engine::Space;
+
+const std::vector<std::string>& viewNames() {
+  static const std::vector<std::string> names = {"map",  "robot", "perception",
+                                                 "rlpr", "q",     "decision"};
+  return names;
+}
+
+bool parseViewSet(const std::string& list, ViewSet& views, std::string& error) {
+  ViewSet v;
+  v.map = false;
+  std::stringstream ss(list);
+  std::string name;
+  int n = 0;
+  auto valid = [] {
+    std::string s;
+    for (const std::string& k : viewNames()) {
+      s += s.empty() ? "" : ", ";
+      s += k;
+    }
+    return s;
+  };
+  while (std::getline(ss, name, ',')) {
+    name.erase(0, name.find_first_not_of(' '));
+    name.erase(name.find_last_not_of(' ') + 1);
+    if (name == "map") v.map = true;
+    else if (name == "robot") v.robot = true;
+    else if (name == "perception") v.perception = true;
+    else if (name == "rlpr") v.rlpr = true;
+    else if (name == "q") v.q = true;
+    else if (name == "decision") v.decision = true;
+    else {
+      error = "unknown view '" + name + "' (valid views: " + valid() + ")";
+      return false;
+    }
+    ++n;
+  }
+  if (n == 0) {
+    error = "no view given (valid views: " + valid() + ")";
+    return false;
+  }
+  v.legend = views.legend;
+  views = v;
+  return true;
+}
+
+std::string viewSetToString(const ViewSet& v) {
+  std::string s;
+  const bool on[] = {v.map, v.robot, v.perception, v.rlpr, v.q, v.decision};
+  for (size_t i = 0; i < viewNames().size(); ++i)
+    if (on[i]) {
+      s += s.empty() ? "" : ",";
+      s += viewNames()[i];
+    }
+  return s;
+}
+
+std::vector<Legend> frameLegends(const FrameContent& c, const ViewSet& views,
+                                 const ViewStyle& style) {
+  std::vector<Legend> out;
+  if (!views.legend) return out;
+  auto next = [&]() -> Legend& { return out.emplace_back(); };
+  if (!c.title.empty()) next().text(c.title, style.ink, true);
+  if (views.rlpr && c.scene && c.map) rlprLegend(*c.map, *c.scene, style, next());
+  if (views.q && c.field) qFieldLegend(*c.field, style, next());
+  if (views.decision && c.field) decisionLegend(*c.field, style, views.q, next());
+  if (views.perception && c.scene && c.map) perceptionLegend(*c.map, *c.scene, style, next());
+  if (views.robot && c.scene) robotLegend(c.trail != nullptr, style, next());
+  if (views.map && c.map) mapLegend(*c.map, style, next());
+  return out;
+}
+
+namespace {
+
+// Columns of the panel: which legends go into each (right to left), and their widths.
+struct Column {
+  std::vector<size_t> legends;
+  double width = 0.0;
+  double height = 0.0;
+};
+
+std::vector<Column> layoutColumns(const std::vector<Legend>& legends, double maxHeight,
+                                  const ViewStyle& style) {
+  std::vector<Column> cols;
+  double gap = 0.5 * style.px(style.marginPx);
+  for (size_t i = 0; i < legends.size(); ++i) {
+    Vec2 sz = legends[i].size(style);
+    if (cols.empty() || (!cols.back().legends.empty() &&
+                         cols.back().height + gap + sz.y() > maxHeight))
+      cols.emplace_back();
+    Column& c = cols.back();
+    c.height += (c.legends.empty() ? 0.0 : gap) + sz.y();
+    c.width = std::max(c.width, sz.x());
+    c.legends.push_back(i);
+  }
+  return cols;
+}
+
+}  // namespace
+
+Vec2 panelSize(const std::vector<Legend>& legends, double maxHeightPx, const ViewStyle& style) {
+  double gap = 0.5 * style.px(style.marginPx);
+  Vec2 size = Vec2::Zero();
+  for (const Column& c : layoutColumns(legends, maxHeightPx, style)) {
+    size.x() += c.width + (size.x() > 0.0 ? gap : 0.0);
+    size.y() = std::max(size.y(), c.height);
+  }
+  return size;
+}
+
+void drawPanel(const std::vector<Legend>& legends, const Vec2& topRight, double maxHeightPx,
+               const ViewStyle& style, DrawList& list) {
+  double gap = 0.5 * style.px(style.marginPx);
+  double right = topRight.x();
+  for (const Column& c : layoutColumns(legends, maxHeightPx, style)) {
+    double y = topRight.y();
+    for (size_t i : c.legends) {
+      legends[i].draw(list, Vec2(right - c.width, y), style, c.width);
+      y += legends[i].size(style).y() + gap;
+    }
+    right -= c.width + gap;
+  }
+}
+
+engine::Camera fitMapCamera(const engine::Map& map, int width, int height, double rightPx,
+                            const ViewStyle& style) {
+  Vec2 lo, hi;
+  mapBounds(map, lo, hi);
+  double m = style.px(style.marginPx);
+  int usable = std::max(1, static_cast<int>(width - rightPx));
+  engine::Camera cam;
+  cam.fit(lo, hi, usable, height, m);
+  // Keep the fitted zoom and centre but widen the viewport: the map stays left of the panel.
+  Vec2 center = cam.center();
+  double shift = 0.5 * (width - usable) / cam.zoom();
+  cam.setViewport(width, height);
+  cam.setCenter(Vec2(center.x() + shift, center.y()));
+  return cam;
+}
+
+engine::Camera frameCamera(const FrameContent& content, const ViewSet& views, int width,
+                           int height, const ViewStyle& style) {
+  double m = style.px(style.marginPx);
+  std::vector<Legend> legends = frameLegends(content, views, style);
+  double right = legends.empty() ? 0.0 : panelSize(legends, height - 2.0 * m, style).x() + m;
+  // A panel wider than half the frame would squeeze the map: let it overlap instead.
+  right = std::min(right, 0.5 * width);
+  if (!content.map) return engine::Camera(Vec2::Zero(), 50.0, width, height);
+  return fitMapCamera(*content.map, width, height, right, style);
+}
+
+void composeFrame(const FrameContent& c, const ViewSet& views, const FrameConfig& config,
+                  const ViewStyle& style, const engine::Camera& camera, DrawList& list) {
+  list.clear();
+  if (views.map && c.map) drawMap(*c.map, camera, style, config.map, list);
+  if (views.q && c.field) drawQField(*c.field, camera, style, config.q, list);
+  if (views.decision && c.field) drawDecision(*c.field, camera, style, views.q, list);
+  // Walls again over the heat maps, so the field never hides the structure it is about.
+  if (views.map && c.map && (views.q || views.decision) && c.field) {
+    drawRegionOutlines(*c.map, style, list);
+    drawWalls(*c.map, camera, style, config.map, list);
+  }
+  if (c.scene) {
+    if (views.rlpr) drawRlpr(*c.scene, camera, style, config.rlpr, list);
+    if (views.perception && c.map)
+      drawPerception(*c.map, *c.scene, camera, style, config.perception, list);
+    if (views.robot) {
+      if (c.trail) {
+        Vec2 head(c.scene->pose.x, c.scene->pose.y);
+        drawTrail(*c.trail, &head, style, list);
+      }
+      drawRobot(c.scene->pose, c.scene->radius, style, list);
+    }
+  }
+  std::vector<Legend> legends = frameLegends(c, views, style);
+  if (!legends.empty()) {
+    double m = style.px(style.marginPx);
+    drawPanel(legends, Vec2(camera.width() - m, m), camera.height() - 2.0 * m, style, list);
+  }
+  list.setSpace(Space::kWorld);
+}
+
+}  // namespace lab::views

@@ -1,0 +1,53 @@
+// Learning curves read from run folders (DESIGN.md): a run's eval.csv, an experiment's
+// eval_summary.csv (mean ± spread over runs) or its run-*/eval.csv files; one series per folder.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace lab::views {
+
+/// The quantity a learning curve shows (columns of eval.csv).
+enum class PlotMetric { kSuccess, kCollision, kSteps, kReturn };
+
+/// Parses "success", "collision", "steps" or "return"; false if unknown.
+bool parsePlotMetric(const std::string& name, PlotMetric& metric);
+
+/// The metric names parsePlotMetric accepts, in documentation order.
+const std::vector<std::string>& plotMetricNames();
+
+/// Axis title of a metric ("greedy success rate", …).
+std::string metricTitle(PlotMetric metric);
+
+/// True for metrics that are rates in [0, 1].
+bool metricIsRate(PlotMetric metric);
+
+/// One curve: y over x, with an optional band [lo, hi] (empty vectors: no band).
+struct Series {
+  std::string label;
+  std::vector<double> x;
+  std::vector<double> y;
+  std::vector<double> lo;
+  std::vector<double> hi;
+  int runs = 1;  ///< runs averaged into the curve
+};
+
+/// A whole plot.
+struct Plot {
+  std::string title;
+  std::string xLabel = "training episodes";
+  std::string yLabel;
+  bool unitRange = false;  ///< y axis fixed to [0, 1] (rates)
+  std::vector<Series> series;
+};
+
+/// Reads the curve of `metric` from one folder: eval_summary.csv (mean ± sd band) if present,
+/// else eval.csv (one run), else the run-*/eval.csv files (mean ± sd over them). The label is
+/// "<repr>, <method>" from config.json. False with a message naming the file (and line).
+bool loadRunSeries(const std::string& dir, PlotMetric metric, Series& series, std::string& error);
+
+/// The plot of `metric` for several folders (one series each; equal labels get the folder name).
+bool loadRunPlot(const std::vector<std::string>& dirs, PlotMetric metric, Plot& plot,
+                 std::string& error);
+
+}  // namespace lab::views

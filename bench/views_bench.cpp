@@ -1,0 +1,144 @@
+// The views on the default office (maps/office.json) at 1280 x 720 on llvmpipe: one frame with
+// all views on (map, robot with trail, perception, RLPR, Q field, decision states; the Q field
+// sampled once and cached), target <= 10 ms; sampling the Q field itself (the cached part); and
+// video export of a greedy episode including H.264 encoding, target >= 30 frames/s.
+// Run: build/<dir>/bench/views_bench; RLPR_BENCH_PNG=frame.png saves the measured frame.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+
+#include "app/lab/training.h"
+#include "app/lab/video_export.h"
+#include "app/lab/views/frame.h"
+#include "app/lab/views/offscreen.h"
+#include "engine/render/image.h"
+
+namespace lab::views {
+namespace {
+
+constexpr int kW = 1280, kH = 720;
+
+// The default office with an agent filled by hand (values rising towards the goal, as a trained
+// agent's do), so the Q field has known cells, arrows and decision states everywhere.
+struct Office {
+  std::unique_ptr<Session> session;
+  std::string error;
+
+  Office() {
+    engine::Map map;
+    TrainConfig config;
+    config.episodes = 0;
+    config.eval.starts = 20;
+    config.episode.maxSteps = 60;  // bounds the exported episode
+    if (!loadConfigMap(config.map, map, error)) return;
+    session = Session::create(map, config, error);
+    if (!session) return;
+    const engine::Vec2 goal = map.goals[0].kind == engine::Region::Kind::kDisc
+                                  ? map.goals[0].center
+                                  : map.goals[0].polygon[0];
+    engine::Percept percept;
+    rl::Observation obs;
+    Vec2 lo, hi;
+    mapBounds(map, lo, hi);
+    for (double y = lo.y() + 0.125; y < hi.y(); y += 0.25)
+      for (double x = lo.x() + 0.125; x < hi.x(); x += 0.25)
+        for (int h = 0; h < 12; ++h) {
+          double theta = 2.0 * engine::kPi * h / 12;
+          session->observeAt(engine::Pose{x, y, theta}, percept, obs);
+          double bearing = std::atan2(goal.y() - y, goal.x() - x);
+          double q[3];
+          for (int a = 0; a < 3; ++a) {
+            double dir = theta + (a == 0 ? 0.0 : a == 1 ? 0.52 : -0.52);
+            q[a] = 100.0 * std::pow(0.98, (goal - engine::Vec2(x, y)).norm() / 0.25) +
+                   5.0 * std::cos(dir - bearing);
+          }
+          session->agent().setQValues(obs, q, 5);
+        }
+  }
+};
+
+Office& office() {
+  static Office o;
+  return o;
+}
+
+void BM_QFieldSample(benchmark::State& state) {
+  Office& o = office();
+  if (!o.session) return state.SkipWithError(o.error.c_str());
+  QField field;
+  for (auto _ : state) sampleQField(*o.session, QFieldConfig{}, field);
+  state.counters["cells"] = static_cast<double>(field.cells.size());
+  state.counters["known"] = field.known;
+}
+BENCHMARK(BM_QFieldSample)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// One live frame: sense at the pose, compose all views, render, read back.
+void BM_AllViewsFrame(benchmark::State& state) {
+  Office& o = office();
+  if (!o.session) return state.SkipWithError(o.error.c_str());
+  Offscreen screen;
+  std::string error;
+  if (!screen.init(kW, kH, error)) return state.SkipWithError(error.c_str());
+  QFieldCache cache;
+  const QField& field = cache.get(*o.session, QFieldConfig{});
+  ViewSet views{true, true, true, true, true, true, true};
+  Scene scene;
+  Trail trail;
+  engine::Pose pose = o.session->testStarts()[0];
+  trail.beginEpisode(Vec2(pose.x, pose.y));
+  for (int k = 1; k < 200; ++k) trail.add(Vec2(pose.x + 0.02 * k, pose.y + 0.3 * std::sin(0.1 * k)));
+  FrameContent content;
+  content.map = &o.session->map();
+  content.scene = &scene;
+  content.trail = &trail;
+  content.field = &field;
+  ViewStyle style;
+  captureScene(*o.session, pose, scene);
+  engine::Camera camera = frameCamera(content, views, kW, kH, style);
+  engine::DrawList list;
+  std::vector<uint8_t> rgba;
+  double t = 0.0;
+  for (auto _ : state) {
+    engine::Pose p{pose.x + 0.3 * std::sin(t), pose.y, pose.theta + t};
+    t += 0.05;
+    captureScene(*o.session, p, scene);
+    composeFrame(content, views, FrameConfig{}, style, camera, list);
+    screen.render(list, camera, style.background);
+    screen.read(rgba);
+  }
+  state.counters["commands"] = static_cast<double>(list.commands().size());
+  state.counters["vertices"] = screen.renderer().stats().vertices;
+  if (const char* png = std::getenv("RLPR_BENCH_PNG"))
+    engine::writePng(png, kW, kH, rgba, error);
+}
+BENCHMARK(BM_AllViewsFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Video export of greedy episodes (title card, 4 frames per action, outcome) with the default
+// views; frames/s includes sensing, composing, rendering, read-back and H.264 encoding.
+void BM_VideoExport(benchmark::State& state) {
+  Office& o = office();
+  if (!o.session) return state.SkipWithError(o.error.c_str());
+  VideoExportConfig vc;
+  vc.episodes = 2;
+  std::string path = (std::filesystem::temp_directory_path() / "rlpr_views_bench.mp4").string();
+  std::string error;
+  int frames = 0;
+  double seconds = 0.0;
+  for (auto _ : state) {
+    VideoExportResult r;
+    if (!exportVideo(*o.session, vc, path, r, error)) return state.SkipWithError(error.c_str());
+    frames += r.frames;
+    seconds += r.seconds;
+  }
+  std::filesystem::remove(path);
+  state.counters["frames"] = frames;
+  state.counters["frames_per_s"] = seconds > 0.0 ? frames / seconds : 0.0;
+}
+BENCHMARK(BM_VideoExport)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+
+}  // namespace
+}  // namespace lab::views
+
+BENCHMARK_MAIN();

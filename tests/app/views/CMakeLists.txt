@@ -1,0 +1,11 @@
+# Views: styles, legends, the Q-field sampler, plots, golden images of every view on llvmpipe
+# (headless EGL), video export checked with ffprobe, and the render / plot / video commands.
+rlpr_test(lab_views_tests
+  SOURCES
+    view_common_test.cpp
+    plot_test.cpp
+    qfield_test.cpp
+    golden_test.cpp
+    video_test.cpp
+    view_test_util.cpp
+  DEPS lab)

@@ -1,0 +1,225 @@
+// The Q-field sampler: collision cells blocked (and drawn blank), never-visited observations
+// marked unknown, the greedy action equal to agent.greedyAction, the best heading's max Q,
+// APSST certainty per cell, and the cache resampling only when something changed.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <random>
+
+#include "app/lab/views/qfield.h"
+#include "app/lab/views/qfield_view.h"
+#include "engine/sim/world.h"
+#include "rl/apsst.h"
+#include "tests/app/views/view_test_util.h"
+
+namespace lab::views {
+namespace {
+
+TEST(QField, CollisionCellsAreBlockedExactlyWhereTheRobotWouldCollide) {
+  auto session = test::makeSession();
+  QFieldConfig config;
+  config.bestHeading = false;
+  QField field;
+  sampleQField(*session, config, field);
+  ASSERT_EQ(field.cols, 32);  // 8 m / 0.25 m
+  ASSERT_EQ(field.rows, 20);  // 5 m / 0.25 m
+  engine::World world(session->map(), session->config().motion);
+  int blocked = 0, free = 0;
+  for (int j = 0; j < field.rows; ++j)
+    for (int i = 0; i < field.cols; ++i) {
+      Vec2 p = field.center(i, j);
+      bool collides = world.poseCollides(engine::Pose{p.x(), p.y(), 0.0});
+      EXPECT_EQ(field.at(i, j).kind == CellKind::kBlocked, collides) << i << "," << j;
+      blocked += collides ? 1 : 0;
+      free += collides ? 0 : 1;
+    }
+  EXPECT_GT(blocked, 50);  // the walls' bands
+  EXPECT_GT(free, 400);
+}
+
+TEST(QField, AnEmptyAgentLeavesEveryFreeCellUnknown) {
+  auto session = test::makeSession();
+  QField field;
+  sampleQField(*session, QFieldConfig{}, field);
+  EXPECT_EQ(field.known, 0);
+  EXPECT_GT(field.unknown, 400);
+  EXPECT_FALSE(field.hasStructure);
+  for (const QCell& c : field.cells) {
+    EXPECT_NE(c.kind, CellKind::kKnown);
+    EXPECT_FALSE(c.structureKnown);
+  }
+}
+
+TEST(QField, OneVisitedObservationMakesItsCellKnown) {
+  auto session = test::makeSession();
+  QFieldConfig config;
+  config.bestHeading = false;
+  config.headingDeg = 90.0;
+  QField before;
+  sampleQField(*session, config, before);
+  // The cell at (2.125, 1.125), facing north.
+  engine::Pose pose{2.125, 1.125, engine::degToRad(90.0)};
+  engine::Percept percept;
+  rl::Observation obs;
+  session->observeAt(pose, percept, obs);
+  const double q[3] = {1.0, 4.0, -2.0};
+  ASSERT_TRUE(session->agent().setQValues(obs, q, 3));
+  QField field;
+  sampleQField(*session, config, field);
+  const QCell& c = field.at(8, 4);
+  EXPECT_EQ(c.kind, CellKind::kKnown);
+  EXPECT_DOUBLE_EQ(c.maxQ, 4.0);
+  EXPECT_EQ(c.action, engine::kActionLeft);
+  EXPECT_FALSE(c.tie);
+  EXPECT_NEAR(c.heading, engine::kPi / 2.0, 1e-12);
+  EXPECT_NEAR(actionDirection(field, c), engine::degToRad(120.0), 1e-12);
+  // Every cell with the same observation became known; no others.
+  int known = 0;
+  for (int j = 0; j < field.rows; ++j)
+    for (int i = 0; i < field.cols; ++i) {
+      if (field.at(i, j).kind != CellKind::kKnown) continue;
+      ++known;
+      Vec2 p = field.center(i, j);
+      rl::Observation o;
+      session->observeAt(engine::Pose{p.x(), p.y(), pose.theta}, percept, o);
+      EXPECT_EQ(o, obs) << i << "," << j;
+    }
+  EXPECT_EQ(known, field.known);
+  EXPECT_EQ(field.known + field.unknown, before.unknown);
+  EXPECT_DOUBLE_EQ(field.qMin, 4.0);
+  EXPECT_DOUBLE_EQ(field.qMax, 4.0);
+}
+
+TEST(QField, GreedyActionAndMaxQMatchTheAgentAtTheBestHeading) {
+  auto session = test::makeSession();
+  test::fillAgentByHand(*session);
+  QFieldConfig config;  // best of 12 headings
+  QField field;
+  sampleQField(*session, config, field);
+  ASSERT_GT(field.known, 300);
+  const rl::Agent& agent = session->agent();
+  std::mt19937_64 rng(3);
+  engine::Percept percept;
+  rl::Observation obs;
+  std::array<double, 3> q{};
+  int checked = 0;
+  for (int j = 0; j < field.rows; ++j)
+    for (int i = 0; i < field.cols; ++i) {
+      const QCell& c = field.at(i, j);
+      if (c.kind != CellKind::kKnown) continue;
+      Vec2 p = field.center(i, j);
+      session->observeAt(engine::Pose{p.x(), p.y(), c.heading}, percept, obs);
+      ASSERT_TRUE(agent.known(obs));
+      agent.qValues(obs, q.data());
+      EXPECT_DOUBLE_EQ(c.maxQ, std::max({q[0], q[1], q[2]}));
+      if (!c.tie) {
+        EXPECT_EQ(c.action, agent.greedyAction(obs, rng)) << i << "," << j;
+        ++checked;
+      }
+      // No other known heading has a higher max Q.
+      for (int h = 0; h < 12; ++h) {
+        rl::Observation o;
+        session->observeAt(engine::Pose{p.x(), p.y(), 2.0 * engine::kPi * h / 12}, percept, o);
+        if (!agent.known(o)) continue;
+        agent.qValues(o, q.data());
+        EXPECT_LE(std::max({q[0], q[1], q[2]}), c.maxQ);
+      }
+    }
+  EXPECT_GT(checked, 300);
+}
+
+TEST(QField, CellsCarryTheApsstCertaintyOfTheirStructure) {
+  auto session = test::makeSession();
+  test::fillAgentByHand(*session);
+  QFieldConfig config;
+  config.bestHeading = false;
+  // The small office has few samples per structure: a lower bar than SITSA's defaults.
+  config.sitsa.certThreshold = 0.75;
+  config.sitsa.minSamples = 3;
+  QField field;
+  sampleQField(*session, config, field);
+  ASSERT_TRUE(field.hasStructure);
+  rl::ApsstResult apsst = rl::computeApsst(session->agent());
+  engine::Percept percept;
+  rl::Observation obs;
+  int decision = 0, nonDecision = 0;
+  for (int j = 0; j < field.rows; ++j)
+    for (int i = 0; i < field.cols; ++i) {
+      const QCell& c = field.at(i, j);
+      if (c.kind != CellKind::kKnown && c.kind != CellKind::kUnknown) continue;
+      Vec2 p = field.center(i, j);
+      session->observeAt(engine::Pose{p.x(), p.y(), 0.0}, percept, obs);
+      const rl::StructureStats* s = apsst.lookup(obs);
+      ASSERT_EQ(c.structureKnown, s != nullptr);
+      if (!s) continue;
+      EXPECT_DOUBLE_EQ(c.conf, s->conf);
+      EXPECT_EQ(c.samples, s->samples);
+      EXPECT_DOUBLE_EQ(c.cert, rl::certainty(*s, config.sitsa));
+      (c.cert < config.sitsa.certThreshold ? decision : nonDecision) += 1;
+    }
+  // The hand-filled values point at the goal: the same structure wants different actions in
+  // different places (decision states), and corridors of one structure agree (non-decision).
+  EXPECT_GT(decision, 20);
+  EXPECT_GT(nonDecision, 20);
+}
+
+TEST(QField, BlockedCellsStayBlankInTheDrawing) {
+  auto session = test::makeSession();
+  test::fillAgentByHand(*session);
+  QField field;
+  sampleQField(*session, QFieldConfig{}, field);
+  engine::Camera cam(Vec2(4, 2.5), 40.0, 340, 220);
+  engine::DrawList list;
+  ViewStyle style;
+  drawQField(field, cam, style, QFieldViewConfig{}, list);
+  drawDecision(field, cam, style, false, list);
+  // No tile of the heat map or the decision view covers a blocked or unreachable cell centre.
+  for (const auto& cmd : list.commands()) {
+    if (cmd.kind != engine::DrawList::Kind::kTile) continue;
+    Vec2 a = list.points()[cmd.first], b = list.points()[cmd.first + 1];
+    Vec2 mid = 0.5 * (a + b);
+    int i = static_cast<int>((mid.x() - field.origin.x()) / field.config.cell);
+    int j = static_cast<int>((mid.y() - field.origin.y()) / field.config.cell);
+    CellKind k = field.at(i, j).kind;
+    EXPECT_TRUE(k == CellKind::kKnown || k == CellKind::kUnknown) << i << "," << j;
+  }
+  std::string error;
+  Offscreen* screen = test::sharedScreen(340, 220, error);
+  ASSERT_NE(screen, nullptr) << error;
+  screen->render(list, cam, style.background);
+  std::vector<uint8_t> rgba;
+  screen->read(rgba);
+  // The pixel at the centre of a wall's band (on the dividing wall x = 4, y = 1) is background.
+  Vec2 s = cam.worldToScreen(Vec2(4.0, 1.0));
+  size_t px = (static_cast<size_t>(s.y()) * 340 + static_cast<size_t>(s.x())) * 4;
+  EXPECT_EQ(rgba[px], 255);
+  EXPECT_EQ(rgba[px + 1], 255);
+  EXPECT_EQ(rgba[px + 2], 255);
+}
+
+TEST(QFieldCache, ResamplesOnlyWhenSomethingChanged) {
+  auto session = test::makeSession();
+  QFieldCache cache;
+  QFieldConfig config;
+  config.cell = 0.5;
+  config.headings = 4;
+  const QField* a = &cache.get(*session, config);
+  const QField* b = &cache.get(*session, config);
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(cache.samplings(), 1);
+  config.headingDeg = 45.0;
+  cache.get(*session, config);
+  EXPECT_EQ(cache.samplings(), 2);
+  // Learning one episode changes the agent: the field is stale.
+  session->trainEpisode();
+  cache.get(*session, config);
+  EXPECT_EQ(cache.samplings(), 3);
+  cache.get(*session, config);
+  EXPECT_EQ(cache.samplings(), 3);
+  cache.invalidate();
+  cache.get(*session, config);
+  EXPECT_EQ(cache.samplings(), 4);
+}
+
+}  // namespace
+}  // namespace lab::views

@@ -1,0 +1,119 @@
+// Video export of short greedy episodes, checked with ffprobe: H.264, the frame count (title
+// frames + frames per action x actions + outcome frames per episode) and the duration.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <sstream>
+
+#include "app/lab/video_export.h"
+#include "tests/app/views/view_test_util.h"
+
+namespace fs = std::filesystem;
+
+namespace lab {
+namespace {
+
+// `ffprobe` key=value lines of the first video stream and the format.
+std::map<std::string, std::string> probe(const std::string& path) {
+  std::string cmd = "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+                    "stream=codec_name,nb_read_frames,width,height,r_frame_rate:format=duration "
+                    "-of default=noprint_wrappers=1 '" + path + "' 2>&1";
+  std::map<std::string, std::string> out;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return out;
+  char line[512];
+  while (std::fgets(line, sizeof line, p)) {
+    std::string s(line);
+    while (!s.empty() && (s.back() == '\n' || s.back() == '\r')) s.pop_back();
+    size_t eq = s.find('=');
+    if (eq != std::string::npos) out[s.substr(0, eq)] = s.substr(eq + 1);
+  }
+  pclose(p);
+  return out;
+}
+
+// The actions of the greedy episodes from the first test starts, replayed step by step.
+std::vector<int> replayActions(const TrainConfig& config, int episodes) {
+  auto session = views::test::makeSession(config);
+  views::test::fillAgentByHand(*session);
+  std::vector<int> actions;
+  for (int e = 0; e < episodes; ++e) {
+    session->beginEpisode(false, &session->testStarts()[static_cast<size_t>(e)]);
+    int n = 0;
+    do {
+      session->stepEpisode();
+      ++n;
+    } while (session->inEpisode());
+    actions.push_back(n);
+  }
+  return actions;
+}
+
+TEST(VideoExport, FramesFollowSimulationTime) {
+  TrainConfig config = views::test::testConfig();
+  config.episode.maxSteps = 30;  // keeps the episodes short whatever the policy does
+  auto session = views::test::makeSession(config);
+  views::test::fillAgentByHand(*session);
+
+  VideoExportConfig vc;
+  vc.episodes = 2;
+  vc.fps = 10;
+  vc.framesPerAction = 3;
+  vc.titleSeconds = 0.4;
+  vc.resultSeconds = 0.2;
+  vc.width = 320;
+  vc.height = 192;
+  vc.style.scale = 0.5f;
+  vc.views.q = true;  // exercises the cached Q field in every frame
+  fs::path out = fs::path(RLPR_BINARY_DIR) / "test-output" / "views" / "episodes.mp4";
+  fs::create_directories(out.parent_path());
+  fs::remove(out);
+  VideoExportResult result;
+  std::string error;
+  ASSERT_TRUE(exportVideo(*session, vc, out.string(), result, error)) << error;
+  ASSERT_EQ(result.episodes.size(), 2u);
+  EXPECT_EQ(result.titleFrames, 4);
+  EXPECT_EQ(result.resultFrames, 2);
+
+  // The exporter ran exactly the greedy episodes a step-wise replay runs.
+  std::vector<int> actions = replayActions(config, 2);
+  int expected = 0;
+  for (size_t e = 0; e < 2; ++e) {
+    EXPECT_EQ(result.episodes[e].actions, actions[e]);
+    EXPECT_EQ(result.episodes[e].start, static_cast<int>(e));
+    expected += result.titleFrames + vc.framesPerAction * actions[e] + result.resultFrames;
+  }
+  EXPECT_EQ(result.frames, expected);
+
+  auto info = probe(out.string());
+  EXPECT_EQ(info["codec_name"], "h264");
+  EXPECT_EQ(info["width"], "320");
+  EXPECT_EQ(info["height"], "192");
+  EXPECT_EQ(info["r_frame_rate"], "10/1");
+  EXPECT_EQ(info["nb_read_frames"], std::to_string(expected));
+  ASSERT_FALSE(info["duration"].empty());
+  EXPECT_NEAR(std::stod(info["duration"]), expected / 10.0, 0.1 + 1e-9);
+  // Nothing but the finished file is left in the folder.
+  for (const auto& e : fs::directory_iterator(out.parent_path()))
+    EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();
+}
+
+TEST(VideoExport, RejectsOddSizesAndEmptyRequests) {
+  auto session = views::test::makeSession();
+  VideoExportConfig vc;
+  vc.width = 321;
+  VideoExportResult result;
+  std::string error;
+  EXPECT_FALSE(exportVideo(*session, vc, "unused.mp4", result, error));
+  EXPECT_EQ(error, "video size 321x720: width and height must be even and at least 2");
+  vc.width = 320;
+  vc.episodes = 0;
+  EXPECT_FALSE(exportVideo(*session, vc, "unused.mp4", result, error));
+  EXPECT_EQ(error, "episodes: 0 is not at least 1");
+  EXPECT_FALSE(fs::exists("unused.mp4"));
+}
+
+}  // namespace
+}  // namespace lab
