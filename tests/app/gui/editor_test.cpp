@@ -281,6 +281,44 @@ TEST_F(EditorTest, ProblemsFollowEdits) {
   EXPECT_TRUE(engine::noErrors(g.app().problems()));
 }
 
+TEST_F(EditorTest, DoubleClickEndsAPolyline) {
+  GuiDriver& g = *gui_;
+  g.key(keys::kW);
+  g.clickWorld(Vec2(1.0, 1.0));
+  g.clickWorld(Vec2(3.0, 1.0));
+  g.doubleClickWorld(Vec2(3.0, 3.0));  // adds the last point and ends
+  g.clickWorld(Vec2(5.0, 5.0));        // a new polyline starts: no wall yet
+  ASSERT_EQ(map().walls.size(), 6u);
+  EXPECT_EQ(map().walls[5].a, Vec2(3.0, 1.0));
+  EXPECT_EQ(map().walls[5].b, Vec2(3.0, 3.0));
+}
+
+TEST(EditorProblems, ClickingAProblemShowsItOnTheMap) {
+  std::string dir = tempDir("problems");
+  // A start region crossed by a wall: a located warning.
+  std::string path = writeFile(dir, "p.json", R"({
+    "format": "rlpr-map", "version": 1, "name": "p",
+    "walls": [{"a": [0, 0], "b": [8, 0]}, {"a": [8, 0], "b": [8, 6]}, {"a": [8, 6], "b": [0, 6]},
+              {"a": [0, 6], "b": [0, 0]}, {"a": [1, 2], "b": [3, 2]}],
+    "starts": [{"polygon": [[1.5, 1.5], [2.5, 1.5], [2.5, 2.5], [1.5, 2.5]]}],
+    "goals": [{"disc": {"center": [6.5, 4.5], "radius": 0.7}}]})");
+  EditorConfig c = testConfig(dir);
+  c.mapPath = path;
+  c.panel = "problems";
+  GuiDriver g(c);
+  ASSERT_EQ(g.error(), "");
+  g.frames(2);
+  const auto& problems = g.app().problems();
+  int located = -1;
+  for (size_t k = 0; k < problems.size(); ++k)
+    if (problems[k].hasLocation) located = static_cast<int>(k);
+  ASSERT_GE(located, 0);
+  const Vec2 where = problems[static_cast<size_t>(located)].location;
+  EXPECT_GT((g.app().camera().center() - where).norm(), 0.5);
+  ASSERT_TRUE(g.clickItem("problem:" + std::to_string(located)));
+  EXPECT_NEAR((g.app().camera().center() - where).norm(), 0.0, 1e-9);
+}
+
 TEST_F(EditorTest, WheelZoomsAboutTheCursorRightDragPansHomeFits) {
   GuiDriver& g = *gui_;
   const double zoom = g.app().camera().zoom();

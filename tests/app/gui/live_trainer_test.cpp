@@ -1,0 +1,123 @@
+// The live trainer without a window: snapshots are whole (pose, trail and statistics from the
+// same moment), counters only grow within a run, commands take effect, restarts clear.
+#include "app/gui/live_trainer.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <thread>
+
+#include "engine/map/map_io.h"
+
+namespace gui {
+namespace {
+
+engine::Map smallRoom() {
+  std::string error;
+  auto m = engine::loadMap(std::string(RLPR_SOURCE_DIR) + "/tests/app/data/small_room.json", error);
+  EXPECT_TRUE(m.has_value()) << error;
+  return *m;
+}
+
+// Polls until cond(snapshot) holds or `seconds` pass.
+template <typename F>
+bool waitSnap(LiveTrainer& t, LiveSnapshot& s, F cond, double seconds) {
+  auto start = std::chrono::steady_clock::now();
+  while (true) {
+    t.snapshot(s);
+    if (cond(s)) return true;
+    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > seconds)
+      return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+}
+
+TEST(LiveTrainer, SnapshotsAreConsistentWhileTrainingAtFullSpeed) {
+  LiveTrainer t(smallRoom(), lab::TrainConfig{});
+  LiveSnapshot s;
+  ASSERT_TRUE(waitSnap(t, s, [](const LiveSnapshot& x) { return x.ready; }, 30.0)) << s.error;
+  t.setSpeed(0);
+  t.setRunning(true);
+  uint64_t serial = s.serial;
+  int episodes = 0;
+  long actions = 0;
+  int checked = 0;
+  auto start = std::chrono::steady_clock::now();
+  std::vector<lab::EpisodeRecord> history;
+  while (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() < 1.5) {
+    if (!t.update(s, history)) continue;
+    ASSERT_GT(s.serial, serial);
+    serial = s.serial;
+    ASSERT_GE(s.episodes, episodes);
+    ASSERT_GE(s.actions, actions);
+    episodes = s.episodes;
+    actions = s.actions;
+    // The scene, the trail's head and the step counters come from the same moment.
+    ASSERT_FALSE(s.trail.episodes().empty());
+    const engine::Vec2& head = s.trail.episodes().back().back();
+    ASSERT_DOUBLE_EQ(head.x(), s.scene.pose.x);
+    ASSERT_DOUBLE_EQ(head.y(), s.scene.pose.y);
+    ASSERT_EQ(s.trail.episodes().back().size(), static_cast<size_t>(s.episodeSteps) + 1);
+    ++checked;
+  }
+  EXPECT_GT(checked, 10);
+  EXPECT_GT(episodes, 0);
+  // Every finished episode arrived once, in order.
+  ASSERT_FALSE(history.empty());
+  for (size_t i = 0; i < history.size(); ++i) EXPECT_EQ(history[i].episode, static_cast<int>(i) + 1);
+  t.setRunning(false);
+  ASSERT_TRUE(waitSnap(t, s, [](const LiveSnapshot& x) { return !x.running; }, 10.0));
+  EXPECT_EQ(s.actionsPerSecond, 0.0);
+}
+
+TEST(LiveTrainer, LimitedSpeedTakesTheGrantedActionsOnly) {
+  LiveTrainer t(smallRoom(), lab::TrainConfig{});
+  LiveSnapshot s;
+  ASSERT_TRUE(waitSnap(t, s, [](const LiveSnapshot& x) { return x.ready; }, 30.0));
+  t.setSpeed(5);
+  t.setRunning(true);
+  for (int f = 0; f < 3; ++f) {
+    t.frameTick();
+    std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  }
+  ASSERT_TRUE(waitSnap(t, s, [](const LiveSnapshot& x) { return x.actions == 15; }, 10.0))
+      << s.actions;
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  t.snapshot(s);
+  EXPECT_EQ(s.actions, 15);  // no frame, no action
+}
+
+TEST(LiveTrainer, InspectDriveAndRestart) {
+  LiveTrainer t(smallRoom(), lab::TrainConfig{});
+  LiveSnapshot s;
+  ASSERT_TRUE(waitSnap(t, s, [](const LiveSnapshot& x) { return x.ready; }, 30.0));
+  t.inspect({1.0, 1.5, 0.0});
+  ASSERT_TRUE(waitSnap(t, s, [](const LiveSnapshot& x) { return x.probe; }, 10.0));
+  EXPECT_DOUBLE_EQ(s.scene.pose.x, 1.0);
+  EXPECT_EQ(s.scene.observation.n, 20);
+  t.drive(engine::kActionForward);
+  ASSERT_TRUE(waitSnap(t, s, [](const LiveSnapshot& x) { return x.scene.pose.x > 1.1; }, 10.0));
+  EXPECT_EQ(s.lastAction, engine::kActionForward);
+  EXPECT_FALSE(s.probeCollision);
+  // A map without a goal cannot train: the snapshot says why.
+  engine::Map noGoal = smallRoom();
+  noGoal.goals.clear();
+  uint64_t gen = s.generation;
+  t.setMap(noGoal);
+  ASSERT_TRUE(waitSnap(t, s, [&](const LiveSnapshot& x) { return x.generation > gen; }, 10.0));
+  EXPECT_FALSE(s.ready);
+  EXPECT_FALSE(s.error.empty());
+  EXPECT_EQ(s.notice, "the map was edited: training restarted");
+  // Another representation restarts it.
+  lab::TrainConfig metric;
+  metric.repr = "metric";
+  t.setMap(smallRoom());
+  t.setConfig(metric);
+  ASSERT_TRUE(waitSnap(t, s, [](const LiveSnapshot& x) { return x.ready && x.repr == "metric"; },
+                       10.0));
+  EXPECT_EQ(s.method, "tiles");
+  EXPECT_EQ(s.episodes, 0);
+}
+
+}  // namespace
+}  // namespace gui
