@@ -11,6 +11,7 @@
 
 #include "app/gui/tool_common.h"
 #include "app/lab/views/map_view.h"
+#include "app/gui/panel_flags.h"
 #include "imgui.h"
 
 namespace gui {
@@ -122,12 +123,18 @@ void EditorApp::frame(const InputState& in) {
   shortcuts();
   layout();
 
-  // ImGui on top of a neutral background, into the framebuffer the caller had bound.
+  // Into the framebuffer the caller had bound: the panels' background colour as a clear (the
+  // fixed panels draw none: a clear costs almost nothing, blended quads cost fill rate on
+  // llvmpipe), the map pictures copied in, ImGui on top.
   glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(targetFramebuffer_));
   glViewport(0, 0, framebufferWidth_, framebufferHeight_);
   glDisable(GL_SCISSOR_TEST);
-  glClearColor(0.88f, 0.88f, 0.88f, 1.0f);
+  const ImVec4 bg = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
+  glClearColor(bg.x, bg.y, bg.z, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
+  const bool two = compare_ && trainers_[1];
+  for (size_t i = 0; i < (two ? 2u : 1u); ++i)
+    viewports_[i].blit(static_cast<unsigned>(targetFramebuffer_), framebufferHeight_);
   imgui_.render();
   if (screenshotPending_) takeScreenshot();
 }
@@ -147,7 +154,8 @@ void EditorApp::layout() {
   ImGui::SetNextWindowSize(ImVec2(right, h));
   ImGui::Begin("##side", nullptr,
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
-                   ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoBringToFrontOnFocus);
+                   ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoBringToFrontOnFocus |
+                   kPanelFlags);
   if (ImGui::BeginTabBar("side")) {
     auto tab = [&](const char* name, SidePanel p, void (EditorApp::*draw)()) {
       ImGuiTabItemFlags flags = 0;
@@ -315,7 +323,13 @@ uint64_t EditorApp::viewSignature(int index, const ViewportInput& in, bool trans
   const size_t i = static_cast<size_t>(index);
   const engine::Camera& cam = cameras_[i];
   add(doc_.revision());
-  add(trainers_[i] ? snaps_[i].serial : 0);
+  // Training at full speed, the map follows the run at most fastRedrawHz times a second: the
+  // robot jumps between snapshots anyway, and each redraw costs fill rate on llvmpipe.
+  const bool fast = trainers_[i] && snaps_[i].running && speed_ == 0;
+  const uint64_t live = !trainers_[i] ? 0
+                        : fast ? static_cast<uint64_t>(time_ * config_.fastRedrawHz)
+                               : snaps_[i].serial;
+  add(live);
   add(cam.center().x());
   add(cam.center().y());
   add(cam.zoom());
@@ -417,7 +431,7 @@ void EditorApp::drawStatusBar(const Vec2& pos, const Vec2& size) {
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(8.0f, 3.0f));
   ImGui::Begin("##status", nullptr,
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
-                   ImGuiWindowFlags_NoBringToFrontOnFocus);
+                   ImGuiWindowFlags_NoBringToFrontOnFocus | kPanelFlags);
   const Tool& tool = *tools_[static_cast<size_t>(toolKind_)];
   ImGui::Text("%s", tool.name());
   ImGui::SameLine();

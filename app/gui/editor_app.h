@@ -47,6 +47,7 @@ struct EditorConfig {
   ViewportConfig viewport;
   double problemMarkerPx = 9.0;        ///< radius of the red problem markers, pixels
   double noticeSeconds = 6.0;          ///< how long a notice stays in the status bar
+  double fastRedrawHz = 30.0;          ///< map redraws per second while training at full speed
 };
 
 /// Size of the map legends in the window relative to the map's labels (our choice).

@@ -6,6 +6,7 @@
 #include "app/gui/editor_app.h"
 #include "app/gui/presets.h"
 #include "app/lab/views/view_common.h"
+#include "app/gui/panel_flags.h"
 #include "imgui.h"
 
 namespace gui {
@@ -159,7 +160,8 @@ void EditorApp::drawToolsPanel(const Vec2& pos, const Vec2& size) {
   ImGui::SetNextWindowSize(ImVec2(static_cast<float>(size.x()), static_cast<float>(size.y())));
   ImGui::Begin("##tools", nullptr,
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
-                   ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoBringToFrontOnFocus);
+                   ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoBringToFrontOnFocus |
+                   kPanelFlags);
   ImGui::TextUnformatted("Tools");
   const float bw = 0.5f * (ImGui::GetContentRegionAvail().x - ImGui::GetStyle().ItemSpacing.x);
   for (int k = 0; k < kToolCount; ++k) {

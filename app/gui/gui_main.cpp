@@ -7,7 +7,9 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <ctime>
+#include <unistd.h>
 #include <cstdlib>
 #include <filesystem>
 
@@ -24,6 +26,35 @@ double threadCpuSeconds() {
   timespec ts{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// CPU seconds used so far by this process's threads whose name starts with `prefix` (Linux
+// /proc; 0 elsewhere): Mesa's llvmpipe rasteriser threads are called "llvmpipe-N".
+double threadsCpuSeconds(const std::string& prefix) {
+  namespace fs = std::filesystem;
+  double ticks = 0.0;
+  std::error_code ec;
+  for (const fs::directory_entry& t : fs::directory_iterator("/proc/self/task", ec)) {
+    std::FILE* f = std::fopen((t.path() / "comm").c_str(), "r");
+    if (!f) continue;
+    char name[64] = {0};
+    bool match = std::fgets(name, sizeof name, f) && std::string(name).rfind(prefix, 0) == 0;
+    std::fclose(f);
+    if (!match) continue;
+    f = std::fopen((t.path() / "stat").c_str(), "r");
+    if (!f) continue;
+    char buf[1024] = {0};
+    size_t n = std::fread(buf, 1, sizeof buf - 1, f);
+    std::fclose(f);
+    buf[n] = '\0';
+    // Fields after the ")" that ends the name: state is field 3, utime 14, stime 15.
+    const char* p = std::strrchr(buf, ')');
+    unsigned long utime = 0, stime = 0;
+    if (p && std::sscanf(p + 2, "%*c %*d %*d %*d %*d %*d %*u %*u %*u %*u %*u %lu %lu", &utime,
+                         &stime) == 2)
+      ticks += static_cast<double>(utime + stime);
+  }
+  return ticks / static_cast<double>(sysconf(_SC_CLK_TCK));
 }
 
 }  // namespace
@@ -79,6 +110,7 @@ int runGui(const GuiOptions& o) {
   long benchActions = -1;
   int benchFrames = 0;
   double benchCpu = 0.0;
+  double benchRaster = 0.0;
   // The benchmark measures after a short warm-up (fonts, first Q field, caches).
   const double warmup = o.benchmarkSeconds > 0.0 ? 1.0 : 0.0;
   // The automation ends after `frames` frames and `seconds` seconds, whichever is later.
@@ -122,16 +154,20 @@ int runGui(const GuiOptions& o) {
         benchActions = app->live(0).actions;
         benchFrames = 0;
         benchCpu = threadCpuSeconds();
+        benchRaster = threadsCpuSeconds("llvmpipe");
       } else if (benchActions >= 0) {
         ++benchFrames;
         double bt = std::chrono::duration<double>(Clock::now() - benchStart).count();
         if (bt >= o.benchmarkSeconds) {
           long actions = app->live(0).actions - benchActions;
           double cpu = threadCpuSeconds() - benchCpu;
+          double raster = threadsCpuSeconds("llvmpipe") - benchRaster;
+          const double frames = static_cast<double>(std::max(1, benchFrames));
           std::printf("benchmark: %.1f s, %d frames: %.1f frames/s; training %ld actions: %.0f "
-                      "actions/s (episode %d); GUI thread CPU %.1f ms/frame; %s\n",
+                      "actions/s (episode %d); CPU per frame: GUI thread %.1f ms, llvmpipe "
+                      "threads %.1f ms; %s\n",
                       bt, benchFrames, benchFrames / bt, actions, static_cast<double>(actions) / bt,
-                      app->live(0).episodes, 1e3 * cpu / std::max(1, benchFrames),
+                      app->live(0).episodes, 1e3 * cpu / frames, 1e3 * raster / frames,
                       reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
           break;
         }

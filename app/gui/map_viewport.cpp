@@ -102,12 +102,15 @@ void MapViewport::render(const engine::DrawList& list, const engine::Camera& cam
 }
 
 void MapViewport::show(const BackgroundImage* bg, const engine::Camera& camera,
-                       bool premultiplied) const {
+                       bool premultiplied) {
+  const bool image = bg != nullptr && bg->loaded() && bg->visible;
+  blit_ = !image && !premultiplied;
+  if (blit_) return;
   ImDrawList* dl = ImGui::GetWindowDrawList();
   ImVec2 a(static_cast<float>(origin_.x()), static_cast<float>(origin_.y()));
   ImVec2 b(static_cast<float>(origin_.x() + size_.x()), static_cast<float>(origin_.y() + size_.y()));
   dl->PushClipRect(a, b, true);
-  if (bg != nullptr && bg->loaded() && bg->visible) {
+  if (image) {
     dl->AddRectFilled(a, b, IM_COL32_WHITE);
     Vec2 tl = worldToWindow(camera, bg->topLeft());
     Vec2 br = worldToWindow(camera, bg->bottomRight());
@@ -120,6 +123,20 @@ void MapViewport::show(const BackgroundImage* bg, const engine::Camera& camera,
   dl->AddImage(textureId(renderer_->framebufferTexture()), a, b, ImVec2(0, 0), ImVec2(1, 1));
   if (premultiplied) dl->AddCallback(ImDrawCallback_ResetRenderState, nullptr);
   dl->PopClipRect();
+}
+
+void MapViewport::blit(unsigned target, int targetHeight) const {
+  if (!blit_) return;
+  const int w = renderer_->width(), h = renderer_->height();
+  const int x0 = static_cast<int>(std::lround(origin_.x() * pixelScale_));
+  const int y0 = static_cast<int>(std::lround(origin_.y() * pixelScale_));
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, renderer_->framebuffer());
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
+  glDisable(GL_SCISSOR_TEST);
+  // The renderer keeps the top row first; framebuffers count rows from the bottom: flip.
+  glBlitFramebuffer(0, 0, w, h, x0, targetHeight - y0, x0 + w, targetHeight - y0 - h,
+                    GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, target);
 }
 
 Vec2 MapViewport::worldToWindow(const engine::Camera& camera, const Vec2& world) const {

@@ -37,9 +37,14 @@ class MapViewport {
   void render(const engine::DrawList& list, const engine::Camera& camera,
               const engine::Color& clear);
   /// Adds the background image (if any) and the rendered texture to the window's draw list.
-  /// `premultiplied`: the map was rendered over a transparent clear colour.
+  /// `premultiplied`: the map was rendered over a transparent clear colour. Without a
+  /// background image nothing is added: blit() copies the picture instead.
   void show(const BackgroundImage* background, const engine::Camera& camera,
-            bool premultiplied) const;
+            bool premultiplied);
+  /// Copies the rendered picture into its rectangle of framebuffer `target` (height in pixels)
+  /// if show() left it to the blit: a plain copy, cheaper than ImGui's blended textured quad
+  /// on llvmpipe. Call before ImGui draws, so menus and popups stay on top.
+  void blit(unsigned target, int targetHeight) const;
   /// Top-left corner of the viewport in window coordinates (last interact()).
   Vec2 origin() const { return origin_; }
   /// Size in screen coordinates (last interact()).
@@ -56,6 +61,7 @@ class MapViewport {
   Vec2 size_ = Vec2::Zero();
   float pixelScale_ = 1.0f;
   bool pressed_ = false;  // the left button went down inside
+  bool blit_ = false;     // show() left the picture to blit()
   Vec2 pressWorld_ = Vec2::Zero();
 };
 
