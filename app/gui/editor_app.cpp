@@ -262,7 +262,7 @@ void EditorApp::drawViewport(int index, float width, float height) {
     lab::views::ViewSet v;
     frameContent(0, content, v);
     engine::Camera fitted =
-        lab::views::frameCamera(content, v, cam.width(), cam.height(), legendStyle());
+        lab::views::frameCamera(content, v, cam.width(), cam.height(), legendStyle(0));
     cam.setCenter(fitted.center());
     cam.setZoom(fitted.zoom());
     fitPending_ = false;
@@ -405,10 +405,21 @@ void EditorApp::composeViewport(int index, engine::DrawList& list) {
   list.setSpace(engine::Space::kWorld);
 }
 
-lab::views::ViewStyle EditorApp::legendStyle() const {
-  // The window has less room than a video frame: legends a little smaller than the map's text.
+lab::views::ViewStyle EditorApp::legendStyle(int index) const {
+  // The window has less room than a video frame: legends a little smaller than the map's
+  // text, and smaller still if the panel would cover more than kLegendMaxWidth of the view.
   lab::views::ViewStyle s = style_;
   s.scale = style_.scale * kLegendScale;
+  lab::views::FrameContent content;
+  lab::views::ViewSet v;
+  frameContent(index, content, v);
+  const engine::Camera& cam = cameras_[static_cast<size_t>(index)];
+  std::vector<lab::views::Legend> legends = lab::views::frameLegends(content, v, s);
+  const double width = lab::views::panelSize(legends, cam.height(), s).x();
+  const double room = kLegendMaxWidth * cam.width();
+  if (width > room && width > 0.0)
+    s.scale = std::max(kLegendMinScale * style_.scale,
+                       s.scale * static_cast<float>(room / width));
   return s;
 }
 
@@ -416,12 +427,17 @@ void EditorApp::drawLegend(int index, engine::DrawList& list) const {
   lab::views::FrameContent content;
   lab::views::ViewSet v;
   frameContent(index, content, v);
-  const lab::views::ViewStyle s = legendStyle();
+  const lab::views::ViewStyle s = legendStyle(index);
   std::vector<lab::views::Legend> legends = lab::views::frameLegends(content, v, s);
   if (legends.empty()) return;
   const engine::Camera& cam = cameras_[static_cast<size_t>(index)];
   const double m = s.px(s.marginPx);
-  lab::views::drawPanel(legends, Vec2(cam.width() - m, m), cam.height() - 2.0 * m, s, list);
+  // Below the run's caption line (drawn by ImGui at the top of a live view).
+  const double top = m + (trainers_[static_cast<size_t>(index)]
+                              ? static_cast<double>(ImGui::GetTextLineHeightWithSpacing() *
+                                                    pixelScale_)
+                              : 0.0);
+  lab::views::drawPanel(legends, Vec2(cam.width() - m, top), cam.height() - top - m, s, list);
   list.setSpace(engine::Space::kWorld);
 }
 

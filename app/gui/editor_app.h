@@ -52,6 +52,10 @@ struct EditorConfig {
 
 /// Size of the map legends in the window relative to the map's labels (our choice).
 inline constexpr float kLegendScale = 0.85f;
+/// Largest share of a viewport's width the legend panel may cover before it is drawn smaller.
+inline constexpr double kLegendMaxWidth = 0.4;
+/// ... but never below this share of the UI scale.
+inline constexpr float kLegendMinScale = 0.55f;
 
 /// The panels of the right-hand side.
 enum class SidePanel { kLive, kObservation, kProblems, kViews };
@@ -139,7 +143,7 @@ class EditorApp {
   void composeViewport(int index, engine::DrawList& list);
   void frameContent(int index, lab::views::FrameContent& content, lab::views::ViewSet& v) const;
   uint64_t viewSignature(int index, const ViewportInput& in, bool transparent) const;
-  lab::views::ViewStyle legendStyle() const;
+  lab::views::ViewStyle legendStyle(int index) const;
   void drawLegend(int index, engine::DrawList& list) const;
   void drawStatusBar(const Vec2& pos, const Vec2& size);
   void updateProblems();
