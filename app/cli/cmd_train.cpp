@@ -10,6 +10,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/common.h"
 #include "app/cli/progress.h"
+#include "app/lab/eval_json.h"
 #include "app/lab/training.h"
 #include "app/lab/transfer.h"
 #include "engine/map/atomic_file.h"
@@ -178,15 +179,13 @@ void runEval(const std::string& runDir, const std::string& mapPath, int starts, 
     j["run"] = runDir;
     j["map"] = c.map;
     j["starts"] = c.eval.starts;
-    j["success_rate"] = e.successRate;
-    j["collision_rate"] = e.collisionRate;
-    j["mean_steps"] = e.meanSteps;
-    j["mean_return"] = e.meanReturn;
+    j.update(lab::evalJson(e));
     std::printf("%s\n", j.dump(2).c_str());
   } else if (!quiet) {
-    std::printf("%s on %s, %d test starts: success %.1f %%, collisions %.1f %%, mean steps %.1f\n",
+    std::printf("%s on %s, %d test starts: success %.1f %%, collisions %.1f %%, mean steps %.1f, "
+                "path %.2f x shortest\n",
                 runDir.c_str(), c.map.c_str(), c.eval.starts, 100.0 * e.successRate,
-                100.0 * e.collisionRate, e.meanSteps);
+                100.0 * e.collisionRate, e.meanSteps, e.meanPathRatio);
   }
 }
 

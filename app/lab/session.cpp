@@ -1,6 +1,7 @@
 #include "app/lab/session.h"
 
 #include <chrono>
+#include <cmath>
 
 #include "engine/sim/episode.h"
 #include "engine/sim/sensors.h"
@@ -75,6 +76,9 @@ std::unique_ptr<Session> Session::create(const engine::Map& map, const TrainConf
   if (!sampler) return nullptr;
   s->testStarts_ = engine::makeTestStarts(*sampler, s->config_.eval.starts, s->config_.eval.seed);
   sampler->exclude(s->testStarts_);
+  s->paths_ = std::make_shared<const engine::ShortestPaths>(map, map.robot.radius);
+  s->testShortest_.reserve(s->testStarts_.size());
+  for (const engine::Pose& p : s->testStarts_) s->testShortest_.push_back(s->shortestPathToGoal(p));
   s->impl_ = std::make_unique<Impl>(map, s->config_, std::move(*sampler));
   s->agent_ = std::make_unique<rl::Agent>(s->observer_->schema(), engine::kNumActions,
                                           s->config_.agent);
@@ -122,6 +126,7 @@ void senseObserve(const engine::World& world, const engine::SensorConfig& sensin
 struct Decision {
   engine::EpisodeStep last;
   double reward = 0.0;
+  double travelled = 0.0;  // path length of the robot centre, metres
   int duration = 0;
   bool terminal = false;
 };
@@ -136,6 +141,9 @@ Decision Session::decide(int action, std::mt19937_64& rng, engine::World& world,
   for (;;) {
     d.last = episode.step(action, rng);
     d.reward += discount * d.last.reward;
+    const engine::Pose& from = d.last.move.before;
+    const engine::Pose& to = d.last.move.after;
+    d.travelled += std::hypot(to.x - from.x, to.y - from.y);
     discount *= config_.agent.gamma;
     ++d.duration;
     d.terminal = isTerminal(d.last, config_.episode);
@@ -173,7 +181,12 @@ EpisodeRecord Session::trainEpisode() {
   return r;
 }
 
-EvalRecord Session::evaluate(const std::vector<engine::Pose>& starts) const {
+double Session::shortestPathToGoal(const engine::Pose& start) const {
+  return paths_->toGoal(engine::Vec2(start.x, start.y));
+}
+
+EvalRecord Session::evaluate(const std::vector<engine::Pose>& starts,
+                             const PolicyFn& policy) const {
   // A separate world so evaluation never disturbs a running episode.
   engine::World world(map_, config_.motion);
   engine::Episode episode(world, config_.episode);
@@ -182,20 +195,30 @@ EvalRecord Session::evaluate(const std::vector<engine::Pose>& starts) const {
   rl::Observation obs;
   EvalRecord e;
   e.episode = episodesDone_;
-  int successes = 0, collisions = 0;
-  double stepsSum = 0.0, retSum = 0.0;
+  int successes = 0, collisions = 0, rated = 0;
+  double stepsSum = 0.0, retSum = 0.0, ratioSum = 0.0;
+  const bool testSet = &starts == &testStarts_;
   for (size_t i = 0; i < starts.size(); ++i) {
     // Each test start has its own generator: results do not depend on the order or count.
     std::mt19937_64 rng(config_.eval.seed * 0x9E3779B97F4A7C15ull + i);
     episode.begin(starts[i]);
     senseObserve(world, sensing_, *observer_, rng, percept, rp, obs, transform_.get());
+    double travelled = 0.0;
     for (;;) {
-      Decision d = decide(agent_->greedyAction(obs, rng), rng, world, episode, percept, rp, obs);
+      const int action = policy ? policy(obs, rng) : agent_->greedyAction(obs, rng);
+      Decision d = decide(action, rng, world, episode, percept, rp, obs);
+      travelled += d.travelled;
       const engine::EpisodeStep& st = d.last;
       if (!st.done) continue;
       if (st.goal) {
         ++successes;
         stepsSum += episode.steps();
+        const double shortest = testSet ? testShortest_[i] : shortestPathToGoal(starts[i]);
+        // A start inside the goal region succeeds on its first step: no ratio to speak of.
+        if (shortest > 0.0 && std::isfinite(shortest)) {
+          ratioSum += travelled / shortest;
+          ++rated;
+        }
       }
       if (st.collision) ++collisions;
       retSum += episode.totalReward();
@@ -207,6 +230,7 @@ EvalRecord Session::evaluate(const std::vector<engine::Pose>& starts) const {
   e.collisionRate = collisions / n;
   e.meanSteps = successes > 0 ? stepsSum / successes : 0.0;
   e.meanReturn = retSum / n;
+  e.meanPathRatio = rated > 0 ? ratioSum / rated : 0.0;
   e.statesSeen = agent_->distinctObservations();
   return e;
 }

@@ -2,6 +2,7 @@
 // Single-threaded and deterministic: the same map, config and seed give the same curve.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <random>
 #include <string>
@@ -9,6 +10,7 @@
 
 #include "app/lab/config.h"
 #include "engine/map/map.h"
+#include "engine/map/shortest_path.h"
 #include "engine/sim/percept.h"
 
 namespace engine {
@@ -40,7 +42,14 @@ struct EvalRecord {
   double meanSteps = 0.0;      ///< mean steps of the successful episodes (0 if none)
   double meanReturn = 0.0;
   size_t statesSeen = 0;
+  /// Solution quality (SPEC 5): mean over the successful episodes of the path travelled divided
+  /// by the shortest collision-free path from the same start (>= 1 up to the 2 % bound of
+  /// engine::ShortestPaths; 0 if none succeeded).
+  double meanPathRatio = 0.0;
 };
+
+/// A policy on observations (no learning): observation, generator -> action.
+using PolicyFn = std::function<int(const rl::Observation&, std::mt19937_64&)>;
 
 /// The outcome of one action, for step-wise drivers (GUI, video, simulate).
 struct StepInfo {
@@ -67,8 +76,12 @@ class Session {
 
   /// Runs one learning episode from a random start (ε-greedy, learning on).
   EpisodeRecord trainEpisode();
-  /// Greedy evaluation without learning from the given starts; deterministic per start.
-  EvalRecord evaluate(const std::vector<engine::Pose>& starts) const;
+  /// Evaluation without learning from the given starts, deterministic per start: the agent's
+  /// greedy policy, or `policy` when one is given (e.g. a transferred structure policy).
+  EvalRecord evaluate(const std::vector<engine::Pose>& starts, const PolicyFn& policy = {}) const;
+  /// Shortest collision-free path length (m) from a pose's position into a goal (infinity if
+  /// none); the yardstick of EvalRecord::meanPathRatio.
+  double shortestPathToGoal(const engine::Pose& start) const;
   /// The fixed test set of start poses (EvalConfig).
   const std::vector<engine::Pose>& testStarts() const { return testStarts_; }
 
@@ -111,6 +124,8 @@ class Session {
   std::unique_ptr<rl::Agent> agent_;
   std::shared_ptr<const rl::SitsaTransform> transform_;
   std::vector<engine::Pose> testStarts_;
+  std::shared_ptr<const engine::ShortestPaths> paths_;
+  std::vector<double> testShortest_;  // shortestPathToGoal of each test start
   int episodesDone_ = 0;
   bool inEpisode_ = false;
 };

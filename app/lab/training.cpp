@@ -1,5 +1,7 @@
 #include "app/lab/training.h"
 
+#include "app/lab/eval_json.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -11,6 +13,7 @@
 #include <sstream>
 #include <thread>
 
+#include "app/lab/eval_json.h"
 #include "app/lab/version.h"
 #include "engine/map/atomic_file.h"
 #include "engine/map/map_io.h"
@@ -50,10 +53,11 @@ std::string summaryLine(const TrainResult& result, const TrainConfig& config) {
   char buf[512];
   std::snprintf(buf, sizeof buf,
                 "%s on %s, seed %llu: %d episodes, greedy success %.1f %%, collisions %.1f %%, "
-                "mean steps to goal %.1f, %zu observations, %.0f actions/s",
+                "mean steps to goal %.1f, path %.2f x shortest, %zu observations, %.0f actions/s",
                 config.repr.c_str(), config.map.c_str(),
                 static_cast<unsigned long long>(config.seed), config.episodes,
-                100.0 * e.successRate, 100.0 * e.collisionRate, e.meanSteps, result.statesSeen,
+                100.0 * e.successRate, 100.0 * e.collisionRate, e.meanSteps, e.meanPathRatio,
+                result.statesSeen,
                 result.seconds > 0 ? static_cast<double>(result.actions) / result.seconds : 0.0);
   return buf;
 }
@@ -87,11 +91,12 @@ std::string episodesCsv(const TrainResult& r) {
 }
 
 std::string evalCsv(const TrainResult& r) {
-  std::string s = "episode,success_rate,collision_rate,mean_steps,mean_return,states_seen\n";
+  std::string s =
+      "episode,success_rate,collision_rate,mean_steps,mean_return,states_seen,path_ratio\n";
   char buf[256];
   for (const EvalRecord& e : r.evals) {
-    std::snprintf(buf, sizeof buf, "%d,%.6g,%.6g,%.6g,%.6g,%zu\n", e.episode, e.successRate,
-                  e.collisionRate, e.meanSteps, e.meanReturn, e.statesSeen);
+    std::snprintf(buf, sizeof buf, "%d,%.6g,%.6g,%.6g,%.6g,%zu,%.6g\n", e.episode, e.successRate,
+                  e.collisionRate, e.meanSteps, e.meanReturn, e.statesSeen, e.meanPathRatio);
     s += buf;
   }
   return s;
@@ -106,9 +111,7 @@ std::string summaryJson(const TrainResult& r, const TrainConfig& c) {
   j["map"] = c.map;
   j["seed"] = c.seed;
   j["episodes"] = c.episodes;
-  j["success_rate"] = e.successRate;
-  j["collision_rate"] = e.collisionRate;
-  j["mean_steps"] = e.meanSteps;
+  j.update(evalJson(e));
   j["states_seen"] = r.statesSeen;
   j["actions"] = r.actions;
   j["seconds"] = r.seconds;
@@ -210,7 +213,7 @@ bool loadRunFolder(const std::string& dir, LoadedRun& run, std::string& error) {
 std::string evalSummaryCsv(const std::vector<TrainResult>& results) {
   std::string s =
       "episode,runs,success_mean,success_sd,success_min,success_max,collision_mean,"
-      "collision_sd,steps_mean,steps_sd,states_mean\n";
+      "collision_sd,steps_mean,steps_sd,states_mean,path_ratio_mean,path_ratio_sd\n";
   if (results.empty()) return s;
   size_t rows = results[0].evals.size();
   for (const auto& r : results) rows = std::min(rows, r.evals.size());
@@ -231,14 +234,16 @@ std::string evalSummaryCsv(const std::vector<TrainResult>& results) {
       mean = sum / n;
       sd = n > 1 ? std::sqrt(std::max(0.0, (sq - n * mean * mean) / (n - 1))) : 0.0;
     };
-    double sm, ss, slo, shi, cm, cs, clo, chi, tm, ts, tlo, thi, om, os, olo, ohi;
+    double sm, ss, slo, shi, cm, cs, clo, chi, tm, ts, tlo, thi, om, os, olo, ohi, pm, ps, plo, phi;
     stat([](const EvalRecord& e) { return e.successRate; }, sm, ss, slo, shi);
     stat([](const EvalRecord& e) { return e.collisionRate; }, cm, cs, clo, chi);
     stat([](const EvalRecord& e) { return e.meanSteps; }, tm, ts, tlo, thi);
     stat([](const EvalRecord& e) { return static_cast<double>(e.statesSeen); }, om, os, olo, ohi);
-    std::snprintf(buf, sizeof buf, "%d,%zu,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n",
+    stat([](const EvalRecord& e) { return e.meanPathRatio; }, pm, ps, plo, phi);
+    std::snprintf(buf, sizeof buf,
+                  "%d,%zu,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n",
                   results[0].evals[i].episode, results.size(), sm, ss, slo, shi, cm, cs, tm, ts,
-                  om);
+                  om, pm, ps);
     s += buf;
   }
   return s;

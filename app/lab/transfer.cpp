@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "app/lab/eval_json.h"
 #include "engine/map/atomic_file.h"
 #include "engine/sim/episode.h"
 #include "engine/sim/sensors.h"
@@ -106,59 +107,6 @@ std::string transferIncompatibility(const TrainConfig& source, const engine::Map
   return {};
 }
 
-EvalRecord evaluatePolicy(const Session& session, const std::vector<engine::Pose>& starts,
-                          const PolicyFn& policy) {
-  const TrainConfig& c = session.config();
-  engine::World world(session.map(), c.motion);
-  engine::Episode episode(world, c.episode);
-  engine::Percept percept;
-  rl::Percept rp;
-  rl::Observation obs;
-  auto observe = [&](std::mt19937_64& rng) {
-    engine::sense(world, session.sensing(), rng, percept);
-    toRlPercept(percept, world.pose(), rp);
-    session.observer().observe(rp, obs);
-  };
-  EvalRecord e;
-  e.episode = session.episodesDone();
-  int successes = 0, collisions = 0;
-  double stepsSum = 0.0, retSum = 0.0;
-  const int repeats = c.extended.enabled ? c.extended.maxRepeat : 1;
-  for (size_t i = 0; i < starts.size(); ++i) {
-    // The same per-start generator as Session::evaluate, so both see the same noise.
-    std::mt19937_64 rng(c.eval.seed * 0x9E3779B97F4A7C15ull + i);
-    episode.begin(starts[i]);
-    observe(rng);
-    for (bool done = false; !done;) {
-      const int action = policy(obs, rng);
-      const rl::Observation before = obs;
-      // One decision: the action repeated while extended actions keep the observation.
-      for (int k = 1;; ++k) {
-        engine::EpisodeStep st = episode.step(action, rng);
-        const bool terminal = st.goal || (st.collision && c.episode.collisionTerminal);
-        if (!terminal) observe(rng);
-        if (st.done) {
-          if (st.goal) {
-            ++successes;
-            stepsSum += episode.steps();
-          }
-          if (st.collision) ++collisions;
-          retSum += episode.totalReward();
-          done = true;
-        }
-        if (st.done || k >= repeats || !(obs == before)) break;
-      }
-    }
-  }
-  const double n = starts.empty() ? 1.0 : static_cast<double>(starts.size());
-  e.successRate = successes / n;
-  e.collisionRate = collisions / n;
-  e.meanSteps = successes > 0 ? stepsSum / successes : 0.0;
-  e.meanReturn = retSum / n;
-  e.statesSeen = session.agent().distinctObservations();
-  return e;
-}
-
 int episodesTo(const std::vector<EvalRecord>& evals, double level) {
   for (const EvalRecord& e : evals)
     if (e.successRate >= level) return e.episode;
@@ -166,15 +114,6 @@ int episodesTo(const std::vector<EvalRecord>& evals, double level) {
 }
 
 namespace {
-
-nlohmann::ordered_json evalJson(const EvalRecord& e) {
-  nlohmann::ordered_json j;
-  j["success_rate"] = e.successRate;
-  j["collision_rate"] = e.collisionRate;
-  j["mean_steps"] = e.meanSteps;
-  j["mean_return"] = e.meanReturn;
-  return j;
-}
 
 // The success level whose first crossing transfer.json reports.
 constexpr double kReportLevel = 0.8;
@@ -213,8 +152,7 @@ bool runTransfer(LoadedRun& source, const engine::Map& sourceMap, const TrainCon
   if (options.method == "apsst") {
     rl::ApsstResult apsst = rl::computeApsst(*source.agent);
     rl::StructurePolicy policy(apsst, options.apsst);
-    out.zeroShot = evaluatePolicy(*transfer, starts, [&](const rl::Observation& o,
-                                                          std::mt19937_64& rng) {
+    out.zeroShot = transfer->evaluate(starts, [&](const rl::Observation& o, std::mt19937_64& rng) {
       return policy.act(o, rng);
     });
     if (!rl::initFromStructure(transfer->agent(), apsst, options.apsst)) {

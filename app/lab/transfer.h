@@ -38,14 +38,6 @@ std::string analysisJson(const RunAnalysis& a, const rl::Schema& schema,
 std::string transferIncompatibility(const TrainConfig& source, const engine::Map& sourceMap,
                                     const TrainConfig& target, const engine::Map& targetMap);
 
-/// A policy on observations (no learning): observation, generator -> action.
-using PolicyFn = std::function<int(const rl::Observation&, std::mt19937_64&)>;
-
-/// Greedy-style evaluation of `policy` from `starts` on the session's map, exactly as
-/// Session::evaluate does it for the agent (same per-start generators, extended actions).
-EvalRecord evaluatePolicy(const Session& session, const std::vector<engine::Pose>& starts,
-                          const PolicyFn& policy);
-
 /// What `transfer` does (our choices, docs/learning.md).
 struct TransferOptions {
   std::string method = "apsst";  ///< apsst (structure policy, initFromStructure) | tstc

@@ -7,6 +7,7 @@ set(ENGINE_MAP_SOURCES
   map_info.cpp
   map_io.cpp
   ros_map.cpp
+  shortest_path.cpp
   svg_export.cpp
   wall_extraction.cpp
 )

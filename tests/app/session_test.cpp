@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "app/lab/session.h"
 #include "app/lab/training.h"
 
@@ -113,3 +115,30 @@ TEST(Session, PerceptConversionKeepsEverything) {
 }
 
 }  // namespace
+
+// Solution quality (SPEC 5): driving straight at the goal from a start facing it travels the
+// shortest path (up to the overshoot of the last step into the disc), so the ratio is ~1; from
+// behind the partition wall the yardstick itself goes around the wall.
+TEST(Session, PathRatioIsOneOnTheStraightPathAndTheYardstickGoesAroundWalls) {
+  engine::Map map = smallRoom();
+  std::string error;
+  auto s = lab::Session::create(map, smallConfig(), error);
+  ASSERT_TRUE(s) << error;
+  // From (4.0, 2.4) the goal disc (5, 1, r 0.6) lies straight ahead at -54.5 degrees.
+  const engine::Pose start{4.0, 2.4, std::atan2(1.0 - 2.4, 5.0 - 4.0)};
+  const double shortest = s->shortestPathToGoal(start);
+  EXPECT_NEAR(shortest, std::hypot(1.0, 1.4) - 0.6, 0.02);
+  lab::EvalRecord straight =
+      s->evaluate({start}, [](const rl::Observation&, std::mt19937_64&) { return 0; });
+  ASSERT_EQ(straight.successRate, 1.0);
+  EXPECT_GE(straight.meanPathRatio, 0.98);
+  EXPECT_LE(straight.meanPathRatio, 1.0 + 0.275 / shortest);
+  // A start behind the partition wall: the shortest path goes around its end at (3, 1.8).
+  const engine::Pose behind{1.0, 0.6, 0.0};
+  EXPECT_GT(s->shortestPathToGoal(behind), std::hypot(4.0, 0.4) - 0.6 + 0.5);
+  // Ratio of a trained agent: a valid ratio (>= 1 up to the 2 % bound) whenever it succeeds.
+  lab::train(*s);
+  lab::EvalRecord e = s->evaluate(s->testStarts());
+  if (e.successRate > 0.0) EXPECT_GE(e.meanPathRatio, 0.98);
+  else EXPECT_EQ(e.meanPathRatio, 0.0);
+}

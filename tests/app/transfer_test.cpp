@@ -107,17 +107,18 @@ TEST_F(Transfer, AnalysisNumbersAreConsistent) {
   EXPECT_EQ(j["structure_dims"].size(), agent.schema().structureDims.size());
 }
 
-// evaluatePolicy with the agent's greedy policy gives exactly Session::evaluate's numbers.
-TEST_F(Transfer, EvaluatePolicyMatchesSessionEvaluate) {
+// Evaluating the agent's greedy policy given as a policy gives exactly the default numbers.
+TEST_F(Transfer, EvaluateWithAPolicyMatchesTheGreedyDefault) {
   const rl::Agent& agent = session_->agent();
   lab::EvalRecord a = session_->evaluate(session_->testStarts());
-  lab::EvalRecord b = lab::evaluatePolicy(
-      *session_, session_->testStarts(),
+  lab::EvalRecord b = session_->evaluate(
+      session_->testStarts(),
       [&](const rl::Observation& o, std::mt19937_64& rng) { return agent.greedyAction(o, rng); });
   EXPECT_EQ(a.successRate, b.successRate);
   EXPECT_EQ(a.collisionRate, b.collisionRate);
   EXPECT_EQ(a.meanSteps, b.meanSteps);
   EXPECT_EQ(a.meanReturn, b.meanReturn);
+  EXPECT_EQ(a.meanPathRatio, b.meanPathRatio);
   EXPECT_GT(a.successRate, 0.5);
 }
 
@@ -132,8 +133,8 @@ TEST_F(Transfer, StructurePolicyAvoidsWallsInAnUnseenMap) {
   ASSERT_TRUE(target) << error;
   lab::EvalRecord untrained = target->evaluate(target->testStarts());
   rl::StructurePolicy policy(rl::computeApsst(session_->agent()));
-  lab::EvalRecord apsst = lab::evaluatePolicy(
-      *target, target->testStarts(),
+  lab::EvalRecord apsst = target->evaluate(
+      target->testStarts(),
       [&](const rl::Observation& o, std::mt19937_64& rng) { return policy.act(o, rng); });
   EXPECT_GT(untrained.collisionRate, 0.6);
   EXPECT_LT(apsst.collisionRate, 0.5 * untrained.collisionRate)

@@ -8,6 +8,7 @@ rlpr_test(engine_map_tests
     ${CMAKE_CURRENT_SOURCE_DIR}/map_malformed_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/ros_map_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/shipped_maps_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/shortest_path_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/svg_export_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/wall_extraction_test.cpp
   DEPS engine_map nlohmann_json::nlohmann_json)
