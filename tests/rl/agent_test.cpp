@@ -6,25 +6,15 @@
 
 #include <string>
 #include <vector>
+#include "tests/rl/rl_test_util.h"
 
 namespace rl {
 namespace {
 
-Observation obs(std::initializer_list<int> values) {
-  Observation o;
-  for (int v : values) o.v[static_cast<size_t>(o.n++)] = static_cast<int16_t>(v);
-  return o;
-}
+using test::obs;
 
 // Two dimensions: a task-space colour c (0..3) and a structure bit "wall".
-Schema colourWallSchema() {
-  Schema s;
-  s.names = {"c", "wall"};
-  s.maxValues = {3, 1};
-  s.taskDims = {0};
-  s.structureDims = {1};
-  return s;
-}
+Schema colourWallSchema() { return test::makeSchema({"c", "wall"}, {3, 1}, {0}, {1}); }
 
 TEST(AgentConfig, ValidationNamesTheField) {
   const Schema s = colourWallSchema();

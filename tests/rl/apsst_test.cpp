@@ -5,25 +5,15 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include "tests/rl/rl_test_util.h"
 
 namespace rl {
 namespace {
 
-Observation obs(std::initializer_list<int> values) {
-  Observation o;
-  for (int v : values) o.v[static_cast<size_t>(o.n++)] = static_cast<int16_t>(v);
-  return o;
-}
+using test::obs;
 
 // c (task, 0..2), structure w, u (0..1).
-Schema schema() {
-  Schema s;
-  s.names = {"c", "w", "u"};
-  s.maxValues = {2, 1, 1};
-  s.taskDims = {0};
-  s.structureDims = {1, 2};
-  return s;
-}
+Schema schema() { return test::makeSchema({"c", "w", "u"}, {2, 1, 1}, {0}, {1, 2}); }
 
 // The hand-built table (2 actions); normalised rows in the comments.
 void fill(Agent& agent) {

@@ -9,6 +9,7 @@
 #include "rl/agent.h"
 #include "rl/apsst.h"
 #include "rl/sitsa.h"
+#include "tests/rl/rl_test_util.h"
 
 namespace rl::test {
 extern std::atomic<long> learnAllocations;
@@ -17,15 +18,7 @@ extern std::atomic<long> learnAllocations;
 namespace rl {
 namespace {
 
-Schema schema() {
-  Schema s;
-  s.names = {"c", "w", "u"};
-  s.maxValues = {3, 1, 1};
-  s.taskDims = {0};
-  s.structureDims = {1, 2};
-  s.continuousNames = {"x", "y", "theta"};
-  return s;
-}
+Schema schema() { return test::makeSchema({"c", "w", "u"}, {3, 1, 1}, {0}, {1, 2}, {"x", "y", "theta"}); }
 
 std::vector<Observation> stream() {
   std::vector<Observation> s;

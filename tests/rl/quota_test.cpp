@@ -2,15 +2,12 @@
 #include "rl/quota.h"
 
 #include <gtest/gtest.h>
+#include "tests/rl/rl_test_util.h"
 
 namespace rl {
 namespace {
 
-Observation obs(std::initializer_list<int> values) {
-  Observation o;
-  for (int v : values) o.v[static_cast<size_t>(o.n++)] = static_cast<int16_t>(v);
-  return o;
-}
+using test::obs;
 
 TEST(Quota, HandComputed) {
   // Class (0): actions 0, 0, 1 -> 2 agree; class (1): 1, 1 -> 2; class (2): 2 -> 1. 5 / 6.

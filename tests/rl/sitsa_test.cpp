@@ -2,25 +2,15 @@
 #include "rl/sitsa.h"
 
 #include <gtest/gtest.h>
+#include "tests/rl/rl_test_util.h"
 
 namespace rl {
 namespace {
 
-Observation obs(std::initializer_list<int> values) {
-  Observation o;
-  for (int v : values) o.v[static_cast<size_t>(o.n++)] = static_cast<int16_t>(v);
-  return o;
-}
+using test::obs;
 
 // c (task, 0..9), structure w, u; plus a dimension outside both index sets, e.g. a count.
-Schema schema() {
-  Schema s;
-  s.names = {"c", "w", "u", "extra"};
-  s.maxValues = {9, 1, 1, 3};
-  s.taskDims = {0};
-  s.structureDims = {1, 2};
-  return s;
-}
+Schema schema() { return test::makeSchema({"c", "w", "u", "extra"}, {9, 1, 1, 3}, {0}, {1, 2}); }
 
 // Structure A = (1,0): 5 samples all preferring 1 (cert 1); B = (0,0): 5 samples, 4 prefer 0
 // (conf 0.8); C = (1,1): 4 samples all preferring 1 (too few: cert 0).

@@ -8,27 +8,16 @@
 #include <fstream>
 #include <iterator>
 #include <string>
+#include "tests/rl/rl_test_util.h"
 
 namespace rl {
 namespace {
 
 namespace fs = std::filesystem;
 
-Observation obs(std::initializer_list<int> values) {
-  Observation o;
-  for (int v : values) o.v[static_cast<size_t>(o.n++)] = static_cast<int16_t>(v);
-  return o;
-}
+using test::obs;
 
-Schema schema() {
-  Schema s;
-  s.names = {"c", "w", "u"};
-  s.maxValues = {3, 1, 1};
-  s.taskDims = {0};
-  s.structureDims = {1, 2};
-  s.continuousNames = {"x", "y"};
-  return s;
-}
+Schema schema() { return test::makeSchema({"c", "w", "u"}, {3, 1, 1}, {0}, {1, 2}, {"x", "y"}); }
 
 Observation sample(int i) {
   Observation o = obs({i % 4, (i / 4) % 2, (i / 8) % 2});
