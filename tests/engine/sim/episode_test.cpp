@@ -18,11 +18,7 @@ using engine::StartSampler;
 using engine::Vec2;
 using engine::World;
 
-MotionConfig noiseless() {
-  MotionConfig m;
-  m.zeta = 0.0;
-  return m;
-}
+using simtest::noiseless;
 
 StartSampler makeSampler(const Map& map) {
   std::string error;

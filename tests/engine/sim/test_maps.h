@@ -2,6 +2,7 @@
 #pragma once
 
 #include "engine/map/map.h"
+#include "engine/sim/world.h"
 
 namespace simtest {
 
@@ -71,6 +72,13 @@ inline Map smallOffice() {
   map.landmarks.push_back({4, {11, 1}, 4});
   map.goals.push_back(disc({10.5, 6.5}, 0.8));
   return map;
+}
+
+/// Motion without noise (zeta = 0): exact, hand-computable poses.
+inline engine::MotionConfig noiseless() {
+  engine::MotionConfig m;
+  m.zeta = 0.0;
+  return m;
 }
 
 }  // namespace simtest

@@ -17,11 +17,7 @@ using engine::Vec2;
 using engine::World;
 using simtest::addWall;
 
-MotionConfig noiseless() {
-  MotionConfig m;
-  m.zeta = 0.0;
-  return m;
-}
+using simtest::noiseless;
 
 TEST(WorldTest, ForwardAndTurnsAreExactWithoutNoise) {
   World world(simtest::emptyRoom(), noiseless());
