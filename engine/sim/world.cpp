@@ -211,22 +211,24 @@ StepResult World::move(double turn, double distance) {
   Vec2 to = from + distance * dir;
   result.collision = pathCollides(from, to);
 
-  // Box2D resolves the move: velocity over dt, in sub-steps of at most maxSubStep metres.
-  int subSteps = std::max(1, static_cast<int>(std::ceil(std::abs(distance) / m.motion.maxSubStep)));
-  float h = static_cast<float>(m.motion.dt / subSteps);
-  Vec2 v = (distance / m.motion.dt) * dir;
-  m.robot->SetTransform(toB2(from), static_cast<float>(heading));
-  m.robot->SetLinearVelocity(toB2(v));
-  for (int k = 0; k < subSteps; ++k)
-    m.physics.Step(h, m.motion.velocityIterations, m.motion.positionIterations);
-  m.robot->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
-
   if (result.collision) {
+    // Box2D resolves the contact: velocity over dt, in sub-steps of at most maxSubStep metres;
+    // the disc stops where the physics stops it. A free move needs no physics: it ends at `to`.
+    int subSteps =
+        std::max(1, static_cast<int>(std::ceil(std::abs(distance) / m.motion.maxSubStep)));
+    float h = static_cast<float>(m.motion.dt / subSteps);
+    Vec2 v = (distance / m.motion.dt) * dir;
+    m.robot->SetTransform(toB2(from), static_cast<float>(heading));
+    m.robot->SetLinearVelocity(toB2(v));
+    for (int k = 0; k < subSteps; ++k)
+      m.physics.Step(h, m.motion.velocityIterations, m.motion.positionIterations);
+    m.robot->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
     b2Vec2 p = m.robot->GetPosition();
     m.pose = {static_cast<double>(p.x), static_cast<double>(p.y), heading};
   } else {
     m.pose = {to.x(), to.y(), heading};
   }
+  m.robot->SetTransform(toB2(Vec2(m.pose.x, m.pose.y)), static_cast<float>(heading));
   result.after = m.pose;
   return result;
 }
