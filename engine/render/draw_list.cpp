@@ -170,6 +170,18 @@ void DrawList::text(const Vec2& pos, std::string_view utf8, const Color& color, 
   strings_.append(utf8);
 }
 
+std::span<uint32_t> DrawList::image(const Vec2& min, const Vec2& max, int width, int height) {
+  Command& c = add(Kind::kImage, colors::kWhite);
+  c.count = 2;
+  addPoint(min);
+  addPoint(max);
+  c.imageWidth = static_cast<uint32_t>(std::max(0, width));
+  c.imageHeight = static_cast<uint32_t>(std::max(0, height));
+  c.textFirst = static_cast<uint32_t>(texels_.size());
+  texels_.resize(texels_.size() + static_cast<size_t>(c.imageWidth) * c.imageHeight, 0u);
+  return std::span<uint32_t>(texels_).subspan(c.textFirst);
+}
+
 Vec2 DrawList::measureText(std::string_view utf8, float sizePx, FontStyle style) {
   return FontMetrics::get().measure(utf8, sizePx, style);
 }
@@ -192,13 +204,15 @@ void DrawList::append(const DrawList& other) {
   assert(&other != this && "append a copy to repeat a list");
   const uint32_t pointBase = static_cast<uint32_t>(points_.size());
   const uint32_t textBase = static_cast<uint32_t>(strings_.size());
+  const uint32_t texelBase = static_cast<uint32_t>(texels_.size());
   for (Command c : other.commands_) {
     c.first += pointBase;
-    c.textFirst += textBase;
+    c.textFirst += c.kind == Kind::kImage ? texelBase : textBase;
     commands_.push_back(c);
   }
   points_.insert(points_.end(), other.points_.begin(), other.points_.end());
   strings_.append(other.strings_);
+  texels_.insert(texels_.end(), other.texels_.begin(), other.texels_.end());
   clipDepth_ += other.clipDepth_;
 }
 
@@ -206,6 +220,7 @@ void DrawList::clear() {
   commands_.clear();
   points_.clear();
   strings_.clear();
+  texels_.clear();
   space_ = Space::kWorld;
   clipDepth_ = 0;
 }

@@ -149,12 +149,14 @@ class DrawList {
     kRect,
     kRectOutline,
     kTile,
+    kImage,
     kText,
     kPushClip,
     kPopClip,
   };
   /// One recorded command; its points are points()[first, first + count), a text command's
-  /// bytes are strings()[textFirst, textFirst + textCount).
+  /// bytes are strings()[textFirst, textFirst + textCount), an image's texels are
+  /// texels()[textFirst, textFirst + imageWidth * imageHeight).
   struct Command {
     Kind kind = Kind::kLine;
     Space space = Space::kWorld;
@@ -171,6 +173,8 @@ class DrawList {
     uint32_t count = 0;
     uint32_t textFirst = 0;
     uint32_t textCount = 0;
+    uint32_t imageWidth = 0;   ///< image: texels per row
+    uint32_t imageHeight = 0;  ///< image: rows
   };
 
   /// Sets the space of the following calls (the default is Space::kWorld).
@@ -208,6 +212,12 @@ class DrawList {
   void rectOutline(const Vec2& min, const Vec2& max, const Color& color, float widthPx = 1.0f);
   /// A filled rectangle without edge feathering: neighbouring tiles (heat maps) meet seamlessly.
   void tile(const Vec2& min, const Vec2& max, const Color& fill);
+  /// An axis-aligned rectangle [min, max] showing width x height RGBA texels (Color::packed(),
+  /// straight alpha) without filtering or feathering, exactly as the same grid of tile()s would:
+  /// one quad however many cells (heat maps). Texel (i, j) covers column i from min.x and row j
+  /// from min.y (so in world space row 0 is the bottom row). Returns the texels to fill, all
+  /// transparent at first; the span is valid until the next call on this list.
+  std::span<uint32_t> image(const Vec2& min, const Vec2& max, int width, int height);
   /// UTF-8 text ('\n' breaks lines); pos is the point named by align; sizePx is the line's
   /// ascent + descent in pixels; angle rotates about pos, counter-clockwise on screen.
   void text(const Vec2& pos, std::string_view utf8, const Color& color, float sizePx = 14.0f,
@@ -236,6 +246,8 @@ class DrawList {
   std::span<const Vec2> points() const { return points_; }
   /// The text bytes the text commands refer to.
   std::string_view strings() const { return strings_; }
+  /// The texels the image commands refer to.
+  std::span<const uint32_t> texels() const { return texels_; }
 
  private:
   Command& add(Kind kind, const Color& color);
@@ -244,6 +256,7 @@ class DrawList {
   std::vector<Command> commands_;
   std::vector<Vec2> points_;
   std::string strings_;
+  std::vector<uint32_t> texels_;
   Space space_ = Space::kWorld;
   int clipDepth_ = 0;
 };

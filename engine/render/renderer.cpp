@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <utility>
 
 #include "engine/render/embedded.h"
 
@@ -67,6 +68,7 @@ struct Renderer::Impl {
 
   bool createTargets(std::string& error);
   void destroyTargets();
+  void uploadImages(const Mesh& frame);
 
   RendererConfig config;
   GlyphAtlas atlas;
@@ -76,8 +78,11 @@ struct Renderer::Impl {
   bool ready = false;
   int width = 0, height = 0, samples = 0;
   int maxSize = 1 << 14;           ///< largest framebuffer side the driver supports
-  GLuint programs[3] = {0, 0, 0};  ///< by Shading: flat, edge, text
-  GLint viewports[3] = {-1, -1, -1};
+  static constexpr int kPrograms = 3;
+  GLuint programs[kPrograms] = {0, 0, 0};  ///< by Shading: shapes, text, images
+  GLint viewports[kPrograms] = {-1, -1, -1};
+  std::vector<GLuint> imageTex;               ///< one texture per image of a frame, reused
+  std::vector<std::pair<uint32_t, uint32_t>> imageSize;  ///< their allocated sizes
   GLuint vao = 0, vbo = 0, ebo = 0, atlasTex = 0;
   GLuint resolveFbo = 0, colorTex = 0;  // single-sample, readable
   GLuint msaaFbo = 0, msaaColor = 0;    // multisampled drawing target (0 when off)
@@ -124,6 +129,36 @@ void Renderer::Impl::destroyTargets() {
   msaaFbo = msaaColor = resolveFbo = colorTex = 0;
 }
 
+// The frame's images into the texture pool: a texture is reallocated only when its size
+// changes, otherwise its texels are replaced in place.
+void Renderer::Impl::uploadImages(const Mesh& frame) {
+  if (frame.images.empty()) return;
+  while (imageTex.size() < frame.images.size()) {
+    GLuint tex = 0;
+    glGenTextures(1, &tex);
+    glBindTexture(GL_TEXTURE_2D, tex);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    imageTex.push_back(tex);
+    imageSize.emplace_back(0, 0);
+  }
+  glActiveTexture(GL_TEXTURE0);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  for (size_t k = 0; k < frame.images.size(); ++k) {
+    const MeshImage& img = frame.images[k];
+    const GLsizei w = static_cast<GLsizei>(img.width), h = static_cast<GLsizei>(img.height);
+    glBindTexture(GL_TEXTURE_2D, imageTex[k]);
+    if (imageSize[k] != std::make_pair(img.width, img.height)) {
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, img.texels);
+      imageSize[k] = {img.width, img.height};
+    } else {
+      glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, img.texels);
+    }
+  }
+}
+
 Renderer::Renderer(const RendererConfig& config) : impl_(std::make_unique<Impl>(config)) {
   impl_->width = std::max(1, config.width);
   impl_->height = std::max(1, config.height);
@@ -137,6 +172,8 @@ Renderer::~Renderer() {
   glDeleteBuffers(1, &m.vbo);
   glDeleteBuffers(1, &m.ebo);
   glDeleteVertexArrays(1, &m.vao);
+  if (!m.imageTex.empty())
+    glDeleteTextures(static_cast<GLsizei>(m.imageTex.size()), m.imageTex.data());
   for (GLuint p : m.programs) glDeleteProgram(p);
 }
 
@@ -153,10 +190,10 @@ bool Renderer::init(std::string& error) {
   }
   if (!m.atlas.build(m.config.atlas, error)) return false;
 
-  // Three programs sharing the vertex shader, one per Shading: fills, lines, text.
-  const char* fragments[3] = {"shaders/flat.frag.glsl", "shaders/edge.frag.glsl",
-                              "shaders/text.frag.glsl"};
-  for (int k = 0; k < 3; ++k) {
+  // Three programs sharing the vertex shader, one per Shading: shapes, text, images.
+  const char* fragments[Impl::kPrograms] = {"shaders/shape.frag.glsl", "shaders/text.frag.glsl",
+                                            "shaders/image.frag.glsl"};
+  for (int k = 0; k < Impl::kPrograms; ++k) {
     if (!linkProgram(fragments[k], m.programs[k], error)) {
       for (GLuint& p : m.programs) {
         if (p) glDeleteProgram(p);
@@ -169,6 +206,9 @@ bool Renderer::init(std::string& error) {
   const GLuint text = m.programs[static_cast<int>(Shading::kText)];
   glUseProgram(text);
   glUniform1i(glGetUniformLocation(text, "uAtlas"), 0);
+  const GLuint image = m.programs[static_cast<int>(Shading::kImage)];
+  glUseProgram(image);
+  glUniform1i(glGetUniformLocation(image, "uImage"), 0);
   glUseProgram(0);
 
   // The vertex layout of engine::Vertex.
@@ -259,13 +299,15 @@ void Renderer::render(const DrawList& list, const Camera& camera, const Color& c
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     glEnable(GL_SCISSOR_TEST);
     const float vw = static_cast<float>(m.width), vh = static_cast<float>(m.height);
-    for (int k = 2; k >= 0; --k) {
+    for (int k = Impl::kPrograms - 1; k >= 0; --k) {
       glUseProgram(m.programs[k]);
       glUniform2f(m.viewports[k], vw, vh);
     }
-    Shading shading = Shading::kFlat;
+    Shading shading = Shading::kShape;
+    m.uploadImages(mesh);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, m.atlasTex);
+    int bound = -1;  // the image bound to unit 0 (-1: the glyph atlas)
     glBindVertexArray(m.vao);
     // Orphan the buffers each frame (the driver may keep the old ones for frames in flight).
     const size_t vb = mesh.vertices.size() * sizeof(Vertex);
@@ -280,6 +322,13 @@ void Renderer::render(const DrawList& list, const Camera& camera, const Color& c
       if (call.shading != shading) {
         shading = call.shading;
         glUseProgram(m.programs[static_cast<int>(shading)]);
+      }
+      // Unit 0 holds the atlas for text and the call's texture for an image.
+      const int want = shading == Shading::kImage ? call.image : -1;
+      if ((shading == Shading::kText || shading == Shading::kImage) && want != bound) {
+        bound = want;
+        glBindTexture(GL_TEXTURE_2D,
+                      want < 0 ? m.atlasTex : m.imageTex[static_cast<size_t>(want)]);
       }
       // Framebuffer row 0 is the top row, so the scissor uses screen coordinates as they are.
       glScissor(call.clipX, call.clipY, call.clipW, call.clipH);

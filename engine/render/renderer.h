@@ -35,8 +35,8 @@ struct FrameStats {
   uint32_t drawCalls = 0;
 };
 
-/// Draws draw lists from one vertex buffer with three shaders (fills, lines, text) and a draw
-/// call per run of one shader within a clip rectangle.
+/// Draws draw lists from one vertex buffer with three shaders (shapes, text, images) and a draw
+/// call per run of one shader within a clip rectangle (and per image).
 /// All methods need the GL context that was current at init().
 class Renderer {
  public:

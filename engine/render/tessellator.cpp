@@ -39,10 +39,11 @@ bool Tessellator::culled(float x0, float y0, float x1, float y1) const {
 
 // Continues the last draw call if it has the same clip rectangle and shading, else opens a
 // new one (reusing the last if it stayed empty).
-void Tessellator::batch(Shading shading) {
+void Tessellator::batch(Shading shading, int image) {
   const Clip& clip = clips_.back();
   DrawCall call;
   call.shading = shading;
+  call.image = image;
   call.clipX = static_cast<int>(std::floor(std::max(clip.x0, 0.0f)));
   call.clipY = static_cast<int>(std::floor(std::max(clip.y0, 0.0f)));
   call.clipW = std::max(0, static_cast<int>(std::ceil(clip.x1)) - call.clipX);
@@ -52,7 +53,8 @@ void Tessellator::batch(Shading shading) {
     DrawCall& last = out_->calls.back();
     last.indexCount = call.firstIndex - last.firstIndex;
     bool same = last.clipX == call.clipX && last.clipY == call.clipY && last.clipW == call.clipW &&
-                last.clipH == call.clipH && last.shading == call.shading;
+                last.clipH == call.clipH && last.shading == call.shading &&
+                last.image == call.image;
     if (same) return;
     if (last.indexCount == 0) {
       last = call;
@@ -76,6 +78,7 @@ void Tessellator::run(const DrawList& list, const Camera& camera, int width, int
   out.clear();
   out_ = &out;
   camera_ = &camera;
+  lastTileEnd_ = lastTileCalls_ = 0;
   clips_.clear();
   clips_.push_back({0.0f, 0.0f, static_cast<float>(width), static_cast<float>(height)});
   std::span<const Vec2> pts = list.points();
@@ -87,12 +90,10 @@ void Tessellator::run(const DrawList& list, const Camera& camera, int width, int
       case DrawList::Kind::kText:
         batch(Shading::kText);
         break;
-      case DrawList::Kind::kLine:
-      case DrawList::Kind::kArrow:
-        batch(Shading::kEdge);  // their alpha-feathered parts (caps, heads) work there too
-        break;
+      case DrawList::Kind::kImage:
+        break;  // its own call, opened by image() once it is known to be visible
       default:
-        batch(Shading::kFlat);
+        batch(Shading::kShape);
     }
     const uint32_t rgba = c.color.packed();
     const bool invisible = (rgba >> 24) == 0;
@@ -122,11 +123,12 @@ void Tessellator::run(const DrawList& list, const Camera& camera, int width, int
         float r = toPixels(c.space, c.radius);
         float m = r + c.widthPx + config_.featherPx;
         if (r <= 0.0f || culled(ctr.x - m, ctr.y - m, ctr.x + m, ctr.y + m)) break;
-        circlePath(ctr, r);
-        if (c.kind == DrawList::Kind::kDisc)
-          fillPath(rgba, true);
-        else
+        if (c.kind == DrawList::Kind::kDisc) {
+          capsule(ctr, ctr, r, rgba);
+        } else {
+          circlePath(ctr, r);
           strokePath(true, c.widthPx, rgba);
+        }
         break;
       }
       case DrawList::Kind::kArrow:
@@ -147,6 +149,9 @@ void Tessellator::run(const DrawList& list, const Camera& camera, int width, int
       }
       case DrawList::Kind::kTile:
         if (!invisible) tile(at(0), at(1), rgba);
+        break;
+      case DrawList::Kind::kImage:
+        if (!invisible) image(c, at(0), at(1), list.texels().data() + c.textFirst);
         break;
       case DrawList::Kind::kText:
         if (!invisible) text(c, at(0), list.strings().substr(c.textFirst, c.textCount));
@@ -185,22 +190,8 @@ void Tessellator::strokeLine(P a, P b, float width, uint32_t rgba, LineCap cap) 
   // Round caps on thin lines are indistinguishable from square ones, and far cheaper.
   if (cap == LineCap::kRound && width <= config_.roundCapMinWidthPx) cap = LineCap::kSquare;
   if (cap == LineCap::kRound) {
-    // A capsule is one convex outline, so translucent round-capped lines do not double-blend.
-    path_.clear();
-    float base = len > 1e-6f ? std::atan2(dy, dx) : 0.0f;
-    // Segments per half circle so that no chord is further than circleErrorPx from the arc.
-    float step = std::acos(std::max(-1.0f, 1.0f - config_.circleErrorPx / std::max(half, 1e-3f)));
-    int n = static_cast<int>(std::ceil(0.25f * kTwoPi / step));
-    n = std::clamp(n, 2, config_.maxCircleSegments / 2);
-    for (int end = 0; end < 2; ++end) {
-      P c = end == 0 ? b : a;
-      float start = base - 0.5f * kTwoPi / 2.0f + static_cast<float>(end) * 0.5f * kTwoPi;
-      for (int k = 0; k <= n; ++k) {
-        float t = start + 0.5f * kTwoPi * static_cast<float>(k) / static_cast<float>(n);
-        path_.push_back({c.x + half * std::cos(t), c.y + half * std::sin(t)});
-      }
-    }
-    fillPath(rgba, true);
+    // A capsule is one primitive, so translucent round-capped lines do not double-blend.
+    capsule(a, b, half, rgba);
     return;
   }
   if (len < 1e-6f) return;
@@ -239,8 +230,10 @@ void Tessellator::dedupePath(bool closed) {
     path_.pop_back();
 }
 
-// A path stroked with mitred joins: per point feather, core (two points, or one if thin),
-// feather.
+// A path stroked with mitred joins, one quad per segment between the mitre lines of its ends.
+// The feather is per fragment from the distances to the segment's two offset edges (affine, so
+// the vertices carry them exactly); the mitre lines get no feather, so segments meet without a
+// seam, and open ends stay butt.
 void Tessellator::strokePath(bool closed, float width, uint32_t rgba) {
   dedupePath(closed);
   const size_t n = path_.size();
@@ -260,43 +253,43 @@ void Tessellator::strokePath(bool closed, float width, uint32_t rgba) {
     float dx = b.x - a.x, dy = b.y - a.y, len = std::sqrt(dx * dx + dy * dy);
     normals_[i] = {-dy / len, dx / len};
   }
-  const float inner = std::max(0.5f * width - 0.5f * f, 0.0f), outer = inner + f;
+  // The footprint reaches half a feather beyond the stroke (a tent of 2 feathers across for
+  // strokes thinner than one feather, whose alpha then carries the width).
+  const float outer = std::max(0.5f * width - 0.5f * f, 0.0f) + f;
   const uint32_t col = width < f ? scaleAlpha(rgba, width / f) : rgba;
-  const uint32_t col0 = clearAlpha(rgba);
-  const uint32_t base = static_cast<uint32_t>(out_->vertices.size());
   const float limit = config_.miterLimit;
-  for (size_t i = 0; i < n; ++i) {
-    P m;
-    if (!closed && (i == 0 || i == n - 1)) {
-      m = normals_[i == 0 ? 0 : segs - 1];
-    } else {
-      const P& n0 = normals_[(i + segs - 1) % segs];
-      const P& n1 = normals_[i % segs];
-      P avg{0.5f * (n0.x + n1.x), 0.5f * (n0.y + n1.y)};
-      float d2 = avg.x * avg.x + avg.y * avg.y;
-      if (d2 < 1e-6f) {
-        m = n0;
-      } else {
-        m = {avg.x / d2, avg.y / d2};
-        float ml = std::sqrt(m.x * m.x + m.y * m.y);
-        if (ml > limit) m = {m.x * limit / ml, m.y * limit / ml};
-      }
-    }
-    const P& p = path_[i];
-    vertex({p.x + m.x * outer, p.y + m.y * outer}, col0);
-    if (inner > 0.0f) {
-      vertex({p.x + m.x * inner, p.y + m.y * inner}, col);
-      vertex({p.x - m.x * inner, p.y - m.y * inner}, col);
-    } else {
-      vertex(p, col);  // thin: the core strip would have no area
-    }
-    vertex({p.x - m.x * outer, p.y - m.y * outer}, col0);
-  }
-  const uint32_t per = inner > 0.0f ? 4 : 3;
+  // The mitre vector at point i: its projection on both neighbouring normals is 1 (limited).
+  auto mitre = [&](size_t i) -> P {
+    if (!closed && (i == 0 || i == n - 1)) return normals_[i == 0 ? 0 : segs - 1];
+    const P& n0 = normals_[(i + segs - 1) % segs];
+    const P& n1 = normals_[i % segs];
+    P avg{0.5f * (n0.x + n1.x), 0.5f * (n0.y + n1.y)};
+    float d2 = avg.x * avg.x + avg.y * avg.y;
+    if (d2 < 1e-6f) return n0;
+    P m{avg.x / d2, avg.y / d2};
+    float ml = std::sqrt(m.x * m.x + m.y * m.y);
+    if (ml > limit) m = {m.x * limit / ml, m.y * limit / ml};
+    return m;
+  };
+  P m0 = mitre(0);
   for (size_t i = 0; i < segs; ++i) {
-    uint32_t a = base + static_cast<uint32_t>(per * i);
-    uint32_t b = base + static_cast<uint32_t>(per * ((i + 1) % n));
-    for (uint32_t k = 0; k + 1 < per; ++k) quad(a + k, b + k, b + k + 1, a + k + 1);
+    const size_t j = (i + 1) % n;
+    const P m1 = mitre(j);
+    const P& a = path_[i];
+    const P& b = path_[j];
+    const P nn = normals_[i];
+    const P corners[4] = {{a.x + m0.x * outer, a.y + m0.y * outer},
+                          {b.x + m1.x * outer, b.y + m1.y * outer},
+                          {b.x - m1.x * outer, b.y - m1.y * outer},
+                          {a.x - m0.x * outer, a.y - m0.y * outer}};
+    const uint32_t v = static_cast<uint32_t>(out_->vertices.size());
+    for (const P& q : corners) {
+      // Signed offset of q from the segment's centre line along its normal, px.
+      float o = (q.x - a.x) * nn.x + (q.y - a.y) * nn.y;
+      out_->vertices.push_back({q.x, q.y, (outer - o) / f, (outer + o) / f, col, kFar, kFar});
+    }
+    quad(v, v + 1, v + 2, v + 3);
+    m0 = m1;
   }
 }
 
@@ -378,18 +371,108 @@ void Tessellator::arrow(P a, P b, float width, float head, uint32_t rgba) {
   // The shaft reaches half a feather under the head so no seam shows between them.
   float under = std::min(0.5f * config_.featherPx, head);
   strokeLine(a, {base.x + ux * under, base.y + uy * under}, width, rgba, LineCap::kButt);
-  path_.assign({b, {base.x + nx * hw, base.y + ny * hw}, {base.x - nx * hw, base.y - ny * hw}});
-  fillPath(rgba, true);
+  edgeTriangle(b, {base.x + nx * hw, base.y + ny * hw}, {base.x - nx * hw, base.y - ny * hw}, rgba);
+}
+
+// A filled triangle as one triangle grown by half a feather on every side; each vertex carries
+// its distances (in feathers) to the three grown edges, so the fragment coverage ramps across
+// every edge exactly as a feather ring would, without the ring's six extra triangles.
+void Tessellator::edgeTriangle(P a, P b, P c, uint32_t rgba) {
+  const float f = config_.featherPx, h = 0.5f * f;
+  const P p[3] = {a, b, c};
+  float area2 = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
+  if (std::abs(area2) < 1e-6f) return;
+  const float sign = area2 > 0.0f ? 1.0f : -1.0f;
+  // Edge k runs from p[k] to p[k + 1]; nrm[k] is its inward unit normal, off[k] its grown line
+  // (points q with dot(q, nrm[k]) == off[k]).
+  P nrm[3];
+  float off[3];
+  for (int k = 0; k < 3; ++k) {
+    const P& s0 = p[k];
+    const P& s1 = p[(k + 1) % 3];
+    float dx = s1.x - s0.x, dy = s1.y - s0.y, len = std::sqrt(dx * dx + dy * dy);
+    nrm[k] = {-sign * dy / len, sign * dx / len};
+    off[k] = s0.x * nrm[k].x + s0.y * nrm[k].y - h;
+  }
+  float x0 = std::min({a.x, b.x, c.x}), x1 = std::max({a.x, b.x, c.x});
+  float y0 = std::min({a.y, b.y, c.y}), y1 = std::max({a.y, b.y, c.y});
+  if (culled(x0 - f, y0 - f, x1 + f, y1 + f)) return;
+  const uint32_t v = static_cast<uint32_t>(out_->vertices.size());
+  for (int k = 0; k < 3; ++k) {
+    // Grown vertex k: where the grown lines of its two edges (k - 1 and k) cross.
+    const P& na = nrm[(k + 2) % 3];
+    const P& nb = nrm[k];
+    float det = na.x * nb.y - na.y * nb.x;
+    float ca = off[(k + 2) % 3], cb = off[k];
+    P q = std::abs(det) < 1e-6f ? p[k]
+                                : P{(ca * nb.y - na.y * cb) / det, (na.x * cb - ca * nb.x) / det};
+    float d[3];
+    for (int e = 0; e < 3; ++e) d[e] = (q.x * nrm[e].x + q.y * nrm[e].y - off[e]) / f;
+    out_->vertices.push_back({q.x, q.y, d[0], d[1], rgba, d[2], kFar});
+  }
+  out_->indices.insert(out_->indices.end(), {v, v + 1, v + 2});
+}
+
+// A capsule (the points at most radius from segment a-b; a disc if a == b) as one quad grown
+// by half a feather, each corner carrying its position along and across the segment relative
+// to its midpoint, the half length and -radius - 1, all in feathers (see Vertex).
+void Tessellator::capsule(P a, P b, float radius, uint32_t rgba) {
+  const float f = config_.featherPx;
+  const float dx = b.x - a.x, dy = b.y - a.y, len = std::sqrt(dx * dx + dy * dy);
+  const float ux = len > 1e-6f ? dx / len : 1.0f, uy = len > 1e-6f ? dy / len : 0.0f;
+  const float half = 0.5f * len, reach = radius + 0.5f * f;
+  const P m{0.5f * (a.x + b.x), 0.5f * (a.y + b.y)};
+  const uint32_t v = static_cast<uint32_t>(out_->vertices.size());
+  const float along[4] = {-(half + reach), half + reach, half + reach, -(half + reach)};
+  const float across[4] = {-reach, -reach, reach, reach};
+  for (int k = 0; k < 4; ++k) {
+    P q{m.x + ux * along[k] - uy * across[k], m.y + uy * along[k] + ux * across[k]};
+    out_->vertices.push_back(
+        {q.x, q.y, along[k] / f, across[k] / f, rgba, half / f, -radius / f - 1.0f});
+  }
+  quad(v, v + 1, v + 2, v + 3);
 }
 
 void Tessellator::tile(P a, P b, uint32_t rgba) {
   float x0 = std::min(a.x, b.x), x1 = std::max(a.x, b.x);
   float y0 = std::min(a.y, b.y), y1 = std::max(a.y, b.y);
   if (x1 <= x0 || y1 <= y0 || culled(x0, y0, x1, y1)) return;
+  // A tile continuing the last one to the right in the same colour (a heat-map row) widens it:
+  // tiles are not feathered, so the picture is the same with fewer triangles.
+  const size_t nv = out_->vertices.size();
+  if (nv >= 4 && nv == lastTileEnd_ && out_->calls.size() == lastTileCalls_) {
+    Vertex* t = &out_->vertices[nv - 4];
+    if (t[0].rgba == rgba && t[1].x == x0 && t[1].y == y0 && t[2].y == y1) {
+      t[1].x = x1;
+      t[2].x = x1;
+      return;
+    }
+  }
   uint32_t v = vertex({x0, y0}, rgba);
   vertex({x1, y0}, rgba);
   vertex({x1, y1}, rgba);
   vertex({x0, y1}, rgba);
+  quad(v, v + 1, v + 2, v + 3);
+  lastTileEnd_ = out_->vertices.size();
+  lastTileCalls_ = out_->calls.size();
+}
+
+// An image as one quad over [a, b] with the texture coordinates of its corners: texel rows
+// follow a -> b whatever the space's y direction. Nearest sampling at pixel centres picks the
+// texel whose cell holds the centre, the same pixels a grid of tiles would fill.
+void Tessellator::image(const DrawList::Command& cmd, P a, P b, const uint32_t* texels) {
+  if (cmd.imageWidth == 0 || cmd.imageHeight == 0) return;
+  float x0 = std::min(a.x, b.x), x1 = std::max(a.x, b.x);
+  float y0 = std::min(a.y, b.y), y1 = std::max(a.y, b.y);
+  if (x1 <= x0 || y1 <= y0 || culled(x0, y0, x1, y1)) return;
+  batch(Shading::kImage, static_cast<int>(out_->images.size()));
+  out_->images.push_back({texels, cmd.imageWidth, cmd.imageHeight});
+  const uint32_t rgba = cmd.color.packed();
+  const uint32_t v = static_cast<uint32_t>(out_->vertices.size());
+  out_->vertices.push_back({a.x, a.y, 0.0f, 0.0f, rgba, kFar, kFar});
+  out_->vertices.push_back({b.x, a.y, 1.0f, 0.0f, rgba, kFar, kFar});
+  out_->vertices.push_back({b.x, b.y, 1.0f, 1.0f, rgba, kFar, kFar});
+  out_->vertices.push_back({a.x, b.y, 0.0f, 1.0f, rgba, kFar, kFar});
   quad(v, v + 1, v + 2, v + 3);
 }
 

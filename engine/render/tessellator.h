@@ -1,11 +1,14 @@
 // Turns a DrawList into one indexed triangle mesh in screen pixels (CPU only, no GL).
-// Anti-aliasing is geometric, as in Dear ImGui: every edge gets a feather strip whose outer
-// vertices have alpha 0, so coverage ramps linearly across featherPx centred on the true edge.
-// Lines are single quads anti-aliased per fragment from their edge distances, so llvmpipe
-// shades each pixel block once rather than once per feather strip. Consecutive commands share
-// a draw call; a new one starts where the clip rectangle or the shader changes (fills, lines,
-// text): on llvmpipe a texture fetch or four extra varyings per fragment would make every fill
-// pay for what only text or lines need. Layering follows call order.
+// Fills are anti-aliased geometrically, as in Dear ImGui: every edge gets a feather strip whose
+// outer vertices have alpha 0, so coverage ramps linearly across featherPx centred on the true
+// edge. Lines, stroked paths (one quad per segment) and arrow heads (one triangle) are
+// anti-aliased per fragment from their edge distances instead, and discs and round-capped lines
+// are one quad each with a per-fragment capsule coverage: llvmpipe sets up a fraction of the
+// triangles and shades each pixel block once rather than once per feather strip. Adjacent
+// tiles of one colour merge into one quad. All shapes share one shader, so consecutive commands
+// share a draw call; a new one starts only where the clip rectangle changes, at text (the glyph
+// atlas) and at each image. On llvmpipe a draw call costs about as much as a thousand small
+// triangles. Layering follows call order.
 #pragma once
 
 #include <cstdint>
@@ -20,6 +23,8 @@ namespace engine {
 /// atlas UV in (u, v). For shapes (u, v, s, t) are distances, in feathers, to the four edges of
 /// a quad: the fragment's coverage is clamp(min(u, v, s, t), 0, 1), which anti-aliases a line
 /// in one quad. Shapes feathered through alpha instead use large distances (coverage 1).
+/// Round shapes (discs, round-capped lines) carry (along, across, half core length,
+/// -radius - 1) instead, in feathers; see shaders/shape.frag.glsl.
 struct Vertex {
   float x = 0, y = 0;
   float u = 0, v = 0;
@@ -29,9 +34,16 @@ struct Vertex {
 
 /// Which fragment shader a draw call needs.
 enum class Shading : uint8_t {
-  kFlat,  ///< vertex colour only (fills, feathered through vertex alpha)
-  kEdge,  ///< vertex colour times the coverage from the edge distances (lines, arrows)
-  kText,  ///< vertex colour times the glyph atlas' coverage
+  kShape,  ///< vertex colour times the coverage from the edge distances or capsule (see Vertex)
+  kText,   ///< vertex colour times the glyph atlas' coverage
+  kImage,  ///< vertex colour times the call's image texel (nearest)
+};
+
+/// The texels of one DrawList::image, pointing into the draw list (valid while it is).
+struct MeshImage {
+  const uint32_t* texels = nullptr;  ///< width * height RGBA8, row 0 first
+  uint32_t width = 0;
+  uint32_t height = 0;
 };
 
 /// A range of the index buffer drawn with one shader and scissor rectangle (px, top-left).
@@ -39,7 +51,8 @@ struct DrawCall {
   uint32_t firstIndex = 0;
   uint32_t indexCount = 0;
   int clipX = 0, clipY = 0, clipW = 0, clipH = 0;
-  Shading shading = Shading::kFlat;
+  Shading shading = Shading::kShape;
+  int image = -1;  ///< kImage: index into Mesh::images
 };
 
 /// The tessellated frame. Reuse one Mesh per frame: clear() keeps capacity.
@@ -47,12 +60,14 @@ struct Mesh {
   std::vector<Vertex> vertices;
   std::vector<uint32_t> indices;
   std::vector<DrawCall> calls;
+  std::vector<MeshImage> images;
 
   /// Empties the mesh, keeping capacity.
   void clear() {
     vertices.clear();
     indices.clear();
     calls.clear();
+    images.clear();
   }
 };
 
@@ -95,7 +110,7 @@ class Tessellator {
   P toScreen(Space space, const Vec2& p) const;
   float toPixels(Space space, double length) const;
   bool culled(float x0, float y0, float x1, float y1) const;
-  void batch(Shading shading);
+  void batch(Shading shading, int image = -1);
   uint32_t vertex(P p, uint32_t rgba);
 
   void strokeLine(P a, P b, float width, uint32_t rgba, LineCap cap);
@@ -104,7 +119,10 @@ class Tessellator {
   void dedupePath(bool closed);
   void circlePath(P c, float r);
   void arrow(P a, P b, float width, float head, uint32_t rgba);
+  void edgeTriangle(P a, P b, P c, uint32_t rgba);
+  void capsule(P a, P b, float radius, uint32_t rgba);
   void tile(P a, P b, uint32_t rgba);
+  void image(const DrawList::Command& cmd, P a, P b, const uint32_t* texels);
   void text(const DrawList::Command& cmd, P anchor, std::string_view bytes);
   void quad(uint32_t a, uint32_t b, uint32_t c, uint32_t d);
 
@@ -118,6 +136,8 @@ class Tessellator {
   std::vector<float> xy_;      ///< scratch for triangulate
   std::vector<uint32_t> ear_;  ///< scratch for triangulate
   std::vector<uint32_t> tri_;  ///< scratch for triangulate
+  size_t lastTileEnd_ = 0;     ///< vertex count right after the last tile (0: none yet)
+  size_t lastTileCalls_ = 0;   ///< draw-call count at that time
 };
 
 }  // namespace engine

@@ -17,6 +17,25 @@ TEST(Color, HelpersAndPacking) {
   EXPECT_EQ((Color{2.0f, -1.0f, 0.0f, 1.0f}).packed(), 0xFF0000FFu);
 }
 
+TEST(DrawList, ImagesKeepTheirTexelsThroughAppend) {
+  DrawList a, b;
+  std::span<uint32_t> t = a.image(Vec2(0, 0), Vec2(2, 1), 2, 1);
+  t[0] = 1u;
+  t[1] = 2u;
+  t = b.image(Vec2(0, 0), Vec2(1, 1), 1, 1);
+  t[0] = 3u;
+  a.append(b);
+  ASSERT_EQ(a.commands().size(), 2u);
+  const auto& c = a.commands()[1];
+  EXPECT_EQ(c.kind, DrawList::Kind::kImage);
+  EXPECT_EQ(c.imageWidth, 1u);
+  EXPECT_EQ(c.imageHeight, 1u);
+  EXPECT_EQ(a.texels()[c.textFirst], 3u);
+  EXPECT_EQ(a.texels()[a.commands()[0].textFirst + 1], 2u);
+  a.clear();
+  EXPECT_TRUE(a.texels().empty());
+}
+
 TEST(DrawList, RecordsCommandsInOrderWithTheirSpace) {
   DrawList dl;
   EXPECT_TRUE(dl.empty());

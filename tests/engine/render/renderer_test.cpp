@@ -80,6 +80,43 @@ TEST_F(RendererTest, DiscAndPolygonCoverageEqualsTheirArea) {
   EXPECT_NEAR(test::channelSum(img, 128, 1, 75, 0, 128, 96), 40 * 20 + 20 * 50, 4.0);
 }
 
+TEST_F(RendererTest, RoundCapsAndThinRingsKeepTheirCoverage) {
+  // A round-capped line covers its rectangle plus a disc of its width (capsule area).
+  DrawList dl;
+  dl.setSpace(Space::kScreen);
+  dl.line(Vec2(20.3, 30.6), Vec2(90.3, 30.6), colors::kWhite, 10.0f, LineCap::kRound);
+  std::vector<uint8_t> img = draw(dl);
+  EXPECT_NEAR(test::channelSum(img, 128, 0, 0, 0, 128, 96), 70 * 10 + kPi * 25, 3.0);
+  // A stroked square outline: four sides of width 2 around a 40 x 30 box.
+  dl.clear();
+  dl.setSpace(Space::kScreen);
+  dl.rectOutline(Vec2(30.5, 20.5), Vec2(70.5, 50.5), colors::kWhite, 2.0f);
+  img = draw(dl);
+  EXPECT_NEAR(test::channelSum(img, 128, 0, 0, 0, 128, 96), 2 * 42 * 2 + 2 * 28 * 2, 4.0);
+}
+
+TEST_F(RendererTest, ImagesShowOneTexelPerCellLikeTiles) {
+  // Two texels side by side over 40 x 20 pixels (a world-space heat map would look the same):
+  // each half takes its texel's colour exactly, with straight alpha blended over the clear.
+  DrawList dl;
+  dl.setSpace(Space::kScreen);
+  std::span<uint32_t> tex = dl.image(Vec2(10, 10), Vec2(50, 30), 2, 1);
+  tex[0] = Color::rgb8(255, 0, 0).packed();
+  tex[1] = Color::rgb8(0, 0, 255, 128).packed();
+  std::vector<uint8_t> img = draw(dl, 128, 96, colors::kWhite);
+  const uint8_t* left = pixel(img, 128, 10, 10);
+  EXPECT_EQ(left[0], 255);
+  EXPECT_EQ(left[1], 0);
+  EXPECT_EQ(left[2], 0);
+  const uint8_t* right = pixel(img, 128, 49, 29);
+  EXPECT_NEAR(right[0], 127, 1);
+  EXPECT_NEAR(right[2], 255, 1);
+  EXPECT_EQ(pixel(img, 128, 29, 20)[1], 0);     // the red texel reaches x = 30
+  EXPECT_NEAR(pixel(img, 128, 30, 20)[1], 127, 1);  // the blue one starts there
+  EXPECT_EQ(pixel(img, 128, 50, 20)[1], 255);   // nothing beyond the rectangle
+  EXPECT_EQ(pixel(img, 128, 20, 30)[1], 255);
+}
+
 TEST_F(RendererTest, TranslucentColoursBlendInCallOrder) {
   DrawList dl;
   dl.setSpace(Space::kScreen);

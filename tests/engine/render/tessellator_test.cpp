@@ -78,14 +78,15 @@ TEST(Tessellator, DrawCallsSplitOnlyAtClipChangesAndTextRuns) {
   dl.text(Vec2(10, 30), "in one call", colors::kBlack);
   dl.rect(Vec2(0, 0), Vec2(5, 5), colors::kBlack);
   tess.run(dl, kScreen, 200, 200, mesh);
-  ASSERT_EQ(mesh.calls.size(), 4u);
-  EXPECT_EQ(mesh.calls[0].shading, Shading::kFlat);
-  EXPECT_EQ(mesh.calls[1].shading, Shading::kEdge);
-  EXPECT_EQ(mesh.calls[2].shading, Shading::kText);
-  EXPECT_EQ(mesh.calls[3].shading, Shading::kFlat);
+  // Disc and line share the shape program; the text run gets its own call.
+  ASSERT_EQ(mesh.calls.size(), 3u);
+  EXPECT_EQ(mesh.calls[0].shading, Shading::kShape);
+  EXPECT_EQ(mesh.calls[0].indexCount, 6u + 6u);  // the disc and the line: one quad each
+  EXPECT_EQ(mesh.calls[1].shading, Shading::kText);
+  EXPECT_EQ(mesh.calls[2].shading, Shading::kShape);
   EXPECT_EQ(mesh.calls[0].clipW, 200);
   EXPECT_EQ(mesh.calls[0].clipH, 200);
-  EXPECT_EQ(mesh.calls[2].indexCount, 6u * 18u);  // 21 characters, three of them spaces
+  EXPECT_EQ(mesh.calls[1].indexCount, 6u * 18u);  // 21 characters, three of them spaces
   dl.clear();
   dl.setSpace(Space::kScreen);
   dl.disc(Vec2(50, 50), 10, colors::kBlack);
@@ -166,6 +167,92 @@ TEST(Tessellator, EdgesAreFeatheredHalfAPixelEachWay) {
   uint32_t maxAlpha = 0;
   for (const Vertex& v : mesh.vertices) maxAlpha = std::max(maxAlpha, v.rgba >> 24);
   EXPECT_EQ(maxAlpha, 128u);
+}
+
+TEST(Tessellator, ShapesNeedFewTrianglesWithExactEdgeDistances) {
+  Tessellator tess(atlas());
+  DrawList dl;
+  Mesh mesh;
+  dl.setSpace(Space::kScreen);
+  // A disc and a round-capped wall: one quad each, carrying the capsule (radius as -r - 1).
+  dl.disc(Vec2(50, 50), 10, colors::kBlack);
+  dl.line(Vec2(20, 100), Vec2(80, 100), colors::kBlack, 6.0f, LineCap::kRound);
+  tess.run(dl, kScreen, 200, 200, mesh);
+  ASSERT_EQ(mesh.vertices.size(), 8u);
+  EXPECT_EQ(mesh.indices.size(), 12u);
+  EXPECT_FLOAT_EQ(mesh.vertices[0].t, -11.0f);  // disc radius 10
+  EXPECT_FLOAT_EQ(mesh.vertices[0].s, 0.0f);    // no core segment
+  EXPECT_FLOAT_EQ(mesh.vertices[4].t, -4.0f);   // half width 3
+  EXPECT_FLOAT_EQ(mesh.vertices[4].s, 30.0f);   // half the 60 px core
+  for (int k = 4; k < 8; ++k) EXPECT_FLOAT_EQ(std::abs(mesh.vertices[k].u), 33.5f);  // 30 + 3 + .5
+  // An arrow: the shaft's quad and the head as one triangle whose corners are 0 feathers from
+  // the two edges they lie on.
+  dl.clear();
+  dl.setSpace(Space::kScreen);
+  dl.arrow(Vec2(10, 10), Vec2(60, 10), colors::kBlack, 2.0f, 10.0f);
+  tess.run(dl, kScreen, 200, 200, mesh);
+  ASSERT_EQ(mesh.indices.size(), 6u + 3u);
+  for (size_t k = 4; k < 7; ++k) {
+    const Vertex& v = mesh.vertices[k];
+    float d[3] = {v.u, v.v, v.s};
+    int zeros = 0;
+    for (float x : d) zeros += std::abs(x) < 1e-3f ? 1 : 0;
+    EXPECT_EQ(zeros, 2) << k;
+    EXPECT_GE(std::min({d[0], d[1], d[2]}), -1e-3f);
+  }
+  // The tip pokes out half a feather beyond x = 60 along the bisector (never less).
+  float tip = std::max({mesh.vertices[4].x, mesh.vertices[5].x, mesh.vertices[6].x});
+  EXPECT_GT(tip, 60.5f);
+  // A stroked path: one quad per segment.
+  dl.clear();
+  dl.setSpace(Space::kScreen);
+  dl.polyline({Vec2(10, 10), Vec2(50, 10), Vec2(50, 50), Vec2(90, 50)}, colors::kBlack, 3.0f);
+  dl.rectOutline(Vec2(100, 100), Vec2(150, 140), colors::kBlack, 2.0f);
+  tess.run(dl, kScreen, 200, 200, mesh);
+  EXPECT_EQ(mesh.indices.size(), 6u * (3u + 4u));
+  ASSERT_EQ(mesh.calls.size(), 1u);
+  // Its first corner lies on the outer edge of the first segment (distance 0 to it).
+  EXPECT_FLOAT_EQ(mesh.vertices[0].u, 0.0f);
+  EXPECT_FLOAT_EQ(mesh.vertices[0].v, 4.0f);  // (1.5 + 0.5) * 2 feathers across
+}
+
+TEST(Tessellator, AdjacentTilesOfOneColourMergeAndImagesAreOneQuad) {
+  Tessellator tess(atlas());
+  DrawList dl;
+  Mesh mesh;
+  dl.setSpace(Space::kScreen);
+  for (int i = 0; i < 5; ++i)
+    dl.tile(Vec2(10 + 10 * i, 10), Vec2(20 + 10 * i, 20), i < 3 ? colors::kBlack : colors::kWhite);
+  dl.tile(Vec2(10, 20), Vec2(20, 30), colors::kBlack);  // the next row starts a new quad
+  tess.run(dl, kScreen, 200, 200, mesh);
+  ASSERT_EQ(mesh.vertices.size(), 12u);
+  EXPECT_FLOAT_EQ(mesh.vertices[1].x, 40.0f);  // three black tiles
+  EXPECT_FLOAT_EQ(mesh.vertices[5].x, 60.0f);  // two white ones
+  // An image: its own call, the texels handed through, UVs following min -> max.
+  dl.clear();
+  dl.setSpace(Space::kScreen);
+  dl.tile(Vec2(0, 0), Vec2(5, 5), colors::kBlack);
+  std::span<uint32_t> tex = dl.image(Vec2(10, 30), Vec2(40, 10), 3, 2);
+  ASSERT_EQ(tex.size(), 6u);
+  EXPECT_EQ(tex[5], 0u);  // transparent until filled
+  tex[5] = 0xFF00FF00u;
+  dl.tile(Vec2(0, 0), Vec2(5, 5), colors::kBlack);
+  tess.run(dl, kScreen, 200, 200, mesh);
+  ASSERT_EQ(mesh.calls.size(), 3u);
+  EXPECT_EQ(mesh.calls[1].shading, Shading::kImage);
+  EXPECT_EQ(mesh.calls[1].indexCount, 6u);
+  ASSERT_EQ(mesh.images.size(), 1u);
+  EXPECT_EQ(mesh.calls[1].image, 0);
+  EXPECT_EQ(mesh.images[0].width, 3u);
+  EXPECT_EQ(mesh.images[0].height, 2u);
+  EXPECT_EQ(mesh.images[0].texels[5], 0xFF00FF00u);
+  const Vertex& first = mesh.vertices[4];
+  EXPECT_FLOAT_EQ(first.x, 10.0f);
+  EXPECT_FLOAT_EQ(first.y, 30.0f);  // min's row: texel row 0, v = 0
+  EXPECT_FLOAT_EQ(first.u, 0.0f);
+  EXPECT_FLOAT_EQ(first.v, 0.0f);
+  EXPECT_FLOAT_EQ(mesh.vertices[6].u, 1.0f);
+  EXPECT_FLOAT_EQ(mesh.vertices[6].v, 1.0f);
 }
 
 TEST(Tessellator, TextFollowsAlignmentAndMeasureText) {
