@@ -333,8 +333,13 @@ void Tessellator::fillPath(uint32_t rgba, bool convex) {
     for (uint32_t k = 1; k + 1 < n; ++k)
       out_->indices.insert(out_->indices.end(), {base, base + k, base + k + 1});
   } else {
+    // Ear clipping on the inner ring the triangles are made of (not the outline): slivers of
+    // the outline's triangulation could fold over once shrunk, blending some pixels twice.
     xy_.clear();
-    for (const P& p : path_) xy_.insert(xy_.end(), {p.x, p.y});
+    for (uint32_t i = 0; i < n; ++i) {
+      const Vertex& v = out_->vertices[base + i];
+      xy_.insert(xy_.end(), {v.x, v.y});
+    }
     tri_.clear();
     triangulate(xy_, ear_, tri_);
     for (uint32_t t : tri_) out_->indices.push_back(base + t);
