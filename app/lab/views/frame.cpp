@@ -146,11 +146,25 @@ engine::Camera fitMapCamera(const engine::Map& map, int width, int height, doubl
   return cam;
 }
 
+ViewStyle panelStyle(const FrameContent& content, const ViewSet& views, int width, int height,
+                     const ViewStyle& style) {
+  ViewStyle s = style;
+  for (;;) {
+    double m = s.px(s.marginPx);
+    std::vector<Legend> legends = frameLegends(content, views, s);
+    if (legends.empty()) return s;
+    double w = panelSize(legends, height - 2.0 * m, s).x() + m;
+    if (w <= 0.4 * width || s.scale <= 0.5f * style.scale) return s;
+    s.scale = std::max(0.5f * style.scale, 0.9f * s.scale);
+  }
+}
+
 engine::Camera frameCamera(const FrameContent& content, const ViewSet& views, int width,
                            int height, const ViewStyle& style) {
-  double m = style.px(style.marginPx);
-  std::vector<Legend> legends = frameLegends(content, views, style);
-  double right = legends.empty() ? 0.0 : panelSize(legends, height - 2.0 * m, style).x() + m;
+  ViewStyle ps = panelStyle(content, views, width, height, style);
+  double m = ps.px(ps.marginPx);
+  std::vector<Legend> legends = frameLegends(content, views, ps);
+  double right = legends.empty() ? 0.0 : panelSize(legends, height - 2.0 * m, ps).x() + m;
   // A panel wider than half the frame would squeeze the map: let it overlap instead.
   right = std::min(right, 0.5 * width);
   if (!content.map) return engine::Camera(Vec2::Zero(), 50.0, width, height);
@@ -160,13 +174,19 @@ engine::Camera frameCamera(const FrameContent& content, const ViewSet& views, in
 void composeFrame(const FrameContent& c, const ViewSet& views, const FrameConfig& config,
                   const ViewStyle& style, const engine::Camera& camera, DrawList& list) {
   list.clear();
-  if (views.map && c.map) drawMap(*c.map, camera, style, config.map, list);
+  // With a heat map the walls go over it (once), so the field never hides the structure it is
+  // about.
+  const bool heat = (views.q || views.decision) && c.field;
+  if (views.map && c.map) {
+    MapViewConfig under = config.map;
+    under.walls = config.map.walls && !heat;
+    drawMap(*c.map, camera, style, under, list);
+  }
   if (views.q && c.field) drawQField(*c.field, camera, style, config.q, list);
   if (views.decision && c.field) drawDecision(*c.field, camera, style, views.q, list);
-  // Walls again over the heat maps, so the field never hides the structure it is about.
-  if (views.map && c.map && (views.q || views.decision) && c.field) {
+  if (views.map && c.map && heat) {
     drawRegionOutlines(*c.map, style, list);
-    drawWalls(*c.map, camera, style, config.map, list);
+    if (config.map.walls) drawWalls(*c.map, camera, style, config.map, list);
   }
   if (c.scene) {
     if (views.rlpr) drawRlpr(*c.scene, camera, style, config.rlpr, list);
@@ -180,10 +200,11 @@ void composeFrame(const FrameContent& c, const ViewSet& views, const FrameConfig
       drawRobot(c.scene->pose, c.scene->radius, style, list);
     }
   }
-  std::vector<Legend> legends = frameLegends(c, views, style);
+  ViewStyle ps = panelStyle(c, views, camera.width(), camera.height(), style);
+  std::vector<Legend> legends = frameLegends(c, views, ps);
   if (!legends.empty()) {
-    double m = style.px(style.marginPx);
-    drawPanel(legends, Vec2(camera.width() - m, m), camera.height() - 2.0 * m, style, list);
+    double m = ps.px(ps.marginPx);
+    drawPanel(legends, Vec2(camera.width() - m, m), camera.height() - 2.0 * m, ps, list);
   }
   list.setSpace(Space::kWorld);
 }

@@ -67,6 +67,11 @@ Vec2 panelSize(const std::vector<Legend>& legends, double maxHeightPx, const Vie
 void drawPanel(const std::vector<Legend>& legends, const Vec2& topRight, double maxHeightPx,
                const ViewStyle& style, engine::DrawList& list);
 
+/// The style of the side panel in a width x height frame: `style`, its scale reduced (down to
+/// half) until the panel takes at most 40 % of the width, so small frames keep the map visible.
+ViewStyle panelStyle(const FrameContent& content, const ViewSet& views, int width, int height,
+                     const ViewStyle& style);
+
 /// A camera showing the whole map in width x height, leaving `rightPx` free for the panel.
 engine::Camera fitMapCamera(const engine::Map& map, int width, int height, double rightPx,
                             const ViewStyle& style);

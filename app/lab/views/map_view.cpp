@@ -141,7 +141,7 @@ void drawMap(const engine::Map& map, const engine::Camera& camera, const ViewSty
   float edge = style.px(style.outlinePx * 0.8f);
   for (const Region& r : map.starts) drawRegion(list, r, style.start, style.startEdge, edge);
   for (const Region& r : map.goals) drawRegion(list, r, style.goal, style.goalEdge, edge);
-  drawWalls(map, camera, style, config, list);
+  if (config.walls) drawWalls(map, camera, style, config, list);
   if (config.scaleBar) drawScaleBar(camera, style, config, list);
 }
 

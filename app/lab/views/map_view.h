@@ -15,6 +15,9 @@ struct MapViewConfig {
   double scaleBarPx = 120.0;  ///< target scale bar length before the UI scale, pixels
   double landmarkRadius = 0.12;  ///< drawn radius of point landmarks, metres
   double landmarkIdPx = 22.0;    ///< show landmark ids when that radius is at least this many px
+  /// Walls and point landmarks (a frame with a heat map leaves them out here and draws them
+  /// once over the heat map instead).
+  bool walls = true;
 };
 
 /// The bounding box of walls, landmarks and regions, metres (a 1 m box at the origin if empty).

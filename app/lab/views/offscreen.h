@@ -16,7 +16,10 @@ namespace lab::views {
 class Offscreen {
  public:
   /// Creates the context and the renderer (width x height px); false with a message on failure.
-  bool init(int width, int height, std::string& error, int samples = 4);
+  /// samples: MSAA samples, 0 (off) by default as in the GUI's map view, so that headless
+  /// pictures are the window's pixels; edges are anti-aliased by the tessellator either way,
+  /// and 4x MSAA makes a 1280x720 frame about four times dearer on llvmpipe.
+  bool init(int width, int height, std::string& error, int samples = 0);
   /// Changes the image size (px, >= 1).
   void resize(int width, int height);
   /// Renders list through camera (its viewport should be width x height) over `clear`.

@@ -54,12 +54,25 @@ namespace {
 // How many of the plot's points fall into the screen box [a, b].
 int pointsIn(const Plot& plot, const PlotAxes& ax, const Vec2& p0, const Vec2& p1, const Vec2& a,
              const Vec2& b) {
+  // Points along the lines, not only their vertices: a box over a straight stretch between two
+  // far-apart evaluations would hide the curve too.
+  constexpr int kSamples = 16;
+  auto screen = [&](double x, double y) {
+    return Vec2(p0.x() + (x - ax.xMin) / (ax.xMax - ax.xMin) * (p1.x() - p0.x()),
+                p1.y() - (y - ax.yMin) / (ax.yMax - ax.yMin) * (p1.y() - p0.y()));
+  };
+  auto inside = [&](const Vec2& q) {
+    return q.x() >= a.x() && q.x() <= b.x() && q.y() >= a.y() && q.y() <= b.y();
+  };
   int n = 0;
   for (const Series& s : plot.series)
     for (size_t i = 0; i < s.x.size(); ++i) {
-      double sx = p0.x() + (s.x[i] - ax.xMin) / (ax.xMax - ax.xMin) * (p1.x() - p0.x());
-      double sy = p1.y() - (s.y[i] - ax.yMin) / (ax.yMax - ax.yMin) * (p1.y() - p0.y());
-      if (sx >= a.x() && sx <= b.x() && sy >= a.y() && sy <= b.y()) ++n;
+      Vec2 q = screen(s.x[i], s.y[i]);
+      n += inside(q) ? 1 : 0;
+      if (i + 1 == s.x.size()) continue;
+      Vec2 r = screen(s.x[i + 1], s.y[i + 1]);
+      for (int k = 1; k < kSamples; ++k)
+        n += inside(q + (r - q) * (static_cast<double>(k) / kSamples)) ? 1 : 0;
     }
   return n;
 }

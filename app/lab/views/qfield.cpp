@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <limits>
 
 #include "app/lab/views/map_view.h"
 #include "engine/map/free_space.h"
@@ -47,9 +46,79 @@ void greedy(const double* q, int n, double& maxQ, int& action, bool& tie) {
 
 }  // namespace
 
+namespace {
+
+// Samples one free cell at p: the observation at each heading tried, the best visited one
+// (highest max Q), and the APSST statistics of its structure.
+void sampleCell(const Session& session, const QFieldConfig& config,
+                const rl::ApsstResult& apsst, const Vec2& p, QCell& c) {
+  const rl::Agent& agent = session.agent();
+  int headings = config.bestHeading ? std::max(1, config.headings) : 1;
+  std::array<double, rl::kMaxActions> q{};
+  engine::Percept percept;
+  rl::Observation obs, chosen;
+  c.kind = CellKind::kUnknown;
+  for (int h = 0; h < headings; ++h) {
+    double theta = config.bestHeading ? 2.0 * engine::kPi * h / headings
+                                      : engine::degToRad(config.headingDeg);
+    session.observeAt(engine::Pose{p.x(), p.y(), theta}, percept, obs);
+    if (h == 0) {
+      chosen = obs;
+      c.heading = engine::wrapAngle(theta);
+    }
+    if (!agent.known(obs)) continue;
+    agent.qValues(obs, q.data());
+    double m;
+    int a;
+    bool tie;
+    greedy(q.data(), agent.numActions(), m, a, tie);
+    // The best heading is the one with the highest max Q among visited observations.
+    if (c.kind != CellKind::kKnown || m > c.maxQ) {
+      c.kind = CellKind::kKnown;
+      c.maxQ = m;
+      c.action = a;
+      c.tie = tie;
+      c.heading = engine::wrapAngle(theta);
+      chosen = obs;
+    }
+  }
+  if (c.kind == CellKind::kUnknown) {
+    // Unvisited: the initial values (drawn hatched, not coloured).
+    agent.qValues(chosen, q.data());
+    greedy(q.data(), agent.numActions(), c.maxQ, c.action, c.tie);
+  }
+  if (const rl::StructureStats* s = apsst.lookup(chosen)) {
+    c.structureKnown = true;
+    c.conf = s->conf;
+    c.samples = s->samples;
+    c.cert = rl::certainty(*s, config.sitsa);
+  }
+}
+
+// Extremes and the colour-map percentiles of max Q over the known cells (nearest rank).
+void summarise(QField& field) {
+  std::vector<double> values;
+  for (const QCell& c : field.cells)
+    if (c.kind == CellKind::kKnown) values.push_back(c.maxQ);
+    else if (c.kind == CellKind::kUnknown) ++field.unknown;
+  field.known = static_cast<int>(values.size());
+  if (values.empty()) return;
+  std::sort(values.begin(), values.end());
+  auto rank = [&](double share) {
+    return values[std::min(values.size() - 1,
+                           static_cast<size_t>(share * static_cast<double>(values.size() - 1)))];
+  };
+  double p = std::clamp(field.config.colorPercentile, 0.0, 49.0) / 100.0;
+  field.qMin = values.front();
+  field.qMax = values.back();
+  field.colorLow = rank(p);
+  field.colorHigh = rank(1.0 - p);
+}
+
+}  // namespace
+
 void sampleQField(const Session& session, const QFieldConfig& config, QField& field) {
   const engine::Map& map = session.map();
-  const rl::Agent& agent = session.agent();
   field = QField{};
   field.config = config;
   field.config.cell = config.cell > 0.0 ? config.cell : 0.25;
@@ -63,88 +132,21 @@ void sampleQField(const Session& session, const QFieldConfig& config, QField& fi
   field.cells.assign(static_cast<size_t>(field.cols) * static_cast<size_t>(field.rows), QCell{});
 
   double radius = map.robot.radius;
-  // The free space grid finer than the field, so that its cells decide reachability only.
+  // A free-space grid finer than the field: it only decides reachability from the goals.
   engine::FreeSpace free(map, std::min(0.05, 0.5 * cell), radius);
-  rl::ApsstResult apsst = rl::computeApsst(agent);
+  rl::ApsstResult apsst = rl::computeApsst(session.agent());
   field.hasStructure = !apsst.structures.empty();
-
-  int headings = config.bestHeading ? std::max(1, config.headings) : 1;
-  int n = agent.numActions();
-  std::array<double, rl::kMaxActions> q{};
-  engine::Percept percept;
-  rl::Observation obs, chosen;
-  field.qMin = std::numeric_limits<double>::infinity();
-  field.qMax = -std::numeric_limits<double>::infinity();
   for (int j = 0; j < field.rows; ++j)
     for (int i = 0; i < field.cols; ++i) {
       QCell& c = field.cells[static_cast<size_t>(i + j * field.cols)];
       Vec2 p = field.center(i, j);
       if (discCollides(map, p, radius)) continue;  // kBlocked
-      if (!free.isFree(p)) {
+      if (!free.isFree(p))
         c.kind = CellKind::kUnreachable;
-        continue;
-      }
-      c.kind = CellKind::kUnknown;
-      bool found = false;
-      for (int h = 0; h < headings; ++h) {
-        double theta = config.bestHeading ? 2.0 * engine::kPi * h / headings
-                                          : engine::degToRad(config.headingDeg);
-        session.observeAt(engine::Pose{p.x(), p.y(), theta}, percept, obs);
-        if (h == 0) {
-          chosen = obs;
-          c.heading = engine::wrapAngle(theta);
-        }
-        if (!agent.known(obs)) continue;
-        agent.qValues(obs, q.data());
-        double m;
-        int a;
-        bool tie;
-        greedy(q.data(), n, m, a, tie);
-        // The best heading is the one with the highest max Q among visited observations.
-        if (!found || m > c.maxQ) {
-          found = true;
-          c.kind = CellKind::kKnown;
-          c.maxQ = m;
-          c.action = a;
-          c.tie = tie;
-          c.heading = engine::wrapAngle(theta);
-          chosen = obs;
-        }
-      }
-      if (found) {
-        ++field.known;
-        field.qMin = std::min(field.qMin, c.maxQ);
-        field.qMax = std::max(field.qMax, c.maxQ);
-      } else {
-        ++field.unknown;
-        agent.qValues(chosen, q.data());
-        greedy(q.data(), n, c.maxQ, c.action, c.tie);
-      }
-      if (const rl::StructureStats* s = apsst.lookup(chosen)) {
-        c.structureKnown = true;
-        c.conf = s->conf;
-        c.samples = s->samples;
-        c.cert = rl::certainty(*s, config.sitsa);
-      }
+      else
+        sampleCell(session, field.config, apsst, p, c);
     }
-  if (field.known == 0) field.qMin = field.qMax = 0.0;
-  // Percentiles of max Q for the colour map (nearest rank).
-  std::vector<double> values;
-  values.reserve(static_cast<size_t>(field.known));
-  for (const QCell& c : field.cells)
-    if (c.kind == CellKind::kKnown) values.push_back(c.maxQ);
-  field.colorLow = field.qMin;
-  field.colorHigh = field.qMax;
-  double p = std::clamp(config.colorPercentile, 0.0, 49.0) / 100.0;
-  if (!values.empty() && p > 0.0) {
-    std::sort(values.begin(), values.end());
-    auto rank = [&](double share) {
-      return values[std::min(values.size() - 1,
-                             static_cast<size_t>(share * static_cast<double>(values.size() - 1)))];
-    };
-    field.colorLow = rank(p);
-    field.colorHigh = rank(1.0 - p);
-  }
+  summarise(field);
 }
 
 const QField& QFieldCache::get(const Session& session, const QFieldConfig& config) {

@@ -12,7 +12,9 @@ namespace lab::views {
 /// Q-field view options.
 struct QFieldViewConfig {
   bool arrows = true;         ///< greedy-action arrows
-  double arrowMinPx = 9.0;    ///< draw arrows only if a cell is at least this many px (× scale)
+  /// Least distance between arrows, px (× scale): smaller cells show the arrow of every k-th
+  /// cell, k the smallest stride that keeps arrows this far apart (and as long).
+  double arrowMinPx = 16.0;
   float alpha = 0.85f;        ///< opacity of the heat map over the map
 };
 
@@ -24,7 +26,7 @@ void drawQField(const QField& field, const engine::Camera& camera, const ViewSty
 void qFieldLegend(const QField& field, const ViewStyle& style, Legend& legend);
 
 /// Draws the decision / non-decision classification of the field's cells in world space. With
-/// `overQ` (the Q field is shown underneath) only decision states are marked, by outlines.
+/// `overQ` (the Q field is shown underneath) only the areas of decision states are outlined.
 void drawDecision(const QField& field, const engine::Camera& camera, const ViewStyle& style,
                   bool overQ, engine::DrawList& list);
 

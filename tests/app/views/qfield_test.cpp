@@ -173,16 +173,25 @@ TEST(QField, BlockedCellsStayBlankInTheDrawing) {
   ViewStyle style;
   drawQField(field, cam, style, QFieldViewConfig{}, list);
   drawDecision(field, cam, style, false, list);
-  // No tile of the heat map or the decision view covers a blocked or unreachable cell centre.
+  // The heat map and the decision view are one image each, a texel per cell over the field:
+  // blocked and unreachable cells are transparent, every sampled one is coloured.
+  int images = 0;
   for (const auto& cmd : list.commands()) {
-    if (cmd.kind != engine::DrawList::Kind::kTile) continue;
-    Vec2 a = list.points()[cmd.first], b = list.points()[cmd.first + 1];
-    Vec2 mid = 0.5 * (a + b);
-    int i = static_cast<int>((mid.x() - field.origin.x()) / field.config.cell);
-    int j = static_cast<int>((mid.y() - field.origin.y()) / field.config.cell);
-    CellKind k = field.at(i, j).kind;
-    EXPECT_TRUE(k == CellKind::kKnown || k == CellKind::kUnknown) << i << "," << j;
+    ASSERT_NE(cmd.kind, engine::DrawList::Kind::kTile);
+    if (cmd.kind != engine::DrawList::Kind::kImage) continue;
+    ++images;
+    ASSERT_EQ(cmd.imageWidth, static_cast<uint32_t>(field.cols));
+    ASSERT_EQ(cmd.imageHeight, static_cast<uint32_t>(field.rows));
+    EXPECT_EQ(list.points()[cmd.first], field.origin);
+    for (int j = 0; j < field.rows; ++j)
+      for (int i = 0; i < field.cols; ++i) {
+        CellKind k = field.at(i, j).kind;
+        bool sampled = k == CellKind::kKnown || k == CellKind::kUnknown;
+        uint32_t texel = list.texels()[cmd.textFirst + static_cast<uint32_t>(i + j * field.cols)];
+        EXPECT_EQ(texel != 0u, sampled) << i << "," << j;
+      }
   }
+  EXPECT_EQ(images, 2);
   std::string error;
   Offscreen* screen = test::sharedScreen(340, 220, error);
   ASSERT_NE(screen, nullptr) << error;
@@ -195,6 +204,40 @@ TEST(QField, BlockedCellsStayBlankInTheDrawing) {
   EXPECT_EQ(rgba[px], 255);
   EXPECT_EQ(rgba[px + 1], 255);
   EXPECT_EQ(rgba[px + 2], 255);
+}
+
+TEST(QField, DecisionAreasOverTheHeatMapAreOutlinedAlongTheirBorders) {
+  auto session = test::makeSession();
+  test::fillAgentByHand(*session);
+  QField field;
+  sampleQField(*session, QFieldConfig{}, field);
+  // A camera that sees the whole field, so every border is drawn.
+  engine::Camera cam(Vec2(4, 2.5), 40.0, 400, 260);
+  engine::DrawList list;
+  drawDecision(field, cam, ViewStyle{}, true, list);
+  double theta = field.config.sitsa.certThreshold;
+  auto decision = [&](int i, int j) {
+    if (i < 0 || j < 0 || i >= field.cols || j >= field.rows) return false;
+    const QCell& c = field.at(i, j);
+    return (c.kind == CellKind::kKnown || c.kind == CellKind::kUnknown) && c.structureKnown &&
+           c.cert < theta;
+  };
+  // Cell edges with a decision state on exactly one side.
+  int edges = 0;
+  for (int j = 0; j <= field.rows; ++j)
+    for (int i = 0; i <= field.cols; ++i) {
+      if (i < field.cols && decision(i, j - 1) != decision(i, j)) ++edges;
+      if (j < field.rows && decision(i - 1, j) != decision(i, j)) ++edges;
+    }
+  ASSERT_GT(edges, 0);
+  double length = 0.0;
+  for (const auto& cmd : list.commands()) {
+    ASSERT_EQ(cmd.kind, engine::DrawList::Kind::kLine);
+    length += (list.points()[cmd.first + 1] - list.points()[cmd.first]).norm();
+  }
+  EXPECT_NEAR(length, edges * field.config.cell, 1e-9);
+  // Runs along one grid line are joined: fewer lines than edges.
+  EXPECT_LT(list.commands().size(), static_cast<size_t>(edges));
 }
 
 TEST(QFieldCache, ResamplesOnlyWhenSomethingChanged) {

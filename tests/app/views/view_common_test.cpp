@@ -114,6 +114,31 @@ TEST(FrameLayout, MapFitsLeftOfThePanel) {
   EXPECT_NEAR(cam.zoom(), (980.0 - 2 * style.marginPx) / 20.0, 1e-9);
 }
 
+TEST(FrameLayout, SmallFramesShrinkThePanelInsteadOfCoveringTheMap) {
+  engine::Map map;
+  map.walls.push_back({Vec2(0, 0), Vec2(20, 0), 0});
+  map.walls.push_back({Vec2(20, 0), Vec2(20, 12), 1});
+  map.walls.push_back({Vec2(20, 12), Vec2(0, 12), 0});
+  map.walls.push_back({Vec2(0, 12), Vec2(0, 0), 0});
+  FrameContent content;
+  content.map = &map;
+  content.title = "a title line that is rather long for a small frame";
+  ViewSet views;
+  ViewStyle style;
+  // Wide enough: the style stays as it is.
+  EXPECT_EQ(panelStyle(content, views, 1280, 720, style).scale, style.scale);
+  // Narrow: smaller, until the panel takes at most 40 % of the width (or half the scale).
+  ViewStyle small = panelStyle(content, views, 400, 250, style);
+  EXPECT_LT(small.scale, style.scale);
+  EXPECT_GE(small.scale, 0.5f * style.scale);
+  double m = small.px(small.marginPx);
+  double panel = panelSize(frameLegends(content, views, small), 250 - 2 * m, small).x() + m;
+  EXPECT_TRUE(panel <= 0.4 * 400 + 1e-9 || small.scale == 0.5f * style.scale) << panel;
+  // The map ends left of that panel.
+  engine::Camera cam = frameCamera(content, views, 400, 250, style);
+  EXPECT_LE(cam.worldToScreen(Vec2(20, 0)).x(), 400 - panel + 1e-6);
+}
+
 TEST(MapBounds, CoverWallsLandmarksAndRegions) {
   engine::Map map;
   map.walls.push_back({Vec2(1, 1), Vec2(4, 1), 0});
