@@ -58,7 +58,7 @@ void prepareOutput(const std::string& path) {
 
 // A session for a run folder (config + agent), optionally on another map, or a fresh one.
 std::unique_ptr<lab::Session> openSession(const std::string& runDir, const std::string& mapPath,
-                                          const uint64_t* seed) {
+                                          const uint64_t* seed, int maxSteps = 0) {
   lab::TrainConfig config;
   std::unique_ptr<rl::Agent> agent;
   std::string error;
@@ -73,6 +73,7 @@ std::unique_ptr<lab::Session> openSession(const std::string& runDir, const std::
   }
   if (!mapPath.empty()) config.map = mapPath;
   if (seed) config.seed = *seed;
+  if (maxSteps > 0) config.episode.maxSteps = maxSteps;
   engine::Map map;
   if (!lab::loadConfigMap(config.map, map, error)) fail(error);
   auto session = lab::Session::create(map, config, error);
@@ -199,6 +200,7 @@ struct VideoFlags {
   int fps = 30;
   int framesPerAction = 4;
   double titleSeconds = 1.0;
+  int maxSteps = 0;
   uint64_t seed = 1;
   bool seedGiven = false;
 };
@@ -216,13 +218,13 @@ void runVideo(const VideoFlags& f) {
   vc.framesPerAction = f.framesPerAction;
   vc.titleSeconds = f.titleSeconds;
   vc.style.scale = f.picture.scale;
-  auto session = openSession(f.run, f.map, f.seedGiven ? &f.seed : nullptr);
+  auto session = openSession(f.run, f.map, f.seedGiven ? &f.seed : nullptr, f.maxSteps);
   prepareOutput(f.picture.out);
   lab::VideoExportResult result;
   auto progress = [&](const lab::VideoEpisode& e) {
     if (f.picture.quiet) return;
     std::printf("episode %d (test start %d): %s after %d actions\n",
-                static_cast<int>(result.episodes.size()) + 1, e.start + 1,
+                static_cast<int>(result.episodes.size()), e.start + 1,
                 e.success ? "goal" : e.collision ? "collision" : "step cap", e.actions);
     std::fflush(stdout);
   };
@@ -299,6 +301,8 @@ void addRenderCommands(CLI::App& app) {
   video->add_option("--title-seconds", v->titleSeconds,
                     "title card before each episode, seconds (default 1)")
       ->check(CLI::Range(0.0, 60.0));
+  video->add_option("--max-steps", v->maxSteps, "step cap of each episode (default: the run's)")
+      ->check(CLI::Range(1, 1000000));
   video->add_option("--views", v->views, viewHelp() + " (default map,robot,perception,rlpr)");
   video->add_option("--heading", v->heading, "Q field heading in degrees, or 'best'");
   video->add_option("--seed", v->seed, "seed of the motion noise (default: the run's)")

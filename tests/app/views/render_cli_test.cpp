@@ -1,0 +1,128 @@
+// The render, plot and video commands end to end: pictures and videos written where asked,
+// the messages of wrong requests (exact text), and a run folder trained by the binary itself.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "engine/map/map_io.h"
+#include "engine/render/image.h"
+#include "tests/app/views/view_test_util.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CmdResult {
+  int code = 0;
+  std::string out;  // stdout and stderr together
+};
+
+CmdResult run(const std::string& args) {
+  std::string cmd = std::string(RLPR_CLI) + " " + args + " 2>&1";
+  CmdResult r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return {-1, "popen failed"};
+  std::array<char, 4096> buf;
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+// One folder per test with the small test office saved as a map file.
+class RenderCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::path(RLPR_BINARY_DIR) / "test-output" / "views-cli" /
+           ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    map_ = (dir_ / "office.json").string();
+    std::string error;
+    ASSERT_TRUE(engine::saveMap(lab::views::test::smallOffice(), map_, error)) << error;
+  }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  fs::path dir_;
+  std::string map_;
+};
+
+TEST_F(RenderCli, RendersTheMapAndSaysWhere) {
+  CmdResult r = run("render --map " + map_ + " --size 640x400 --out " + path("pic/map.png"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(r.out, "wrote " + path("pic/map.png") + " (640x400, views map)\n");
+  int w = 0, h = 0;
+  std::vector<uint8_t> rgba;
+  std::string error;
+  ASSERT_TRUE(engine::readPng(path("pic/map.png"), w, h, rgba, error)) << error;
+  EXPECT_EQ(w, 640);
+  EXPECT_EQ(h, 400);
+  // --quiet prints nothing.
+  r = run("render --quiet --map " + map_ + " --views map,robot,perception,rlpr --pose 2,1.5,45 "
+          "--size 320x200 --scale 0.5 --out " + path("robot.png"));
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(r.out, "");
+  EXPECT_TRUE(fs::exists(path("robot.png")));
+}
+
+TEST_F(RenderCli, WrongRequestsSayWhatIsMissing) {
+  std::string base = "render --map " + map_ + " --out " + path("x.png");
+  CmdResult r = run(base + " --views map,q");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.out, "rlpr-lab: --views q and decision show a learned agent: give its run folder "
+                   "with --run DIR\n");
+  r = run(base + " --views map,perception");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.out,
+            "rlpr-lab: --views robot, perception and rlpr need the robot's pose: --pose X,Y,THETA\n");
+  r = run(base + " --views map,qfield");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.out, "rlpr-lab: --views: unknown view 'qfield' (valid views: map, robot, "
+                   "perception, rlpr, q, decision)\n");
+  r = run(base + " --size 640by480");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.out, "rlpr-lab: --size: expected WIDTHxHEIGHT in pixels (e.g. 1280x720), got "
+                   "'640by480'\n");
+  r = run(base + " --views map,q --heading north --run " + path("none"));
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.out, "rlpr-lab: --heading: expected degrees or 'best', got 'north'\n");
+  r = run("plot --run " + path("none") + " --out " + path("p.png"));
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.out, "rlpr-lab: " + path("none") + ": not a run folder (no such directory)\n");
+  EXPECT_FALSE(fs::exists(path("x.png")));
+  EXPECT_FALSE(fs::exists(path("p.png")));
+}
+
+TEST_F(RenderCli, TrainedRunGivesQFieldPlotAndVideo) {
+  std::string runDir = path("run");
+  CmdResult r = run("train --map " + map_ + " --episodes 60 --seed 2 --set eval.every=20 "
+                    "--set eval.starts=3 --quiet --out " + runDir);
+  ASSERT_EQ(r.code, 0) << r.out;
+
+  r = run("render --run " + runDir + " --views map,q,decision --heading 90 --size 480x300 "
+          "--out " + path("q.png"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(r.out, "wrote " + path("q.png") + " (480x300, views map,q,decision)\n");
+
+  r = run("plot --run " + runDir + " --metric collision --size 480x300 --out " + path("c.png"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(r.out, "wrote " + path("c.png") + " (480x300, collision of 1 curve)\n");
+
+  r = run("video --run " + runDir + " --episodes 2 --max-steps 6 --fps 10 --frames-per-action 2 "
+          "--title-seconds 0.2 --size 320x192 --scale 0.5 --out " + path("v.mp4"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("wrote " + path("v.mp4") + " (320x192, "), std::string::npos) << r.out;
+  std::string cmd = "ffprobe -v error -select_streams v:0 -show_entries stream=codec_name "
+                    "-of csv=p=0 '" + path("v.mp4") + "'";
+  FILE* p = popen(cmd.c_str(), "r");
+  ASSERT_NE(p, nullptr);
+  char buf[64] = {};
+  ASSERT_NE(std::fgets(buf, sizeof buf, p), nullptr);
+  pclose(p);
+  EXPECT_EQ(std::string(buf), "h264\n");
+}
+
+}  // namespace
