@@ -78,8 +78,12 @@ void runTransferCommand(const TransferFlags& f) {
               f.map.c_str(), target.eval.starts, f.method.c_str(), 100.0 * o.zeroShot.successRate,
               100.0 * o.zeroShot.collisionRate,
               100.0 * o.untrained.successRate, 100.0 * o.untrained.collisionRate);
-  std::printf("episodes to 80 %% success: transfer %d, scratch %d (-1: not reached in %d)\n",
-              o.transferTo80, o.scratchTo80, target.episodes);
+  std::printf("episodes to 80 %% success: transfer %d, scratch %d; sustained over %d "
+              "evaluations: transfer %d, scratch %d (-1: not reached in %d)\n",
+              o.transferTo80, o.scratchTo80, lab::kSustainWindow, o.transferTo80Sustained,
+              o.scratchTo80Sustained, target.episodes);
+  std::printf("mean success over the curve: transfer %.1f %%, scratch %.1f %%\n",
+              100.0 * lab::meanSuccess(o.transfer.evals), 100.0 * lab::meanSuccess(o.scratch.evals));
   std::printf("wrote %s/{transfer,scratch,transfer.json}\n", f.out.c_str());
 }
 

@@ -48,6 +48,22 @@ TrainResult train(Session& session, const ProgressFn& progress) {
   return result;
 }
 
+int episodesTo(const std::vector<EvalRecord>& evals, double level, int window) {
+  const size_t w = static_cast<size_t>(std::max(1, window));
+  for (size_t i = 0; i + w <= evals.size(); ++i) {
+    double sum = 0.0;
+    for (size_t k = i; k < i + w; ++k) sum += evals[k].successRate;
+    if (sum / static_cast<double>(w) >= level) return evals[i].episode;
+  }
+  return -1;
+}
+
+double meanSuccess(const std::vector<EvalRecord>& evals) {
+  double sum = 0.0;
+  for (const EvalRecord& e : evals) sum += e.successRate;
+  return evals.empty() ? 0.0 : sum / static_cast<double>(evals.size());
+}
+
 std::string summaryLine(const TrainResult& result, const TrainConfig& config) {
   const EvalRecord& e = result.evals.back();
   char buf[512];
@@ -116,13 +132,10 @@ std::string summaryJson(const TrainResult& r, const TrainConfig& c) {
   j["actions"] = r.actions;
   j["seconds"] = r.seconds;
   j["actions_per_s"] = r.seconds > 0 ? static_cast<double>(r.actions) / r.seconds : 0.0;
-  int firstTo80 = -1, firstTo90 = -1;
-  for (const EvalRecord& x : r.evals) {
-    if (firstTo80 < 0 && x.successRate >= 0.8) firstTo80 = x.episode;
-    if (firstTo90 < 0 && x.successRate >= 0.9) firstTo90 = x.episode;
-  }
-  j["episodes_to_80"] = firstTo80;
-  j["episodes_to_90"] = firstTo90;
+  j["episodes_to_80"] = episodesTo(r.evals, 0.8);
+  j["episodes_to_90"] = episodesTo(r.evals, 0.9);
+  j["episodes_to_80_sustained"] = episodesTo(r.evals, 0.8, kSustainWindow);
+  j["mean_success"] = meanSuccess(r.evals);
   return j.dump(2) + "\n";
 }
 

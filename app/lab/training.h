@@ -27,6 +27,18 @@ using ProgressFn = std::function<void(int, const EpisodeRecord&, const EvalRecor
 /// Trains a session for config.episodes episodes with periodic greedy evaluation.
 TrainResult train(Session& session, const ProgressFn& progress = {});
 
+/// Consecutive evaluations whose mean success defines a *sustained* level (a single evaluation
+/// from 100 starts has a binomial spread of about 4 points at 80 %, so one lucky evaluation
+/// should not count as reaching it).
+inline constexpr int kSustainWindow = 3;
+
+/// First evaluated episode from which the mean success rate of `window` consecutive evaluations
+/// is >= `level` (window 1: the first single crossing); -1 if none.
+int episodesTo(const std::vector<EvalRecord>& evals, double level, int window = 1);
+
+/// Mean success rate over all evaluations: the area under the learning curve per evaluation.
+double meanSuccess(const std::vector<EvalRecord>& evals);
+
 /// The summary line printed after training (success, collisions, steps, episodes, actions/s).
 std::string summaryLine(const TrainResult& result, const TrainConfig& config);
 

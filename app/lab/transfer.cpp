@@ -107,12 +107,6 @@ std::string transferIncompatibility(const TrainConfig& source, const engine::Map
   return {};
 }
 
-int episodesTo(const std::vector<EvalRecord>& evals, double level) {
-  for (const EvalRecord& e : evals)
-    if (e.successRate >= level) return e.episode;
-  return -1;
-}
-
 namespace {
 
 // The success level whose first crossing transfer.json reports.
@@ -171,6 +165,8 @@ bool runTransfer(LoadedRun& source, const engine::Map& sourceMap, const TrainCon
   out.scratch = train(*scratch);
   out.transferTo80 = episodesTo(out.transfer.evals, kReportLevel);
   out.scratchTo80 = episodesTo(out.scratch.evals, kReportLevel);
+  out.transferTo80Sustained = episodesTo(out.transfer.evals, kReportLevel, kSustainWindow);
+  out.scratchTo80Sustained = episodesTo(out.scratch.evals, kReportLevel, kSustainWindow);
 
   const std::string tDir = (fs::path(outDir) / "transfer").string();
   const std::string sDir = (fs::path(outDir) / "scratch").string();
@@ -189,6 +185,11 @@ bool runTransfer(LoadedRun& source, const engine::Map& sourceMap, const TrainCon
   j["zero_shot"]["untrained"] = evalJson(out.untrained);
   j["episodes_to_80"]["transfer"] = out.transferTo80;
   j["episodes_to_80"]["scratch"] = out.scratchTo80;
+  j["episodes_to_80_sustained"]["window"] = kSustainWindow;
+  j["episodes_to_80_sustained"]["transfer"] = out.transferTo80Sustained;
+  j["episodes_to_80_sustained"]["scratch"] = out.scratchTo80Sustained;
+  j["mean_success"]["transfer"] = meanSuccess(out.transfer.evals);
+  j["mean_success"]["scratch"] = meanSuccess(out.scratch.evals);
   return engine::writeFileAtomic((fs::path(outDir) / "transfer.json").string(), j.dump(2) + "\n",
                                  error);
 }

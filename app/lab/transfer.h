@@ -52,6 +52,8 @@ struct TransferOutcome {
   TrainResult scratch;         ///< learning from scratch, same seed and budget
   int transferTo80 = -1;       ///< first evaluated episode with success >= 80 % (-1: never)
   int scratchTo80 = -1;        ///< the same for scratch
+  int transferTo80Sustained = -1;  ///< episodesTo(80 %, kSustainWindow) of transfer
+  int scratchTo80Sustained = -1;   ///< the same for scratch
 };
 
 /// Runs a whole transfer of `source` (its agent is consumed) to `target` (map, seed, episodes
@@ -84,8 +86,5 @@ bool applyReuse(Session& session, const ReuseOptions& options, ReuseReport& repo
 
 /// reuse.json text for a run folder: the options and the report.
 std::string reuseJson(const ReuseOptions& options, const ReuseReport& report);
-
-/// First evaluation episode with success rate >= `level`, -1 if none.
-int episodesTo(const std::vector<EvalRecord>& evals, double level);
 
 }  // namespace lab

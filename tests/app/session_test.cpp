@@ -142,3 +142,24 @@ TEST(Session, PathRatioIsOneOnTheStraightPathAndTheYardstickGoesAroundWalls) {
   if (e.successRate > 0.0) EXPECT_GE(e.meanPathRatio, 0.98);
   else EXPECT_EQ(e.meanPathRatio, 0.0);
 }
+
+// Curve measures: the first single crossing, the first sustained one (mean over a window of
+// consecutive evaluations) and the mean success, on a hand-made curve with one lucky spike.
+TEST(Training, EpisodesToAndMeanSuccessOnAHandMadeCurve) {
+  std::vector<lab::EvalRecord> curve;
+  const double success[] = {0.1, 0.85, 0.5, 0.65, 0.8, 0.9, 0.75, 0.95};
+  for (int i = 0; i < 8; ++i) {
+    lab::EvalRecord e;
+    e.episode = 100 * i;
+    e.successRate = success[i];
+    curve.push_back(e);
+  }
+  EXPECT_EQ(lab::episodesTo(curve, 0.8), 100);     // the spike
+  EXPECT_EQ(lab::episodesTo(curve, 0.8, 3), 400);   // (0.8 + 0.9 + 0.75) / 3 = 0.817
+  EXPECT_EQ(lab::episodesTo(curve, 0.85, 3), 500);  // (0.9 + 0.75 + 0.95) / 3 = 0.867
+  EXPECT_EQ(lab::episodesTo(curve, 0.9, 3), -1);
+  EXPECT_EQ(lab::episodesTo(curve, 0.99), -1);
+  EXPECT_EQ(lab::episodesTo({}, 0.5, 3), -1);
+  EXPECT_NEAR(lab::meanSuccess(curve), 5.5 / 8.0, 1e-12);
+  EXPECT_EQ(lab::meanSuccess({}), 0.0);
+}

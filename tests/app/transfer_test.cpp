@@ -229,6 +229,9 @@ TEST_F(Transfer, RunTransferWritesBothRunsAndTheSummary) {
               out.untrained.collisionRate);
     EXPECT_EQ(j["episodes_to_80"]["transfer"].get<int>(), out.transferTo80);
     EXPECT_EQ(j["episodes_to_80"]["scratch"].get<int>(), out.scratchTo80);
+    EXPECT_EQ(j["episodes_to_80_sustained"]["transfer"].get<int>(), out.transferTo80Sustained);
+    EXPECT_EQ(j["episodes_to_80_sustained"]["scratch"].get<int>(), out.scratchTo80Sustained);
+    EXPECT_EQ(j["mean_success"]["transfer"].get<double>(), lab::meanSuccess(out.transfer.evals));
     fs::remove_all(dir);
   }
 }
