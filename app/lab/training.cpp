@@ -51,6 +51,7 @@ TrainResult train(Session& session, const ProgressFn& progress) {
 int episodesTo(const std::vector<EvalRecord>& evals, double level, int window) {
   const size_t w = static_cast<size_t>(std::max(1, window));
   for (size_t i = 0; i + w <= evals.size(); ++i) {
+    if (evals[i].successRate < level) continue;
     double sum = 0.0;
     for (size_t k = i; k < i + w; ++k) sum += evals[k].successRate;
     if (sum / static_cast<double>(w) >= level) return evals[i].episode;

@@ -32,8 +32,9 @@ TrainResult train(Session& session, const ProgressFn& progress = {});
 /// should not count as reaching it).
 inline constexpr int kSustainWindow = 3;
 
-/// First evaluated episode from which the mean success rate of `window` consecutive evaluations
-/// is >= `level` (window 1: the first single crossing); -1 if none.
+/// First evaluated episode whose success rate is >= `level` and stays there on average: the
+/// mean over `window` consecutive evaluations from it is >= `level` too (window 1: the first
+/// single crossing); -1 if none.
 int episodesTo(const std::vector<EvalRecord>& evals, double level, int window = 1);
 
 /// Mean success rate over all evaluations: the area under the learning curve per evaluation.

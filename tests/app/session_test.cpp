@@ -143,8 +143,9 @@ TEST(Session, PathRatioIsOneOnTheStraightPathAndTheYardstickGoesAroundWalls) {
   else EXPECT_EQ(e.meanPathRatio, 0.0);
 }
 
-// Curve measures: the first single crossing, the first sustained one (mean over a window of
-// consecutive evaluations) and the mean success, on a hand-made curve with one lucky spike.
+// Curve measures: the first single crossing, the first sustained one (a crossing whose window
+// of consecutive evaluations also averages the level) and the mean success, on a hand-made
+// curve with one lucky spike and a window (0.5, 0.65, 0.8 ...) that averages high only later.
 TEST(Training, EpisodesToAndMeanSuccessOnAHandMadeCurve) {
   std::vector<lab::EvalRecord> curve;
   const double success[] = {0.1, 0.85, 0.5, 0.65, 0.8, 0.9, 0.75, 0.95};
@@ -158,6 +159,7 @@ TEST(Training, EpisodesToAndMeanSuccessOnAHandMadeCurve) {
   EXPECT_EQ(lab::episodesTo(curve, 0.8, 3), 400);   // (0.8 + 0.9 + 0.75) / 3 = 0.817
   EXPECT_EQ(lab::episodesTo(curve, 0.85, 3), 500);  // (0.9 + 0.75 + 0.95) / 3 = 0.867
   EXPECT_EQ(lab::episodesTo(curve, 0.9, 3), -1);
+  EXPECT_EQ(lab::episodesTo(curve, 0.7, 3), 400);   // 0.65 at 300 is below the level itself
   EXPECT_EQ(lab::episodesTo(curve, 0.99), -1);
   EXPECT_EQ(lab::episodesTo({}, 0.5, 3), -1);
   EXPECT_NEAR(lab::meanSuccess(curve), 5.5 / 8.0, 1e-12);
