@@ -120,14 +120,19 @@ void drawPanel(const std::vector<Legend>& legends, const Vec2& topRight, double 
                const ViewStyle& style, DrawList& list) {
   double gap = 0.5 * style.px(style.marginPx);
   double right = topRight.x();
+  // All labels after all boxes and swatches: two draw calls for the whole panel.
+  DrawList texts;
   for (const Column& c : layoutColumns(legends, maxHeightPx, style)) {
     double y = topRight.y();
     for (size_t i : c.legends) {
-      legends[i].draw(list, Vec2(right - c.width, y), style, c.width);
+      legends[i].draw(list, Vec2(right - c.width, y), style, c.width, &texts);
       y += legends[i].size(style).y() + gap;
     }
     right -= c.width + gap;
   }
+  Space saved = list.space();
+  list.append(texts);
+  list.setSpace(saved);
 }
 
 engine::Camera fitMapCamera(const engine::Map& map, int width, int height, double rightPx,

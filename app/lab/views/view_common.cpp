@@ -232,10 +232,13 @@ void drawSwatch(DrawList& list, const LegendEntry& e, const Vec2& min, const Vec
 }
 
 void Legend::draw(DrawList& list, const Vec2& topLeft, const ViewStyle& style,
-                  double minWidth) const {
+                  double minWidth, DrawList* texts) const {
   if (items_.empty()) return;
   Space saved = list.space();
   list.setSpace(Space::kScreen);
+  DrawList& words = texts ? *texts : list;
+  Space savedWords = words.space();
+  words.setSpace(Space::kScreen);
   float t = style.px(style.legendPx);
   float m = style.px(style.marginPx);
   Vec2 sz = size(style);
@@ -249,18 +252,18 @@ void Legend::draw(DrawList& list, const Vec2& topLeft, const ViewStyle& style,
     double mid = y + 0.5 * h;
     switch (it.kind) {
       case Kind::kTitle:
-        list.text(Vec2(x, y + 0.55 * h), it.entry.label, style.ink, t, Align::kLeft,
+        words.text(Vec2(x, y + 0.55 * h), it.entry.label, style.ink, t, Align::kLeft,
                   FontStyle::kBold);
         break;
       case Kind::kEntry: {
         Vec2 a(x, mid - 0.5 * t), b(x + 2.0 * t, mid + 0.5 * t);
         drawSwatch(list, it.entry, a, b, style);
-        list.text(Vec2(x + 2.5 * t, mid), it.entry.label, style.ink, t, Align::kLeft);
+        words.text(Vec2(x + 2.5 * t, mid), it.entry.label, style.ink, t, Align::kLeft);
         break;
       }
       case Kind::kBar: {
         double bw = style.px(style.colorBarPx);
-        list.text(Vec2(x, y + 0.7 * t), it.bar.label, style.ink, t, Align::kLeft);
+        words.text(Vec2(x, y + 0.7 * t), it.bar.label, style.ink, t, Align::kLeft);
         double by = y + 1.45 * t;
         constexpr int kSteps = 48;
         for (int i = 0; i < kSteps; ++i) {
@@ -274,8 +277,8 @@ void Legend::draw(DrawList& list, const Vec2& topLeft, const ViewStyle& style,
         std::string lo = formatNumber(it.bar.lo, step), hi = formatNumber(it.bar.hi, step);
         if (it.bar.clippedLow) lo.insert(0, "≤ ");
         if (it.bar.clippedHigh) hi.insert(0, "≥ ");
-        list.text(Vec2(x, ty), lo, style.ink, 0.9f * t, Align::kTopLeft);
-        list.text(Vec2(x + bw, ty), hi, style.ink, 0.9f * t, Align::kTopRight);
+        words.text(Vec2(x, ty), lo, style.ink, 0.9f * t, Align::kTopLeft);
+        words.text(Vec2(x + bw, ty), hi, style.ink, 0.9f * t, Align::kTopRight);
         break;
       }
       case Kind::kBoxes:
@@ -288,18 +291,19 @@ void Legend::draw(DrawList& list, const Vec2& topLeft, const ViewStyle& style,
           // Dark text on light fills, white on dark ones (perceived luminance).
           float lum = 0.299f * f.r + 0.587f * f.g + 0.114f * f.b;
           Color ink = f.a < 0.5f || lum > 0.55f ? style.ink : engine::colors::kWhite;
-          list.text(0.5 * (a + b), it.labels[i], ink, 0.85f * t, Align::kCenter,
+          words.text(0.5 * (a + b), it.labels[i], ink, 0.85f * t, Align::kCenter,
                     FontStyle::kBold);
         }
         break;
       case Kind::kText:
       case Kind::kBoldText:
-        list.text(Vec2(x, y + 0.15 * t), it.entry.label, it.entry.color, t, Align::kTopLeft,
+        words.text(Vec2(x, y + 0.15 * t), it.entry.label, it.entry.color, t, Align::kTopLeft,
                   it.kind == Kind::kBoldText ? FontStyle::kBold : FontStyle::kRegular);
         break;
     }
     y += h;
   }
+  words.setSpace(savedWords);
   list.setSpace(saved);
 }
 

@@ -135,9 +135,10 @@ class Legend {
   /// Width and height in pixels of the panel draw() fills.
   Vec2 size(const ViewStyle& style) const;
   /// Draws the panel in screen space with its top-left corner at topLeft (restores the space);
-  /// the box is at least minWidth pixels wide.
+  /// the box is at least minWidth pixels wide. With `texts` the labels go there instead, for
+  /// the caller to append on top (one draw call for the text of many panels).
   void draw(engine::DrawList& list, const Vec2& topLeft, const ViewStyle& style,
-            double minWidth = 0.0) const;
+            double minWidth = 0.0, engine::DrawList* texts = nullptr) const;
 
  private:
   enum class Kind { kTitle, kEntry, kBar, kText, kBoldText, kBoxes };
