@@ -125,7 +125,7 @@ void EditorApp::frame(const InputState& in) {
 
   // Into the framebuffer the caller had bound: the panels' background colour as a clear (the
   // fixed panels draw none: a clear costs almost nothing, blended quads cost fill rate on
-  // llvmpipe), the map pictures copied in, ImGui on top.
+  // llvmpipe), the map pictures and the plots copied in, ImGui on top.
   glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(targetFramebuffer_));
   glViewport(0, 0, framebufferWidth_, framebufferHeight_);
   glDisable(GL_SCISSOR_TEST);
@@ -135,6 +135,7 @@ void EditorApp::frame(const InputState& in) {
   const bool two = compare_ && trainers_[1];
   for (size_t i = 0; i < (two ? 2u : 1u); ++i)
     viewports_[i].blit(static_cast<unsigned>(targetFramebuffer_), framebufferHeight_);
+  plots_.blit(static_cast<unsigned>(targetFramebuffer_), framebufferHeight_);
   imgui_.render();
   if (screenshotPending_) takeScreenshot();
 }
@@ -284,16 +285,25 @@ void EditorApp::drawViewport(int index, float width, float height) {
     toolStatus_ = ctx.status;
   }
   const bool transparent = background_.loaded() && background_.visible;
-  // Draw again only if something shown may have changed: on llvmpipe a frame of the map with
-  // the Q field costs milliseconds that an idle editor should not spend.
-  const uint64_t signature = viewSignature(index, in, transparent);
-  if (signature != rendered_[i]) {
+  // Draw again only what may have changed: the base layer (map, Q field, markers) when the
+  // map, the field or the camera changes, the overlay (robot, trail, previews, legends) when
+  // the run or the mouse moves. On llvmpipe a Q field costs tens of milliseconds to draw.
+  const uint64_t base = baseSignature(index, transparent);
+  const bool baseChanged = base != based_[i];
+  if (baseChanged) {
+    based_[i] = base;
+    list_.clear();
+    composeBase(index, list_);
+    vp.renderBase(list_, cam, transparent ? engine::colors::kTransparent : style_.background);
+  }
+  const uint64_t signature = viewSignature(index, in, base);
+  if (baseChanged || signature != rendered_[i]) {
     rendered_[i] = signature;
     list_.clear();
-    composeViewport(index, list_);
+    composeOverlay(index, list_);
     if (index == 0) tools_[static_cast<size_t>(toolKind_)]->overlay(ctx, list_);
     drawLegend(index, list_);
-    vp.render(list_, cam, transparent ? engine::colors::kTransparent : style_.background);
+    vp.renderOverlay(list_, cam);
   }
   vp.show(&background_, cam, transparent);
   items_[index == 0 ? "viewport0" : "viewport1"] = {vp.origin(), vp.origin() + vp.size()};
@@ -312,57 +322,86 @@ void EditorApp::drawViewport(int index, float width, float height) {
   }
 }
 
-uint64_t EditorApp::viewSignature(int index, const ViewportInput& in, bool transparent) const {
-  // FNV-1a over everything the viewport's picture depends on.
-  uint64_t h = 1469598103934665603ull;
-  auto mix = [&h](const void* p, size_t n) {
+namespace {
+
+// FNV-1a over the bytes of values: what a layer's picture depends on.
+class Signature {
+ public:
+  void mix(const void* p, size_t n) {
     const unsigned char* b = static_cast<const unsigned char*>(p);
-    for (size_t k = 0; k < n; ++k) h = (h ^ b[k]) * 1099511628211ull;
-  };
-  auto add = [&mix](const auto& v) { mix(&v, sizeof v); };
+    for (size_t k = 0; k < n; ++k) h_ = (h_ ^ b[k]) * 1099511628211ull;
+  }
+  template <typename T>
+  void add(const T& v) {
+    mix(&v, sizeof v);
+  }
+  uint64_t value() const { return h_; }
+
+ private:
+  uint64_t h_ = 1469598103934665603ull;
+};
+
+}  // namespace
+
+uint64_t EditorApp::baseSignature(int index, bool transparent) const {
+  Signature h;
   const size_t i = static_cast<size_t>(index);
   const engine::Camera& cam = cameras_[i];
-  add(doc_.revision());
+  h.add(doc_.revision());
+  // The field's serial (and whether a run is shown at all: without one the field is hidden).
+  const bool shown = trainers_[i] && snaps_[i].ready;
+  h.add(shown);
+  h.add(shown ? snaps_[i].fieldSerial : 0);
+  h.add(cam.center().x());
+  h.add(cam.center().y());
+  h.add(cam.zoom());
+  h.add(cam.width());
+  h.add(cam.height());
+  h.add(views_.map);
+  h.add(views_.q);
+  h.add(views_.decision);
+  h.add(style_.scale);
+  h.add(transparent);
+  h.add(showProblems_);
+  h.add(focusProblem_);
+  h.add(problemsRevision_);
+  return h.value();
+}
+
+uint64_t EditorApp::viewSignature(int index, const ViewportInput& in, uint64_t base) const {
+  Signature h;
+  h.add(base);
+  const size_t i = static_cast<size_t>(index);
   // Training at full speed, the map follows the run at most fastRedrawHz times a second: the
-  // robot jumps between snapshots anyway, and each redraw costs fill rate on llvmpipe.
+  // robot jumps between snapshots anyway.
   const bool fast = trainers_[i] && snaps_[i].running && speed_ == 0;
   const uint64_t live = !trainers_[i] ? 0
                         : fast ? static_cast<uint64_t>(time_ * config_.fastRedrawHz)
                                : snaps_[i].serial;
-  add(live);
-  add(cam.center().x());
-  add(cam.center().y());
-  add(cam.zoom());
-  add(cam.width());
-  add(cam.height());
-  add(views_);
-  add(style_.scale);
-  add(transparent);
-  add(showProblems_);
-  add(focusProblem_);
-  add(problemsRevision_);
-  add(toolKind_);
+  h.add(live);
+  h.add(views_);
+  h.add(toolKind_);
   for (const std::vector<int>* v :
        {&selection_.walls, &selection_.landmarks, &selection_.starts, &selection_.goals}) {
-    add(v->size());
-    if (!v->empty()) mix(v->data(), v->size() * sizeof(int));
+    h.add(v->size());
+    if (!v->empty()) h.mix(v->data(), v->size() * sizeof(int));
   }
   // Tool previews follow the mouse and the keys.
   if (index == 0) {
-    add(in.hovered);
+    h.add(in.hovered);
     if (in.hovered || in.down) {
-      add(in.screen.x());
-      add(in.screen.y());
+      h.add(in.screen.x());
+      h.add(in.screen.y());
     }
-    add(in.down);
-    add(in.alt);
-    add(in.shift);
+    h.add(in.down);
+    h.add(in.alt);
+    h.add(in.shift);
     bool keys = in.pressed || in.released || in.enter || in.escape || in.del || in.backspace ||
                 !in.chars.empty();
-    add(keys);
-    if (keys) add(frames_);
+    h.add(keys);
+    if (keys) h.add(frames_);
   }
-  return h;
+  return h.value();
 }
 
 void EditorApp::frameContent(int index, lab::views::FrameContent& content,
@@ -380,12 +419,16 @@ void EditorApp::frameContent(int index, lab::views::FrameContent& content,
   }
 }
 
-void EditorApp::composeViewport(int index, engine::DrawList& list) {
+void EditorApp::composeBase(int index, engine::DrawList& list) {
   const engine::Camera& cam = cameras_[static_cast<size_t>(index)];
   lab::views::FrameContent content;
   lab::views::ViewSet v;
   frameContent(index, content, v);
-  v.legend = false;  // drawn last, by drawLegend, over the tools' previews
+  // The map and the heat maps; what moves with the run is the overlay's.
+  content.scene = nullptr;
+  content.trail = nullptr;
+  v.robot = v.perception = v.rlpr = false;
+  v.legend = false;
   lab::views::composeFrame(content, v, frameConfig_, style_, cam, list);
   if (!showProblems_) return;
   // Problem markers: red rings of constant pixel size where checkMap located a problem.
@@ -403,6 +446,18 @@ void EditorApp::composeViewport(int index, engine::DrawList& list) {
     list.text(s, "!", c, 1.4f * r, engine::Align::kCenter, engine::FontStyle::kBold);
   }
   list.setSpace(engine::Space::kWorld);
+}
+
+void EditorApp::composeOverlay(int index, engine::DrawList& list) {
+  const engine::Camera& cam = cameras_[static_cast<size_t>(index)];
+  lab::views::FrameContent content;
+  lab::views::ViewSet v;
+  frameContent(index, content, v);
+  // Only the views of the run's current pose (the perception view reads the map's walls).
+  content.field = nullptr;
+  v.map = v.q = v.decision = false;
+  v.legend = false;  // drawn last, by drawLegend, over the tools' previews
+  lab::views::composeFrame(content, v, frameConfig_, style_, cam, list);
 }
 
 lab::views::ViewStyle EditorApp::legendStyle(int index) const {

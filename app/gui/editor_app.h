@@ -97,6 +97,8 @@ class EditorApp {
   lab::views::ViewSet& views() { return views_; }
   /// The camera of the map viewport (world metres to framebuffer pixels of viewport 0).
   const engine::Camera& camera() const { return cameras_[0]; }
+  /// Map viewport 0 or 1 (its renderers and how often it drew each layer).
+  const MapViewport& viewport(int i = 0) const { return viewports_[static_cast<size_t>(i)]; }
   /// Where a world point appears in the window (screen coordinates), viewport 0 or 1.
   Vec2 worldToWindow(const Vec2& world, int viewport = 0) const;
   /// The rectangle (window coordinates) of a named widget drawn last frame (e.g. "Train").
@@ -140,9 +142,11 @@ class EditorApp {
   void shortcuts();
   void drawViewports(const Vec2& pos, const Vec2& size);
   void drawViewport(int index, float width, float height);
-  void composeViewport(int index, engine::DrawList& list);
+  void composeBase(int index, engine::DrawList& list);
+  void composeOverlay(int index, engine::DrawList& list);
   void frameContent(int index, lab::views::FrameContent& content, lab::views::ViewSet& v) const;
-  uint64_t viewSignature(int index, const ViewportInput& in, bool transparent) const;
+  uint64_t baseSignature(int index, bool transparent) const;
+  uint64_t viewSignature(int index, const ViewportInput& in, uint64_t base) const;
   lab::views::ViewStyle legendStyle(int index) const;
   void drawLegend(int index, engine::DrawList& list) const;
   void drawStatusBar(const Vec2& pos, const Vec2& size);
@@ -185,7 +189,8 @@ class EditorApp {
   bool focus_ = false;              ///< after the next fit, look at focusCenter_ (presets)
   Vec2 focusCenter_ = Vec2::Zero();
   double focusWidth_ = 10.0;        ///< metres across the viewport
-  std::array<uint64_t, 2> rendered_{};  ///< signature of what each viewport's texture shows
+  std::array<uint64_t, 2> based_{};     ///< signature of each viewport's base layer
+  std::array<uint64_t, 2> rendered_{};  ///< signature of each viewport's composed picture
   float pixelScale_ = 1.0f;
   engine::DrawList list_;
   lab::views::ViewSet views_;

@@ -24,9 +24,14 @@ void addGuiCommand(CLI::App& app) {
   cmd->add_option("--panel", o->panel, "Side panel to show: live, observation, problems, views")
       ->check(CLI::IsMember({"live", "observation", "problems", "views"}));
   cmd->add_option("--benchmark-seconds", o->benchmarkSeconds,
-                  "Train at full speed for N seconds (after a 1 s warm-up, vsync off) and print "
-                  "the window's frames/s and the training actions/s")
+                  "Train at full speed for N seconds (after a 1 s warm-up, vsync off, no frame "
+                  "limit unless --max-fps is given) and print the window's frames/s and the "
+                  "training actions/s")
       ->check(CLI::NonNegativeNumber);
+  CLI::Option* maxFps =
+      cmd->add_option("--max-fps", o->maxFps, "Frames per second at most (0: no limit)")
+          ->capture_default_str()
+          ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--train", o->train, "Start live training at once");
   cmd->add_option("--preset", o->preset,
                   "Classroom preset: le-rlpr-explained, tstc-vs-plain, q-field, le-rlpr-vs-metric");
@@ -39,8 +44,10 @@ void addGuiCommand(CLI::App& app) {
   cmd->add_option("--seed", o->seed, "Seed of the live training run");
   auto noVsync = std::make_shared<bool>(false);
   cmd->add_flag("--no-vsync", *noVsync, "Do not wait for vertical sync");
-  cmd->callback([o, size, noVsync] {
+  cmd->callback([o, size, noVsync, maxFps] {
     o->vsync = !*noVsync;
+    // The benchmark measures what the window can do, unless asked to run at a given rate.
+    if (o->benchmarkSeconds > 0.0 && maxFps->count() == 0) o->maxFps = 0.0;
     if (std::sscanf(size->c_str(), "%dx%d", &o->width, &o->height) != 2 || o->width < 320 ||
         o->height < 240) {
       std::fprintf(stderr, "rlpr-lab: --size: expected WIDTHxHEIGHT of at least 320x240, got '%s'\n",

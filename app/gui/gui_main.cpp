@@ -6,6 +6,7 @@
 #include <GLFW/glfw3.h>
 
 #include <chrono>
+#include <thread>
 #include <cstdio>
 #include <cstring>
 #include <ctime>
@@ -120,7 +121,19 @@ int runGui(const GuiOptions& o) {
            std::chrono::duration<double>(Clock::now() - start).count() >= o.seconds;
   };
   bool shotRequested = false;
+  const auto framePeriod = std::chrono::duration_cast<Clock::duration>(
+      std::chrono::duration<double>(o.maxFps > 0.0 ? 1.0 / o.maxFps : 0.0));
+  Clock::time_point nextFrame = Clock::now();
   for (int frame = 1;; ++frame) {
+    // At most maxFps: sleep out the rest of the frame (a late frame resets the schedule).
+    if (o.maxFps > 0.0) {
+      nextFrame += framePeriod;
+      const Clock::time_point now = Clock::now();
+      if (nextFrame > now)
+        std::this_thread::sleep_until(nextFrame);
+      else
+        nextFrame = now;
+    }
     window.pollEvents();
     if (window.shouldClose()) {
       glfwSetWindowShouldClose(window.handle(), GLFW_FALSE);

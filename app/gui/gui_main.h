@@ -21,6 +21,10 @@ struct GuiOptions {
   int width = 1280;               ///< window size, screen coordinates
   int height = 800;
   bool vsync = true;              ///< off for the benchmark (measures what the window can do)
+  /// Frames per second at most (0 = no limit): the loop sleeps out the rest of each frame, so
+  /// an idle editor does not spin where vsync does nothing (Xvfb, llvmpipe) and training
+  /// keeps the CPU the window does not need.
+  double maxFps = 60.0;
   std::string captureDir = "captures";
   std::string repr = "le-rlpr";   ///< live view representation
   std::string method = "auto";

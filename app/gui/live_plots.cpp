@@ -1,5 +1,9 @@
 #include "app/gui/live_plots.h"
 
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/gl.h>
+#include <GL/glext.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -110,8 +114,40 @@ void LivePlots::show(const std::vector<PlotRun>& runs, float width, float pixelS
     drawnAt_ = now;
     height_ = static_cast<float>(h) / pixelScale;
   }
-  ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(renderer_->framebufferTexture())),
-               ImVec2(width, height_));
+  // Room in the layout; blit() copies the picture there.
+  ImGui::Dummy(ImVec2(width, height_));
+  const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+  const ImDrawList* dl = ImGui::GetWindowDrawList();
+  const ImVec2 ca = dl->GetClipRectMin(), cb = dl->GetClipRectMax();
+  rect_[0] = a.x;
+  rect_[1] = a.y;
+  rect_[2] = b.x;
+  rect_[3] = b.y;
+  clip_[0] = std::max(ca.x, a.x);
+  clip_[1] = std::max(ca.y, a.y);
+  clip_[2] = std::min(cb.x, b.x);
+  clip_[3] = std::min(cb.y, b.y);
+  pixelScale_ = pixelScale;
+  placed_ = true;
+}
+
+void LivePlots::blit(unsigned target, int targetHeight) {
+  if (!placed_) return;
+  placed_ = false;
+  auto px = [this](float v) { return static_cast<int>(std::lround(v * pixelScale_)); };
+  const int cx0 = px(clip_[0]), cy0 = px(clip_[1]), cx1 = px(clip_[2]), cy1 = px(clip_[3]);
+  if (cx1 <= cx0 || cy1 <= cy0) return;
+  const int w = renderer_->width(), h = renderer_->height();
+  const int x0 = px(rect_[0]), y0 = px(rect_[1]);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, renderer_->framebuffer());
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
+  // Only the visible part (the panel scrolls); rows flipped: the texture keeps the top first.
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(cx0, targetHeight - cy1, cx1 - cx0, cy1 - cy0);
+  glBlitFramebuffer(0, 0, w, h, x0, targetHeight - y0, x0 + w, targetHeight - y0 - h,
+                    GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glDisable(GL_SCISSOR_TEST);
+  glBindFramebuffer(GL_FRAMEBUFFER, target);
 }
 
 }  // namespace gui

@@ -1,5 +1,5 @@
 // Live learning curves of the running sessions, drawn by the lab plot view (the same pictures
-// the headless `plot` output shows) into a texture shown in the side panel: success rate,
+// the headless `plot` output shows) into a texture copied into the side panel: success rate,
 // steps and return per episode as moving averages, and the distinct observations seen.
 #pragma once
 
@@ -31,17 +31,23 @@ struct PlotRun {
 std::vector<lab::views::Plot> livePlots(const std::vector<PlotRun>& runs,
                                         const LivePlotsConfig& config);
 
-/// Draws the live plots into a texture and shows it as an ImGui image.
+/// Draws the live plots into a texture and copies it into the side panel: a blit under the
+/// ImGui layer, cheaper on llvmpipe than ImGui's blended textured quad of the same size.
 class LivePlots {
  public:
   explicit LivePlots(const LivePlotsConfig& config = {});
   ~LivePlots();
   /// Creates the renderer (needs the GUI's GL context).
   bool init(std::string& error);
-  /// Shows the plots `width` wide (screen coordinates), redrawing when the data changed and
-  /// the refresh interval passed; `now` is the GUI's clock in seconds.
+  /// Places the plots `width` wide (screen coordinates) in the current ImGui window,
+  /// redrawing them when the data changed and the refresh interval passed; `now` is the GUI's
+  /// clock in seconds. blit() then copies them in.
   void show(const std::vector<PlotRun>& runs, float width, float pixelScale,
             const lab::views::ViewStyle& style, double now);
+  /// Copies the plots placed by this frame's show() into framebuffer `target` (height in
+  /// pixels), clipped to the visible part of their window; nothing if show() was not called.
+  /// Call before ImGui draws, so popups stay on top.
+  void blit(unsigned target, int targetHeight);
 
  private:
   LivePlotsConfig config_;
@@ -50,6 +56,10 @@ class LivePlots {
   int drawnWidth_ = 0;
   double drawnAt_ = -1e9;
   float height_ = 0.0f;
+  bool placed_ = false;     // show() placed the plots this frame
+  float rect_[4] = {};      // where (x0, y0, x1, y1, screen coordinates)
+  float clip_[4] = {};      // the visible part of the window there
+  float pixelScale_ = 1.0f;
 };
 
 }  // namespace gui

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <random>
+#include <utility>
 
 #include "engine/sim/world.h"
 
@@ -51,6 +52,7 @@ struct LiveTrainer::Work {
   bool publishedRunning = false;  // `running` as last published
   // The Q field and what it was sampled from.
   std::shared_ptr<const lab::views::QField> field;
+  uint64_t fieldSerial = 0;
   int fieldEpisodes = -1;
   size_t fieldStates = 0;
   bool fieldProbe = false;
@@ -151,9 +153,14 @@ void LiveTrainer::recordVideo(const std::string& path, const lab::VideoExportCon
 }
 
 bool LiveTrainer::snapshot(LiveSnapshot& out) const {
-  std::lock_guard<std::mutex> lk(mutex_);
-  if (published_.serial == out.serial) return false;
-  out = published_;
+  std::shared_ptr<const LiveSnapshot> latest;
+  {
+    // Under the lock only a pointer is copied: the worker never waits for the GUI's copy.
+    std::lock_guard<std::mutex> lk(mutex_);
+    latest = published_;
+  }
+  if (latest->serial == out.serial) return false;
+  out = *latest;
   return true;
 }
 
@@ -164,12 +171,18 @@ void LiveTrainer::takeEpisodes(std::vector<lab::EpisodeRecord>& out) {
 }
 
 bool LiveTrainer::update(LiveSnapshot& out, std::vector<lab::EpisodeRecord>& history) {
-  std::lock_guard<std::mutex> lk(mutex_);
-  if (published_.generation != out.generation) history.clear();
-  history.insert(history.end(), pending_.begin(), pending_.end());
-  pending_.clear();
-  if (published_.serial == out.serial) return false;
-  out = published_;
+  std::shared_ptr<const LiveSnapshot> latest;
+  std::vector<lab::EpisodeRecord> records;
+  {
+    // The snapshot and the records that go with it, taken together; copied after unlocking.
+    std::lock_guard<std::mutex> lk(mutex_);
+    latest = published_;
+    records.swap(pending_);
+  }
+  if (latest->generation != out.generation) history.clear();
+  history.insert(history.end(), records.begin(), records.end());
+  if (latest->serial == out.serial) return false;
+  out = *latest;
   return true;
 }
 
@@ -257,6 +270,7 @@ void LiveTrainer::run() {
       auto f = std::make_shared<lab::views::QField>();
       lab::views::sampleQField(*w.session, live_.field, *f);
       w.field = std::move(f);
+      ++w.fieldSerial;
       w.fieldEpisodes = w.session->episodesDone();
       w.fieldStates = w.session->agent().distinctObservations();
       w.fieldProbe = w.probe;
@@ -288,6 +302,7 @@ void LiveTrainer::rebuild(Work& w) {
   w.rateActions = 0;
   w.rate = 0.0;
   w.field.reset();
+  ++w.fieldSerial;
   w.fieldEpisodes = -1;
 }
 
@@ -378,6 +393,7 @@ void LiveTrainer::publish(Work& w, bool force) {
   s.trail = w.trail;
   s.lastAction = w.lastAction;
   s.field = w.field;
+  s.fieldSerial = w.fieldSerial;
   s.videoPath = w.videoPath;
   s.repr = w.config.repr;
   s.generation = w.generation;
@@ -396,9 +412,12 @@ void LiveTrainer::publish(Work& w, bool force) {
       if (s.q[static_cast<size_t>(a)] > s.q[static_cast<size_t>(s.greedyAction)])
         s.greedyAction = a;
   }
+  // Publishing swaps a pointer; the replaced snapshot is freed after unlocking (old outlives lk).
+  auto next = std::make_shared<LiveSnapshot>(std::move(s));
+  std::shared_ptr<const LiveSnapshot> old;
   std::lock_guard<std::mutex> lk(mutex_);
-  s.serial = published_.serial + 1;
-  published_ = std::move(s);
+  next->serial = published_->serial + 1;
+  old = std::exchange(published_, std::move(next));
   pending_.insert(pending_.end(), w.finished.begin(), w.finished.end());
   w.finished.clear();
 }

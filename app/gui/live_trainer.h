@@ -62,6 +62,7 @@ struct LiveSnapshot {
   std::string repr;            ///< observer name
   std::string method;          ///< learner (tstc, plain, tiles)
   std::shared_ptr<const lab::views::QField> field;  ///< latest sampled Q field (may be null)
+  uint64_t fieldSerial = 0;    ///< increases with every new field
   std::string videoPath;       ///< the last video written ("" if none)
 };
 
@@ -136,7 +137,7 @@ class LiveTrainer {
   bool wantField_ = false;
   std::optional<std::pair<std::string, lab::VideoExportConfig>> video_;
   // Published, guarded by mutex_.
-  LiveSnapshot published_;
+  std::shared_ptr<const LiveSnapshot> published_ = std::make_shared<const LiveSnapshot>();
   std::vector<lab::EpisodeRecord> pending_;
   std::thread thread_;
 };

@@ -33,7 +33,8 @@ bool MapViewport::init(std::string& error) {
   engine::RendererConfig rc;
   rc.samples = config_.samples;
   renderer_ = std::make_unique<engine::Renderer>(rc);
-  return renderer_->init(error);
+  overlay_ = std::make_unique<engine::Renderer>(rc);
+  return renderer_->init(error) && overlay_->init(error) && compositor_.init(error);
 }
 
 ViewportInput MapViewport::interact(const char* id, float width, float height, float pixelScale,
@@ -95,10 +96,22 @@ ViewportInput MapViewport::interact(const char* id, float width, float height, f
   return in;
 }
 
-void MapViewport::render(const engine::DrawList& list, const engine::Camera& camera,
-                         const engine::Color& clear) {
+void MapViewport::renderBase(const engine::DrawList& list, const engine::Camera& camera,
+                             const engine::Color& clear) {
   renderer_->resize(camera.width(), camera.height());
   renderer_->render(list, camera, clear);
+  baseFresh_ = true;
+  ++baseRenders_;
+}
+
+void MapViewport::renderOverlay(const engine::DrawList& list, const engine::Camera& camera) {
+  const int w = renderer_->width(), h = renderer_->height();
+  overlay_->resize(w, h);
+  overlay_->render(list, camera, engine::colors::kTransparent);
+  compositor_.compose(renderer_->framebuffer(), overlay_->framebufferTexture(), w, h, baseFresh_,
+                      coverage(list, camera, w, h, config_.overlayRects, config_.overlayPadPx));
+  baseFresh_ = false;
+  ++overlayRenders_;
 }
 
 void MapViewport::show(const BackgroundImage* bg, const engine::Camera& camera,
@@ -120,17 +133,17 @@ void MapViewport::show(const BackgroundImage* bg, const engine::Camera& camera,
                  ImVec2(1, 1), IM_COL32(255, 255, 255, alpha));
   }
   if (premultiplied) dl->AddCallback(premultipliedBlend, nullptr);
-  dl->AddImage(textureId(renderer_->framebufferTexture()), a, b, ImVec2(0, 0), ImVec2(1, 1));
+  dl->AddImage(textureId(compositor_.texture()), a, b, ImVec2(0, 0), ImVec2(1, 1));
   if (premultiplied) dl->AddCallback(ImDrawCallback_ResetRenderState, nullptr);
   dl->PopClipRect();
 }
 
 void MapViewport::blit(unsigned target, int targetHeight) const {
-  if (!blit_) return;
+  if (!blit_ || compositor_.framebuffer() == 0) return;
   const int w = renderer_->width(), h = renderer_->height();
   const int x0 = static_cast<int>(std::lround(origin_.x() * pixelScale_));
   const int y0 = static_cast<int>(std::lround(origin_.y() * pixelScale_));
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, renderer_->framebuffer());
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, compositor_.framebuffer());
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
   glDisable(GL_SCISSOR_TEST);
   // The renderer keeps the top row first; framebuffers count rows from the bottom: flip.

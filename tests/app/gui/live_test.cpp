@@ -185,5 +185,26 @@ TEST_F(LiveTest, PresetLoadsMapReprAndViews) {
   EXPECT_EQ(error.rfind("unknown preset 'nope'", 0), 0u) << error;
 }
 
+TEST_F(LiveTest, TheQFieldIsDrawnOnlyWhenItChangesWhileTheRobotMoves) {
+  GuiDriver& g = *gui_;
+  std::string error;
+  ASSERT_TRUE(g.app().applyPreset("q-field", error)) << error;
+  ASSERT_TRUE(g.waitFor([&] { return g.app().live().field != nullptr && g.app().live().running; },
+                        60.0));
+  const MapViewport& vp = g.app().viewport(0);
+  const long base = vp.baseRenders(), overlay = vp.overlayRenders();
+  const uint64_t field = g.app().live().fieldSerial;
+  // About a second of frames at full training speed: the robot is redrawn many times, the
+  // map and the Q field only when a new field arrives (at most every LiveConfig::qFieldSeconds).
+  g.waitFor([&] { return vp.overlayRenders() >= overlay + 20; }, 10.0);
+  EXPECT_GE(vp.overlayRenders(), overlay + 20);
+  EXPECT_LE(vp.baseRenders() - base,
+            static_cast<long>(g.app().live().fieldSerial - field) + 1);
+  // What the overlay redraw copied and blended is a part of the picture, not all of it.
+  const LayerCompositor& c = vp.compositor();
+  EXPECT_GT(c.lastBlended(), 0);
+  EXPECT_LT(c.lastBlended(), long(g.app().camera().width()) * g.app().camera().height());
+}
+
 }  // namespace
 }  // namespace gui::test
