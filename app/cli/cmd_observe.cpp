@@ -19,7 +19,41 @@ struct ObserveFlags {
   std::string visibility = "visible";
   bool laser = false;
   bool json = false;
+  bool census = false;
+  double cell = 0.05;
+  int headings = 72;
 };
+
+// --census: how finely the representation partitions the map (distinct observations on a grid
+// of poses), the number behind "how much does this abstraction generalise here".
+void runCensus(const ObserveFlags& f, const lab::TrainConfig& c, const lab::Session& session) {
+  lab::ObservationCensus census;
+  std::string error;
+  if (!lab::observationCensus(session, f.cell, f.headings, census, error)) fail(error);
+  const double perObs = census.distinct > 0 ? static_cast<double>(census.poses) /
+                                                  static_cast<double>(census.distinct)
+                                            : 0.0;
+  if (f.json) {
+    nlohmann::ordered_json j;
+    j["map"] = c.map;
+    j["repr"] = c.repr;
+    j["cell"] = f.cell;
+    j["headings"] = f.headings;
+    j["poses"] = census.poses;
+    j["distinct"] = census.distinct;
+    j["singletons"] = census.singletons;
+    j["distinct_task"] = census.distinctTask;
+    j["distinct_structure"] = census.distinctStructure;
+    j["poses_per_observation"] = perObs;
+    std::printf("%s\n", j.dump(2).c_str());
+    return;
+  }
+  std::printf("%s on %s, %zu poses (%.3g m cells x %d headings): %zu distinct observations "
+              "(%.1f poses each, %zu seen at one pose only), %zu task-space parts, %zu "
+              "structure-space parts\n",
+              c.repr.c_str(), c.map.c_str(), census.poses, f.cell, f.headings, census.distinct,
+              perObs, census.singletons, census.distinctTask, census.distinctStructure);
+}
 
 void runObserve(const ObserveFlags& f) {
   lab::TrainConfig c;
@@ -29,13 +63,15 @@ void runObserve(const ObserveFlags& f) {
   c.eval.starts = 1;
   c.sensors.visibility = f.visibility == "all" ? engine::Visibility::kAll : engine::Visibility::kVisible;
   if (f.laser) c.sensors.source = engine::SensorSource::kLaser;
-  double x, y, thetaDeg;
-  parsePose(f.pose, "--pose", x, y, thetaDeg);
+  if (f.census == !f.pose.empty()) fail("observe: give exactly one of --pose and --census");
   engine::Map map;
   std::string error;
   if (!lab::loadConfigMap(c.map, map, error)) fail(error);
   auto session = lab::Session::create(map, c, error);
   if (!session) fail(error);
+  if (f.census) return runCensus(f, c, *session);
+  double x, y, thetaDeg;
+  parsePose(f.pose, "--pose", x, y, thetaDeg);
   engine::Pose pose{x, y, engine::degToRad(thetaDeg)};
   engine::Percept percept;
   rl::Observation obs;
@@ -90,9 +126,16 @@ void runObserve(const ObserveFlags& f) {
 
 void addObserveCommand(CLI::App& app) {
   auto f = std::make_shared<ObserveFlags>();
-  CLI::App* cmd = app.add_subcommand("observe", "print what the robot observes at one pose");
+  CLI::App* cmd = app.add_subcommand(
+      "observe", "print what the robot observes at one pose, or --census over the whole map");
   cmd->add_option("--map", f->map, "map file (default maps/office.json)");
-  cmd->add_option("--pose", f->pose, "X,Y,THETA (metres, metres, degrees)")->required();
+  cmd->add_option("--pose", f->pose, "X,Y,THETA (metres, metres, degrees)");
+  cmd->add_flag("--census", f->census,
+                "count distinct observations over the map's free space instead of one pose");
+  cmd->add_option("--cell", f->cell, "census grid cell, metres (default 0.05)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--headings", f->headings, "census headings per cell (default 72)")
+      ->check(CLI::Range(1, 3600));
   cmd->add_option("--repr", f->repr, "representation (default le-rlpr)")
       ->check(CLI::IsMember(rl::observerNames()));
   cmd->add_option("--visibility", f->visibility, "visible or all")

@@ -3,9 +3,14 @@
 #include <chrono>
 #include <cmath>
 
+#include <unordered_map>
+#include <unordered_set>
+
+#include "engine/map/free_space.h"
 #include "engine/sim/episode.h"
 #include "engine/sim/sensors.h"
 #include "engine/sim/world.h"
+#include "rl/obs_index.h"
 
 namespace lab {
 
@@ -273,6 +278,43 @@ StepInfo Session::stepEpisode() {
   }
   if (end) inEpisode_ = false;
   return info;
+}
+
+bool observationCensus(const Session& session, double cell, int headings, ObservationCensus& out,
+                       std::string& error) {
+  out = ObservationCensus{};
+  const rl::Schema& schema = session.observer().schema();
+  if (schema.names.empty()) {
+    error = "census: representation " + session.config().repr +
+            " has no discrete observations to count";
+    return false;
+  }
+  if (!(cell > 0.0) || headings < 1) {
+    error = "census: cell must be > 0 m and headings >= 1";
+    return false;
+  }
+  const engine::Map& map = session.map();
+  engine::FreeSpace free(map, cell, map.robot.radius);
+  std::unordered_map<uint64_t, uint32_t> counts;
+  std::unordered_set<uint64_t> task, structure;
+  engine::Percept percept;
+  rl::Observation obs;
+  for (int c : free.freeCells()) {
+    const engine::Vec2 p = free.cellCenter(c);
+    for (int h = 0; h < headings; ++h) {
+      session.observeAt(engine::Pose{p.x(), p.y(), 2.0 * engine::kPi * h / headings}, percept,
+                        obs);
+      ++out.poses;
+      ++counts[obs.key()];
+      task.insert(rl::projectDims(obs, schema.taskDims).key());
+      structure.insert(rl::projectDims(obs, schema.structureDims).key());
+    }
+  }
+  out.distinct = counts.size();
+  for (const auto& kv : counts) out.singletons += kv.second == 1 ? 1 : 0;
+  out.distinctTask = task.size();
+  out.distinctStructure = structure.size();
+  return true;
 }
 
 }  // namespace lab

@@ -62,8 +62,25 @@ struct StepInfo {
   bool done() const { return collision || goal || timeout; }
 };
 
+/// How finely an observer partitions a map's free space: observations at every free cell centre
+/// of a grid (the free space connected to a goal) and evenly spaced headings.
+struct ObservationCensus {
+  size_t poses = 0;         ///< poses sampled
+  size_t distinct = 0;      ///< distinct observations omega
+  size_t singletons = 0;    ///< observations seen at exactly one sampled pose
+  size_t distinctTask = 0;  ///< distinct task-space parts tsd(omega)
+  size_t distinctStructure = 0;  ///< distinct structure-space parts ssd(omega)
+};
+
 /// Converts an engine percept (plus the pose) into the plain rl percept.
 void toRlPercept(const engine::Percept& in, const engine::Pose& pose, rl::Percept& out);
+
+class Session;
+/// The census of `session`'s observer on its map: cells of `cell` metres, `headings` headings
+/// per cell. Fails (false, message) for a representation without discrete observations or
+/// non-positive sizes.
+bool observationCensus(const Session& session, double cell, int headings, ObservationCensus& out,
+                       std::string& error);
 
 struct Decision;
 

@@ -168,6 +168,40 @@ TEST_F(Cli, ObserveRejectsABadPose) {
   EXPECT_NE(r.out.find("--pose: 'abc' is not a number"), std::string::npos) << r.out;
 }
 
+// The census counts what the observer makes of the whole room: the structure part alone has
+// far fewer values than the observations, le-RLPR's observations are (task, structure) pairs,
+// and the metric baseline has nothing discrete to count.
+TEST_F(Cli, ObserveCensusCountsTheRoomsObservations) {
+  CmdResult r = run("observe --map tests/app/data/small_room.json --census --cell 0.25 "
+                    "--headings 12 --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  auto j = nlohmann::json::parse(r.out);
+  const size_t poses = j["poses"], distinct = j["distinct"], task = j["distinct_task"],
+               structure = j["distinct_structure"], single = j["singletons"];
+  EXPECT_GT(poses, 12u * 100u);  // > 100 free cells of 0.25 m in a 6 x 3 m room
+  EXPECT_EQ(poses % 12, 0u);
+  EXPECT_LE(distinct, poses);
+  EXPECT_LE(single, distinct);
+  EXPECT_LE(task, distinct);
+  EXPECT_LT(structure, distinct);
+  EXPECT_LE(distinct, task * structure);
+  EXPECT_GT(structure, 5u);  // corners, walls on each side, open floor
+  // The structure-only representation (RLPR) sees exactly the structure parts.
+  CmdResult rr = run("observe --map tests/app/data/small_room.json --census --cell 0.25 "
+                     "--headings 12 --repr rlpr --json");
+  ASSERT_EQ(rr.code, 0) << rr.out;
+  EXPECT_EQ(nlohmann::json::parse(rr.out)["distinct"].get<size_t>(), structure);
+  CmdResult m = run("observe --map tests/app/data/small_room.json --census --repr metric");
+  EXPECT_NE(m.code, 0);
+  EXPECT_NE(m.out.find("census: representation metric has no discrete observations to count"),
+            std::string::npos)
+      << m.out;
+  CmdResult both = run("observe --map tests/app/data/small_room.json --census --pose 1,1,0");
+  EXPECT_NE(both.code, 0);
+  EXPECT_NE(both.out.find("give exactly one of --pose and --census"), std::string::npos)
+      << both.out;
+}
+
 TEST_F(Cli, SeveralRunsWriteMeanAndSpread) {
   std::string out = (dir_ / "multi").string();
   CmdResult r = run("train --map tests/app/data/small_room.json --episodes 100 --seed 3 --runs 3 "

@@ -165,3 +165,24 @@ TEST(Training, EpisodesToAndMeanSuccessOnAHandMadeCurve) {
   EXPECT_NEAR(lab::meanSuccess(curve), 5.5 / 8.0, 1e-12);
   EXPECT_EQ(lab::meanSuccess({}), 0.0);
 }
+
+// The census is deterministic, and 24 headings on the same cells (a superset of the 12) see at
+// least as many observations.
+TEST(Session, ObservationCensusIsRepeatableAndGrowsWithHeadings) {
+  engine::Map map = smallRoom();
+  std::string error;
+  auto s = lab::Session::create(map, smallConfig(), error);
+  ASSERT_TRUE(s) << error;
+  lab::ObservationCensus a, b, c;
+  ASSERT_TRUE(lab::observationCensus(*s, 0.25, 12, a, error)) << error;
+  ASSERT_TRUE(lab::observationCensus(*s, 0.25, 12, b, error)) << error;
+  ASSERT_TRUE(lab::observationCensus(*s, 0.25, 24, c, error)) << error;  // a superset of headings
+  EXPECT_EQ(a.poses, b.poses);
+  EXPECT_EQ(a.distinct, b.distinct);
+  EXPECT_EQ(a.singletons, b.singletons);
+  EXPECT_EQ(c.poses, 2 * a.poses);
+  EXPECT_GE(c.distinct, a.distinct);
+  EXPECT_GE(c.distinctTask, a.distinctTask);
+  EXPECT_FALSE(lab::observationCensus(*s, 0.0, 12, a, error));
+  EXPECT_EQ(error, "census: cell must be > 0 m and headings >= 1");
+}
