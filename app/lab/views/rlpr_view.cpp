@@ -1,6 +1,7 @@
 #include "app/lab/views/rlpr_view.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdlib>
 #include <string>
 #include <vector>
@@ -66,8 +67,16 @@ void drawRlpr(const Scene& scene, const engine::Camera& camera, const ViewStyle&
     }
   if (!config.labels) return;
   float t = style.px(style.textPx * 0.85f);
+  // Labels on small boxes of the panel colour, so they stay readable over a heat map; all
+  // boxes first, then all labels (two draw calls).
+  struct Label {
+    Vec2 at;
+    const rl::RegionShape* region;
+  };
+  std::array<Label, 32> labels;
+  size_t n = 0;
   for (const rl::RegionShape& r : scene.geometry.regions) {
-    if (r.polygon.size() < 3) continue;
+    if (r.polygon.size() < 3 || n == labels.size()) continue;
     Vec2 lo = r.polygon[0], hi = r.polygon[0];
     for (const Vec2& p : r.polygon) {
       lo = lo.cwiseMin(p);
@@ -77,12 +86,24 @@ void drawRlpr(const Scene& scene, const engine::Camera& camera, const ViewStyle&
     double need = std::max<double>(config.labelMinPx * style.scale,
                                    DrawList::measureText(r.label, t).x() + 4.0);
     if (sidePx < need) continue;
-    Vec2 s = camera.worldToScreen(engine::toWorldFrame(scene.pose, centroid(r.polygon)));
-    list.setSpace(Space::kScreen);
-    list.text(s, r.label, style.regionEdge.withAlpha(1.0f), t, engine::Align::kCenter,
-              r.occupied ? engine::FontStyle::kBold : engine::FontStyle::kRegular);
-    list.setSpace(Space::kWorld);
+    labels[n++] = {camera.worldToScreen(engine::toWorldFrame(scene.pose, centroid(r.polygon))),
+                   &r};
   }
+  list.setSpace(Space::kScreen);
+  auto font = [](const rl::RegionShape& r) {
+    return r.occupied ? engine::FontStyle::kBold : engine::FontStyle::kRegular;
+  };
+  for (size_t k = 0; k < n; ++k) {
+    const rl::RegionShape& r = *labels[k].region;
+    Vec2 half = 0.5 * DrawList::measureText(r.label, t, font(r)) + Vec2(0.25 * t, 0.1 * t);
+    list.rect(labels[k].at - half, labels[k].at + half, style.panel);
+  }
+  for (size_t k = 0; k < n; ++k) {
+    const rl::RegionShape& r = *labels[k].region;
+    list.text(labels[k].at, r.label, style.regionEdge.withAlpha(1.0f), t, engine::Align::kCenter,
+              font(r));
+  }
+  list.setSpace(Space::kWorld);
 }
 
 void rlprLegend(const engine::Map& map, const Scene& scene, const ViewStyle& style,
