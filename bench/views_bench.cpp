@@ -2,11 +2,15 @@
 // all views on (map, robot with trail, perception, RLPR, Q field, decision states; the Q field
 // sampled once and cached), target <= 10 ms; sampling the Q field itself (the cached part); and
 // video export of a greedy episode including H.264 encoding, target >= 30 frames/s.
-// Run: build/<dir>/bench/views_bench; RLPR_BENCH_PNG=frame.png saves the measured frame.
+// Run: LP_NUM_THREADS=0 build/<dir>/bench/views_bench --benchmark_repetitions=5 (0: llvmpipe
+// rasterises on the calling thread, so the numbers do not depend on other processes' load as
+// much; the proc_cpu_ms counters include every thread). RLPR_BENCH_PNG=frame.png saves the
+// measured frame of the first BM_AllViewsFrame run.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 
 #include "app/lab/training.h"
@@ -64,6 +68,15 @@ Office& office() {
   return o;
 }
 
+// CPU time of the whole process in milliseconds: Google Benchmark's CPU column counts only the
+// benchmark's own thread, but llvmpipe rasterises (LP_NUM_THREADS > 0) and the video export
+// encodes on other threads. This counter is what a frame costs the machine.
+double processCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
+}
+
 void BM_QFieldSample(benchmark::State& state) {
   Office& o = office();
   if (!o.session) return state.SkipWithError(o.error.c_str());
@@ -74,16 +87,21 @@ void BM_QFieldSample(benchmark::State& state) {
 }
 BENCHMARK(BM_QFieldSample)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// One live frame: sense at the pose, compose all views, render, read back.
+// One live frame: sense at the pose, compose all views, render, read back; arguments: MSAA
+// samples (0: edges anti-aliased by feathering only) and the views (127: all).
 void BM_AllViewsFrame(benchmark::State& state) {
   Office& o = office();
   if (!o.session) return state.SkipWithError(o.error.c_str());
   Offscreen screen;
   std::string error;
-  if (!screen.init(kW, kH, error)) return state.SkipWithError(error.c_str());
+  if (!screen.init(kW, kH, error, static_cast<int>(state.range(0))))
+    return state.SkipWithError(error.c_str());
   QFieldCache cache;
   const QField& field = cache.get(*o.session, QFieldConfig{});
-  ViewSet views{true, true, true, true, true, true, true};
+  // Argument 1 selects the views: bit 0 map, 1 robot, 2 perception, 3 rlpr, 4 q, 5 decision,
+  // 6 legend panel.
+  auto bit = [&](int b) { return (state.range(1) >> b & 1) != 0; };
+  ViewSet views{bit(0), bit(1), bit(2), bit(3), bit(4), bit(5), bit(6)};
   Scene scene;
   Trail trail;
   engine::Pose pose = o.session->testStarts()[0];
@@ -100,6 +118,7 @@ void BM_AllViewsFrame(benchmark::State& state) {
   engine::DrawList list;
   std::vector<uint8_t> rgba;
   double t = 0.0;
+  double cpu0 = processCpuMs();
   for (auto _ : state) {
     engine::Pose p{pose.x + 0.3 * std::sin(t), pose.y, pose.theta + t};
     t += 0.05;
@@ -108,12 +127,25 @@ void BM_AllViewsFrame(benchmark::State& state) {
     screen.render(list, camera, style.background);
     screen.read(rgba);
   }
+  state.counters["proc_cpu_ms"] =
+      benchmark::Counter(processCpuMs() - cpu0, benchmark::Counter::kAvgIterations);
   state.counters["commands"] = static_cast<double>(list.commands().size());
   state.counters["vertices"] = screen.renderer().stats().vertices;
+  state.counters["triangles"] = screen.renderer().stats().indices / 3;
+  state.counters["calls"] = screen.renderer().stats().drawCalls;
   if (const char* png = std::getenv("RLPR_BENCH_PNG"))
     engine::writePng(png, kW, kH, rgba, error);
 }
-BENCHMARK(BM_AllViewsFrame)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_AllViewsFrame)
+    ->Args({0, 127})
+    ->Args({4, 127})
+    ->Args({0, 1})
+    ->Args({0, 17})
+    ->Args({0, 33})
+    ->Args({0, 15})
+    ->Args({0, 64})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // Video export of greedy episodes (title card, 4 frames per action, outcome) with the default
 // views; frames/s includes sensing, composing, rendering, read-back and H.264 encoding.
@@ -126,6 +158,7 @@ void BM_VideoExport(benchmark::State& state) {
   std::string error;
   int frames = 0;
   double seconds = 0.0;
+  double cpu0 = processCpuMs();
   for (auto _ : state) {
     VideoExportResult r;
     if (!exportVideo(*o.session, vc, path, r, error)) return state.SkipWithError(error.c_str());
@@ -135,6 +168,7 @@ void BM_VideoExport(benchmark::State& state) {
   std::filesystem::remove(path);
   state.counters["frames"] = frames;
   state.counters["frames_per_s"] = seconds > 0.0 ? frames / seconds : 0.0;
+  state.counters["proc_cpu_ms_per_frame"] = frames > 0 ? (processCpuMs() - cpu0) / frames : 0.0;
 }
 BENCHMARK(BM_VideoExport)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
