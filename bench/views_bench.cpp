@@ -5,7 +5,7 @@
 // Run: LP_NUM_THREADS=0 build/<dir>/bench/views_bench --benchmark_repetitions=5 (0: llvmpipe
 // rasterises on the calling thread, so the numbers do not depend on other processes' load as
 // much; the proc_cpu_ms counters include every thread). RLPR_BENCH_PNG=frame.png saves the
-// measured frame of the first BM_AllViewsFrame run.
+// measured all-views frame (no MSAA).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -133,7 +133,8 @@ void BM_AllViewsFrame(benchmark::State& state) {
   state.counters["vertices"] = screen.renderer().stats().vertices;
   state.counters["triangles"] = screen.renderer().stats().indices / 3;
   state.counters["calls"] = screen.renderer().stats().drawCalls;
-  if (const char* png = std::getenv("RLPR_BENCH_PNG"))
+  const bool allViewsNoMsaa = state.range(0) == 0 && state.range(1) == 127;
+  if (const char* png = std::getenv("RLPR_BENCH_PNG"); png && allViewsNoMsaa)
     engine::writePng(png, kW, kH, rgba, error);
 }
 BENCHMARK(BM_AllViewsFrame)
