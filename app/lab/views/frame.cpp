@@ -141,13 +141,18 @@ engine::Camera fitMapCamera(const engine::Map& map, int width, int height, doubl
   mapBounds(map, lo, hi);
   double m = style.px(style.marginPx);
   int usable = std::max(1, static_cast<int>(width - rightPx));
+  // The scale bar's box (bottom-left, see drawScaleBar) stays below the map, not over a wall.
+  double bar = std::min(0.25 * height, 2.6 * style.px(style.textPx));
+  int mapHeight = std::max(1, static_cast<int>(height - bar));
   engine::Camera cam;
-  cam.fit(lo, hi, usable, height, m);
-  // Keep the fitted zoom and centre but widen the viewport: the map stays left of the panel.
+  cam.fit(lo, hi, usable, mapHeight, m);
+  // Keep the fitted zoom and centre but widen the viewport: the map stays left of the panel
+  // and above the scale bar.
   Vec2 center = cam.center();
-  double shift = 0.5 * (width - usable) / cam.zoom();
+  double shiftX = 0.5 * (width - usable) / cam.zoom();
+  double shiftY = 0.5 * (height - mapHeight) / cam.zoom();
   cam.setViewport(width, height);
-  cam.setCenter(Vec2(center.x() + shift, center.y()));
+  cam.setCenter(Vec2(center.x() + shiftX, center.y() - shiftY));
   return cam;
 }
 

@@ -72,7 +72,8 @@ void drawPanel(const std::vector<Legend>& legends, const Vec2& topRight, double 
 ViewStyle panelStyle(const FrameContent& content, const ViewSet& views, int width, int height,
                      const ViewStyle& style);
 
-/// A camera showing the whole map in width x height, leaving `rightPx` free for the panel.
+/// A camera showing the whole map in width x height, leaving `rightPx` free for the panel and
+/// room for the scale bar below.
 engine::Camera fitMapCamera(const engine::Map& map, int width, int height, double rightPx,
                             const ViewStyle& style);
 
