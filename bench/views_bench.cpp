@@ -88,7 +88,8 @@ void BM_QFieldSample(benchmark::State& state) {
 BENCHMARK(BM_QFieldSample)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // One live frame: sense at the pose, compose all views, render, read back; arguments: MSAA
-// samples (0: edges anti-aliased by feathering only) and the views (127: all).
+// samples (0: edges anti-aliased by feathering only) and the views (127: all; without the
+// legend bit 64 the map fills the whole width, so 63 and 17 shade more pixels than 127).
 void BM_AllViewsFrame(benchmark::State& state) {
   Office& o = office();
   if (!o.session) return state.SkipWithError(o.error.c_str());
@@ -145,6 +146,7 @@ BENCHMARK(BM_AllViewsFrame)
     ->Args({0, 33})
     ->Args({0, 15})
     ->Args({0, 64})
+    ->Args({0, 63})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
