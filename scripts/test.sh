@@ -15,5 +15,5 @@ if [ "${RLPR_SKIP_ASAN:-0}" != "1" ]; then
   # The view and GUI suites (llvmpipe GL, ImGui) landed at the end of the first session without a
   # sanitizer run of their own; they run in the release pass above and join this pass once
   # checked (see the session-1 closing note).
-  ctest --preset asan -j "$jobs" -E "${RLPR_ASAN_EXCLUDE:-^(ViewGolden|ViewCommon|ViewSet|QField|QFieldCache|PlotData|PlotAxes|VideoExport|LiveVideo|FrameLayout|MapBounds|EditorTest|LiveTest|FilesTest|GuiWindow|MapEdit|Snapping|RecentFiles|Document|EditHistory|ToolCommon|MeshIo|LiveTrainer)\\.}"
+  ctest --preset asan -j "$jobs" -E "${RLPR_ASAN_EXCLUDE:-^(EditorTest|LiveTest|FilesTest|GuiWindow|MapEdit|Snapping|RecentFiles|Document|EditHistory|ToolCommon|MeshIo|LiveTrainer)\\.}"
 fi
