@@ -8,6 +8,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <unistd.h>
 
 namespace fs = std::filesystem;
 
@@ -34,6 +35,12 @@ lab::TrainConfig smallConfig(const std::string& map) {
   return c;
 }
 
+// A temporary path of this process: ctest runs the tests of this file in parallel processes,
+// each with its own suite set-up, so fixed names would collide.
+std::string tempPath(const std::string& name) {
+  return (fs::temp_directory_path() / (name + "_" + std::to_string(::getpid()))).string();
+}
+
 // One le-RLPR (TSTC) run on the small room, learned once for the whole suite.
 class Transfer : public ::testing::Test {
  protected:
@@ -43,7 +50,7 @@ class Transfer : public ::testing::Test {
     session_ = lab::Session::create(*room_, smallConfig(kRoom), error).release();
     ASSERT_NE(session_, nullptr) << error;
     lab::TrainResult result = lab::train(*session_);
-    runDir_ = new std::string((fs::temp_directory_path() / "rlpr_transfer_source").string());
+    runDir_ = new std::string(tempPath("rlpr_transfer_source"));
     ASSERT_TRUE(lab::prepareRunFolder(*runDir_, true, error)) << error;
     ASSERT_TRUE(lab::writeRunFolder(*runDir_, *session_, result, error)) << error;
   }
@@ -155,7 +162,7 @@ TEST_F(Transfer, RefusesADifferentPaletteSize) {
   lab::TransferOutcome out;
   std::string error;
   EXPECT_FALSE(lab::runTransfer(run, *room_, smallConfig(kFiveColours), five, {},
-                                (fs::temp_directory_path() / "rlpr_transfer_refused").string(),
+                                tempPath("rlpr_transfer_refused"),
                                 out, error));
   EXPECT_EQ(error,
             "cannot transfer: different palette sizes: tests/app/data/small_room.json "
@@ -188,7 +195,7 @@ TEST_F(Transfer, RefusesTstcFromAPlainRun) {
   lab::TransferOutcome out;
   engine::Map unseen = loadMap(kUnseen);
   EXPECT_FALSE(lab::runTransfer(run, *room_, smallConfig(kUnseen), unseen, options,
-                                (fs::temp_directory_path() / "rlpr_transfer_plain").string(), out,
+                                tempPath("rlpr_transfer_plain"), out,
                                 error));
   EXPECT_EQ(error, "cannot transfer with tstc: the source run learned with method plain, which "
                    "has no structure part");
@@ -198,7 +205,7 @@ TEST_F(Transfer, RefusesTstcFromAPlainRun) {
 TEST_F(Transfer, RunTransferWritesBothRunsAndTheSummary) {
   for (const char* method : {"apsst", "tstc"}) {
     SCOPED_TRACE(method);
-    fs::path dir = fs::temp_directory_path() / (std::string("rlpr_transfer_") + method);
+    fs::path dir = tempPath(std::string("rlpr_transfer_") + method);
     fs::remove_all(dir);
     lab::TrainConfig target = smallConfig(kUnseen);
     target.episodes = 200;
