@@ -107,7 +107,8 @@ void BM_AllViewsFrame(benchmark::State& state) {
   Trail trail;
   engine::Pose pose = o.session->testStarts()[0];
   trail.beginEpisode(Vec2(pose.x, pose.y));
-  for (int k = 1; k < 200; ++k) trail.add(Vec2(pose.x + 0.02 * k, pose.y + 0.3 * std::sin(0.1 * k)));
+  for (int k = 1; k < 200; ++k)
+    trail.add(Vec2(pose.x + 0.02 * k, pose.y + 0.3 * std::sin(0.1 * k)));
   FrameContent content;
   content.map = &o.session->map();
   content.scene = &scene;

@@ -98,8 +98,12 @@ void drawPlot(const Plot& plot, const Vec2& min, const Vec2& max, const ViewStyl
   Vec2 p1(max.x() - m - 0.5 * DrawList::measureText(formatNumber(ax.xMax, xStep), t).x(),
           max.y() - m - 2.8 * t);
   if (p1.x() <= p0.x() + 10 || p1.y() <= p0.y() + 10) return;
-  auto sx = [&](double x) { return p0.x() + (x - ax.xMin) / (ax.xMax - ax.xMin) * (p1.x() - p0.x()); };
-  auto sy = [&](double y) { return p1.y() - (y - ax.yMin) / (ax.yMax - ax.yMin) * (p1.y() - p0.y()); };
+  auto sx = [&](double x) {
+    return p0.x() + (x - ax.xMin) / (ax.xMax - ax.xMin) * (p1.x() - p0.x());
+  };
+  auto sy = [&](double y) {
+    return p1.y() - (y - ax.yMin) / (ax.yMax - ax.yMin) * (p1.y() - p0.y());
+  };
 
   list.text(Vec2(0.5 * (p0.x() + p1.x()), min.y() + m), plot.title, style.ink, title, Align::kTop,
             FontStyle::kBold);

@@ -77,7 +77,8 @@ TEST_F(RenderCli, WrongRequestsSayWhatIsMissing) {
   r = run(base + " --views map,perception");
   EXPECT_EQ(r.code, 1);
   EXPECT_EQ(r.out,
-            "rlpr-lab: --views robot, perception and rlpr need the robot's pose: --pose X,Y,THETA\n");
+            "rlpr-lab: --views robot, perception and rlpr need the robot's pose: "
+            "--pose X,Y,THETA\n");
   r = run(base + " --views map,qfield");
   EXPECT_EQ(r.code, 1);
   EXPECT_EQ(r.out, "rlpr-lab: --views: unknown view 'qfield' (valid views: map, robot, "
