@@ -250,12 +250,25 @@ void EditorApp::drawViewport(int index, float width, float height) {
   }
   const ImGuiIO& io = ImGui::GetIO();
   const bool keys = !io.WantTextInput && !browser_.isOpen() && !unsavedOpen_;
+  const Vec2 centerBefore = cam.center();
+  const double zoomBefore = cam.zoom();
   ViewportInput in = vp.interact(index == 0 ? "##viewport0" : "##viewport1", width, height,
                                  pixelScale_, cam, keys);
   if (index == 1) {
     // One camera for both: pan and zoom in either view move both.
     cameras_[0].setCenter(cam.center());
     cameras_[0].setZoom(cam.zoom());
+  }
+  if (index == 0) {
+    // Until the user pans or zooms, the map stays fitted beside the legends as they change
+    // (training adds the robot's, the Q field its colour bar) and as the window is resized.
+    if (cam.center() != centerBefore || cam.zoom() != zoomBefore) autoFit_ = false;
+    const double legend = legendWidth(0);
+    if (autoFit_ && (std::abs(legend - fitted_[0]) > 0.5 || cam.width() != fitted_[1] ||
+                     cam.height() != fitted_[2]))
+      fitPending_ = true;
+    if (fitPending_) fitted_ = {legend, static_cast<double>(cam.width()),
+                                static_cast<double>(cam.height())};
   }
   if (fitPending_ && index == 0) {
     // The whole map, left of the legend panel (as the headless frames place it).
@@ -267,11 +280,13 @@ void EditorApp::drawViewport(int index, float width, float height) {
     cam.setCenter(fitted.center());
     cam.setZoom(fitted.zoom());
     fitPending_ = false;
+    autoFit_ = true;
     if (focus_) {
       // A preset looks at one place: its centre, about focusWidth metres across.
       cam.setCenter(focusCenter_);
       cam.setZoom(static_cast<double>(cam.width()) / focusWidth_);
       focus_ = false;
+      autoFit_ = false;
     }
   }
   if (in.hovered) {
@@ -476,6 +491,16 @@ lab::views::ViewStyle EditorApp::legendStyle(int index) const {
     s.scale = std::max(kLegendMinScale * style_.scale,
                        s.scale * static_cast<float>(room / width));
   return s;
+}
+
+double EditorApp::legendWidth(int index) const {
+  lab::views::FrameContent content;
+  lab::views::ViewSet v;
+  frameContent(index, content, v);
+  const lab::views::ViewStyle s = legendStyle(index);
+  return lab::views::panelSize(lab::views::frameLegends(content, v, s),
+                               cameras_[static_cast<size_t>(index)].height(), s)
+      .x();
 }
 
 void EditorApp::drawLegend(int index, engine::DrawList& list) const {

@@ -31,7 +31,7 @@ namespace gui {
 struct EditorConfig {
   std::string mapPath;                 ///< map to open ("" = a new, untitled map)
   std::string configDir;               ///< recent files live here ("" = defaultConfigDir())
-  std::string captureDir = "captures"; ///< screenshots and videos
+  std::string captureDir = "runs/captures"; ///< screenshots and videos
   float uiScale = 1.0f;                ///< fonts, widgets and view line widths
   std::string preset;                  ///< a classroom preset to apply at start ("" = none)
   std::string panel;                   ///< side panel at start: live, observation, problems, views
@@ -149,6 +149,7 @@ class EditorApp {
   uint64_t viewSignature(int index, const ViewportInput& in, uint64_t base) const;
   lab::views::ViewStyle legendStyle(int index) const;
   void drawLegend(int index, engine::DrawList& list) const;
+  double legendWidth(int index) const;
   void drawStatusBar(const Vec2& pos, const Vec2& size);
   void updateProblems();
   void setNotice(const std::string& text);
@@ -186,6 +187,8 @@ class EditorApp {
   std::array<MapViewport, 2> viewports_;
   std::array<engine::Camera, 2> cameras_;
   bool fitPending_ = true;
+  bool autoFit_ = true;  ///< the user has not panned or zoomed since the last fit
+  std::array<double, 3> fitted_{};  ///< legend width and viewport size at the last fit, px
   bool focus_ = false;              ///< after the next fit, look at focusCenter_ (presets)
   Vec2 focusCenter_ = Vec2::Zero();
   double focusWidth_ = 10.0;        ///< metres across the viewport

@@ -235,8 +235,14 @@ void EditorApp::drawToolsPanel(const Vec2& pos, const Vec2& size) {
   }
 
   ImGui::Separator();
-  ImGui::TextWrapped("%zu walls · %zu landmarks · %zu starts · %zu goals", map.walls.size(),
-                     map.landmarks.size(), map.starts.size(), map.goals.size());
+  // "1 goal", "2 goals": counts with their nouns in the right number.
+  auto count = [](size_t n, const char* one, const char* many) {
+    return std::to_string(n) + " " + (n == 1 ? one : many);
+  };
+  ImGui::TextWrapped("%s · %s · %s · %s", count(map.walls.size(), "wall", "walls").c_str(),
+                     count(map.landmarks.size(), "landmark", "landmarks").c_str(),
+                     count(map.starts.size(), "start region", "start regions").c_str(),
+                     count(map.goals.size(), "goal", "goals").c_str());
   if (!selection_.empty()) {
     ImGui::Text("%zu selected", selection_.size());
     ImGui::SameLine();

@@ -25,7 +25,7 @@ struct GuiOptions {
   /// an idle editor does not spin where vsync does nothing (Xvfb, llvmpipe) and training
   /// keeps the CPU the window does not need.
   double maxFps = 60.0;
-  std::string captureDir = "captures";
+  std::string captureDir = "runs/captures";
   std::string repr = "le-rlpr";   ///< live view representation
   std::string method = "auto";
   uint64_t seed = 1;

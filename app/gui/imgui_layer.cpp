@@ -90,6 +90,10 @@ void ImGuiLayer::rebuildFonts() {
   style.WindowRounding = 3.0f;
   style.FrameRounding = 3.0f;
   style.WindowBorderSize = 1.0f;
+  // Text fields and check boxes need an edge: in the light theme their white frames vanish
+  // in the white dialogs. Dialogs are opaque (the map is copied under ImGui, not dimmed).
+  style.FrameBorderSize = 1.0f;
+  style.Colors[ImGuiCol_PopupBg].w = 1.0f;
   style.ScaleAllSizes(scale_);
   ImGui::GetStyle() = style;
   builtScale_ = scale_;
