@@ -201,10 +201,12 @@ void EditorApp::drawLivePanel() {
       ImGui::TextColored(ImVec4(0.8f, 0.1f, 0.1f, 1.0f), "cannot train: %s", r.error.c_str());
       ImGui::PopTextWrapPos();
     } else {
-      ImGui::Text("episode %d · %.0f actions/s", r.episodes, r.actionsPerSecond);
-      ImGui::Text("success (last 100 episodes) %.0f %%", 100.0 * recentSuccess(history_[i], 100));
-      ImGui::Text("%zu observations · ε %.3f", r.statesSeen, r.epsilon);
-      ImGui::Text("this episode: %d steps, return %.0f", r.episodeSteps, r.episodeReturn);
+      // Wrapped: at large UI scales the panel is narrower than these lines.
+      ImGui::TextWrapped("episode %d · %.0f actions/s", r.episodes, r.actionsPerSecond);
+      ImGui::TextWrapped("success (last 100 episodes) %.0f %%",
+                         100.0 * recentSuccess(history_[i], 100));
+      ImGui::TextWrapped("%zu observations · ε %.3f", r.statesSeen, r.epsilon);
+      ImGui::TextWrapped("this episode: %d steps, return %.0f", r.episodeSteps, r.episodeReturn);
     }
     ImGui::PopID();
   }

@@ -163,15 +163,30 @@ void EditorApp::drawToolsPanel(const Vec2& pos, const Vec2& size) {
                    ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoBringToFrontOnFocus |
                    kPanelFlags);
   ImGui::TextUnformatted("Tools");
-  const float bw = 0.5f * (ImGui::GetContentRegionAvail().x - ImGui::GetStyle().ItemSpacing.x);
+  // Two columns of "Name  (K)" buttons; at large UI scales the key moves into a tooltip, and
+  // one column is used if even the names do not fit.
+  const float avail = ImGui::GetContentRegionAvail().x;
+  const float pad = 2.0f * ImGui::GetStyle().FramePadding.x;
+  float widest = 0.0f, widestName = 0.0f;
+  for (int k = 0; k < kToolCount; ++k) {
+    std::string label = std::string(kToolNames[k]) + "  (" + kToolKeys[k] + ")";
+    widest = std::max(widest, ImGui::CalcTextSize(label.c_str()).x + pad);
+    widestName = std::max(widestName, ImGui::CalcTextSize(kToolNames[k]).x + pad);
+  }
+  const float half = 0.5f * (avail - ImGui::GetStyle().ItemSpacing.x);
+  const int columns = widestName <= half ? 2 : 1;
+  const float bw = columns == 2 ? half : avail;
+  const bool keys = widest <= bw;
   for (int k = 0; k < kToolCount; ++k) {
     bool active = static_cast<int>(toolKind_) == k;
     if (active) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
-    std::string label = std::string(kToolNames[k]) + "  (" + kToolKeys[k] + ")";
+    std::string label = std::string(kToolNames[k]) +
+                        (keys ? "  (" + std::string(kToolKeys[k]) + ")" : std::string());
     if (ImGui::Button(label.c_str(), ImVec2(bw, 0))) setTool(static_cast<ToolKind>(k));
+    if (!keys && ImGui::IsItemHovered()) ImGui::SetTooltip("key %s", kToolKeys[k]);
     rememberItem(std::string("tool:") + kToolNames[k]);
     if (active) ImGui::PopStyleColor();
-    if (k % 2 == 0 && k + 1 < kToolCount) ImGui::SameLine();
+    if (columns == 2 && k % 2 == 0 && k + 1 < kToolCount) ImGui::SameLine();
   }
   Tool& tool = *tools_[static_cast<size_t>(toolKind_)];
   ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));

@@ -16,6 +16,9 @@ namespace {
 
 // The panel is narrow: plot text smaller than the map's so that tick labels do not collide.
 constexpr float kPlotScale = 0.72f;
+// ... and never larger than fits the panel's width: at a large UI scale the panel is capped at
+// a third of the window, so the text scale follows the width (about 440 px per unit of scale).
+constexpr float kPlotPixelsPerScale = 440.0f;
 
 // A moving average of value(record) over `window` episodes, at most maxPoints points.
 lab::views::Series movingAverage(const std::vector<lab::EpisodeRecord>& eps, const std::string& label,
@@ -98,7 +101,7 @@ void LivePlots::show(const std::vector<PlotRun>& runs, float width, float pixelS
   bool stale = total != drawnEpisodes_ || w != drawnWidth_;
   if (stale && (now - drawnAt_ >= config_.refreshSeconds || w != drawnWidth_)) {
     lab::views::ViewStyle s = style;
-    s.scale = style.scale * kPlotScale;
+    s.scale = std::min(style.scale * kPlotScale, static_cast<float>(w) / kPlotPixelsPerScale);
     engine::DrawList list;
     list.setSpace(engine::Space::kScreen);
     std::vector<lab::views::Plot> plots = livePlots(runs, config_);
