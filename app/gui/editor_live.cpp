@@ -73,6 +73,7 @@ void EditorApp::stopLive() {
 void EditorApp::setCompare(bool on) {
   compare_ = on;
   if (!on) {
+    if (trainers_[0]) trainers_[0]->setNice(0);
     trainers_[1].reset();
     snaps_[1] = LiveSnapshot();
     history_[1].clear();
@@ -85,6 +86,8 @@ void EditorApp::setCompare(bool on) {
   history_[1].clear();
   trainers_[1] = std::make_unique<LiveTrainer>(doc_.map(), c, config_.live);
   trainers_[1]->setSpeed(speed_);
+  // Two busy workers and the window share the machine: the window's frames come first.
+  for (auto& t : trainers_) t->setNice(config_.live.compareNice);
   if (snaps_[0].running) trainers_[1]->setRunning(true);
 }
 

@@ -167,23 +167,21 @@ void EditorApp::drawToolsPanel(const Vec2& pos, const Vec2& size) {
   // one column is used if even the names do not fit.
   const float avail = ImGui::GetContentRegionAvail().x;
   const float pad = 2.0f * ImGui::GetStyle().FramePadding.x;
-  float widest = 0.0f, widestName = 0.0f;
-  for (int k = 0; k < kToolCount; ++k) {
-    std::string label = std::string(kToolNames[k]) + "  (" + kToolKeys[k] + ")";
-    widest = std::max(widest, ImGui::CalcTextSize(label.c_str()).x + pad);
+  float widestName = 0.0f;
+  for (int k = 0; k < kToolCount; ++k)
     widestName = std::max(widestName, ImGui::CalcTextSize(kToolNames[k]).x + pad);
-  }
   const float half = 0.5f * (avail - ImGui::GetStyle().ItemSpacing.x);
   const int columns = widestName <= half ? 2 : 1;
   const float bw = columns == 2 ? half : avail;
-  const bool keys = widest <= bw;
+  const float room = bw - 0.5f * pad;  // the label may use half the padding
   for (int k = 0; k < kToolCount; ++k) {
     bool active = static_cast<int>(toolKind_) == k;
     if (active) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
-    std::string label = std::string(kToolNames[k]) +
-                        (keys ? "  (" + std::string(kToolKeys[k]) + ")" : std::string());
+    std::string label = std::string(kToolNames[k]) + "  (" + kToolKeys[k] + ")";
+    const bool key = ImGui::CalcTextSize(label.c_str()).x <= room;
+    if (!key) label = kToolNames[k];
     if (ImGui::Button(label.c_str(), ImVec2(bw, 0))) setTool(static_cast<ToolKind>(k));
-    if (!keys && ImGui::IsItemHovered()) ImGui::SetTooltip("key %s", kToolKeys[k]);
+    if (!key && ImGui::IsItemHovered()) ImGui::SetTooltip("key %s", kToolKeys[k]);
     rememberItem(std::string("tool:") + kToolNames[k]);
     if (active) ImGui::PopStyleColor();
     if (columns == 2 && k % 2 == 0 && k + 1 < kToolCount) ImGui::SameLine();

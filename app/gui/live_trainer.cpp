@@ -4,6 +4,12 @@
 #include <random>
 #include <utility>
 
+#ifdef __linux__
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+#endif
+
 #include "engine/sim/world.h"
 
 namespace gui {
@@ -139,6 +145,15 @@ void LiveTrainer::inspect(const engine::Pose& pose) {
   wake_.notify_all();
 }
 
+void LiveTrainer::setNice(int nice) {
+  nice_ = nice;
+#ifdef __linux__
+  // Linux applies niceness per thread id: only the worker's changes.
+  if (tid_ != 0)
+    setpriority(PRIO_PROCESS, static_cast<id_t>(tid_.load()), getpriority(PRIO_PROCESS, 0) + nice);
+#endif
+}
+
 void LiveTrainer::wantField(bool on) {
   std::lock_guard<std::mutex> lk(mutex_);
   if (wantField_ == on) return;
@@ -192,6 +207,10 @@ lab::TrainConfig LiveTrainer::config() const {
 }
 
 void LiveTrainer::run() {
+#ifdef __linux__
+  tid_ = static_cast<long>(syscall(SYS_gettid));
+  if (nice_ != 0) setNice(nice_);
+#endif
   Work w;
   std::unique_lock<std::mutex> lk(mutex_);
   while (!quit_) {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <condition_variable>
 #include <cstdint>
 #include <memory>
@@ -30,6 +31,9 @@ struct LiveConfig {
   double qFieldSeconds = 2.0;          ///< the Q field is resampled at most this often, seconds
   double rateWindowSeconds = 0.5;      ///< actions/s is measured over windows this long
   int maxCreditFrames = 4;             ///< at N actions per frame, at most this many frames queue
+  /// Niceness of the workers while two runs train side by side (Linux; see setNice): two
+  /// busy workers and the window on two cores would otherwise starve the window.
+  int compareNice = 5;
   lab::views::TrailConfig trail;
   lab::views::QFieldConfig field;
 };
@@ -95,6 +99,9 @@ class LiveTrainer {
   void drive(int action);
   /// Pauses training and shows the scene at `pose` (click to inspect).
   void inspect(const engine::Pose& pose);
+  /// Lowers the worker thread's priority by `nice` (0 = the process's own; Linux only): the
+  /// window then gets the CPU its frames need first and training takes all the rest.
+  void setNice(int nice);
   /// Whether the Q field is sampled (only while a Q or decision view is shown).
   void wantField(bool on);
   /// Records a video of greedy episodes to `path` on the worker (training waits meanwhile).
@@ -139,6 +146,8 @@ class LiveTrainer {
   // Published, guarded by mutex_.
   std::shared_ptr<const LiveSnapshot> published_ = std::make_shared<const LiveSnapshot>();
   std::vector<lab::EpisodeRecord> pending_;
+  std::atomic<long> tid_{0};  // the worker's kernel thread id (0 until it runs)
+  std::atomic<int> nice_{0};
   std::thread thread_;
 };
 
