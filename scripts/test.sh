@@ -12,8 +12,7 @@ ctest --preset ci -j "$jobs"
 if [ "${RLPR_SKIP_ASAN:-0}" != "1" ]; then
   cmake --preset asan >/dev/null
   cmake --build --preset asan -j "$jobs"
-  # The view and GUI suites (llvmpipe GL, ImGui) landed at the end of the first session without a
-  # sanitizer run of their own; they run in the release pass above and join this pass once
-  # checked (see the session-1 closing note).
-  ctest --preset asan -j "$jobs" -E "${RLPR_ASAN_EXCLUDE:-^(EditorTest|LiveTest|FilesTest|GuiWindow|MapEdit|Snapping|RecentFiles|Document|EditHistory|ToolCommon|MeshIo|LiveTrainer)\\.}"
+  # Every suite runs here, the GL and GUI ones included (the preset sets detect_leaks=0 for
+  # Mesa's allocations); RLPR_ASAN_EXCLUDE=REGEX leaves suites out by hand.
+  ctest --preset asan -j "$jobs" ${RLPR_ASAN_EXCLUDE:+-E "$RLPR_ASAN_EXCLUDE"}
 fi
