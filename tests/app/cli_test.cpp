@@ -8,27 +8,14 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "tests/app/cli_run.h"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-struct CmdResult {
-  int code = 0;
-  std::string out;  // stdout and stderr together
-};
-
-CmdResult run(const std::string& args) {
-  std::string cmd = std::string(RLPR_CLI) + " " + args + " 2>&1";
-  CmdResult r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return {-1, "popen failed"};
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using clitest::CmdResult;
+using clitest::run;
 
 std::string readAll(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

@@ -9,29 +9,16 @@
 
 #include "engine/map/map_io.h"
 #include "engine/render/image.h"
+
+#include "tests/app/cli_run.h"
 #include "tests/app/views/view_test_util.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct CmdResult {
-  int code = 0;
-  std::string out;  // stdout and stderr together
-};
-
-CmdResult run(const std::string& args) {
-  std::string cmd = std::string(RLPR_CLI) + " " + args + " 2>&1";
-  CmdResult r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return {-1, "popen failed"};
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using clitest::CmdResult;
+using clitest::run;
 
 // One folder per test with the small test office saved as a map file.
 class RenderCli : public ::testing::Test {

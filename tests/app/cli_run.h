@@ -1,0 +1,32 @@
+// Runs the rlpr-lab binary (RLPR_CLI, set by the test target) and captures what it printed.
+#pragma once
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <string>
+
+namespace clitest {
+
+/// Exit code and output of one run.
+struct CmdResult {
+  int code = 0;
+  std::string out;  ///< stdout and stderr together
+};
+
+/// Runs `rlpr-lab ARGS` through the shell; code -1 if it could not start or did not exit.
+inline CmdResult run(const std::string& args) {
+  std::string cmd = std::string(RLPR_CLI) + " " + args + " 2>&1";
+  CmdResult r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return {-1, "popen failed"};
+  std::array<char, 4096> buf;
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+}  // namespace clitest
