@@ -81,9 +81,7 @@ std::unique_ptr<Session> Session::create(const engine::Map& map, const TrainConf
   if (!sampler) return nullptr;
   s->testStarts_ = engine::makeTestStarts(*sampler, s->config_.eval.starts, s->config_.eval.seed);
   sampler->exclude(s->testStarts_);
-  s->paths_ = std::make_shared<const engine::ShortestPaths>(map, map.robot.radius);
-  s->testShortest_.reserve(s->testStarts_.size());
-  for (const engine::Pose& p : s->testStarts_) s->testShortest_.push_back(s->shortestPathToGoal(p));
+  s->paths_ = std::make_unique<const engine::ShortestPaths>(map, map.robot.radius);
   s->impl_ = std::make_unique<Impl>(map, s->config_, std::move(*sampler));
   s->agent_ = std::make_unique<rl::Agent>(s->observer_->schema(), engine::kNumActions,
                                           s->config_.agent);
@@ -202,7 +200,6 @@ EvalRecord Session::evaluate(const std::vector<engine::Pose>& starts,
   e.episode = episodesDone_;
   int successes = 0, collisions = 0, rated = 0;
   double stepsSum = 0.0, retSum = 0.0, ratioSum = 0.0;
-  const bool testSet = &starts == &testStarts_;
   for (size_t i = 0; i < starts.size(); ++i) {
     // Each test start has its own generator: results do not depend on the order or count.
     std::mt19937_64 rng(config_.eval.seed * 0x9E3779B97F4A7C15ull + i);
@@ -218,7 +215,8 @@ EvalRecord Session::evaluate(const std::vector<engine::Pose>& starts,
       if (st.goal) {
         ++successes;
         stepsSum += episode.steps();
-        const double shortest = testSet ? testShortest_[i] : shortestPathToGoal(starts[i]);
+        // Tens of microseconds per query (office): far below the episode it rates, so no cache.
+        const double shortest = shortestPathToGoal(starts[i]);
         // A start inside the goal region succeeds on its first step: no ratio to speak of.
         if (shortest > 0.0 && std::isfinite(shortest)) {
           ratioSum += travelled / shortest;

@@ -141,8 +141,7 @@ class Session {
   std::unique_ptr<rl::Agent> agent_;
   std::shared_ptr<const rl::SitsaTransform> transform_;
   std::vector<engine::Pose> testStarts_;
-  std::shared_ptr<const engine::ShortestPaths> paths_;
-  std::vector<double> testShortest_;  // shortestPathToGoal of each test start
+  std::unique_ptr<const engine::ShortestPaths> paths_;
   int episodesDone_ = 0;
   bool inEpisode_ = false;
 };
