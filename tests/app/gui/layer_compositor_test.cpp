@@ -76,7 +76,9 @@ class LayerCompositorTest : public ::testing::Test {
  protected:
   void SetUp() override {
     std::string error;
-    if (!context_.create(error)) GTEST_SKIP() << "no EGL context: " << error;
+    // Headless EGL on Mesa is part of the platform (PLATFORM.md): no context is a failure, not
+    // a reason to skip, like every other GL test here.
+    ASSERT_TRUE(context_.create(error)) << "no EGL context: " << error;
     ASSERT_TRUE(base_.init(error)) << error;
     ASSERT_TRUE(overlay_.init(error)) << error;
     ASSERT_TRUE(single_.init(error)) << error;
