@@ -347,6 +347,10 @@ TEST(Report, ClaimLineNamesTheNumbersThatDecided) {
             std::string::npos)
       << section;
   ASSERT_TRUE(claimSection(r, r.spec.claims[0], section, v, error)) << error;
+  EXPECT_NE(section.find("Rule: the claim holds if every check holds for every map; it does not "
+                         "hold if any check fails for some map.\n"),
+            std::string::npos)
+      << section;
   EXPECT_EQ(v.outcome, Outcome::kInconclusive);
   // Only the level that did not hold is named.
   EXPECT_EQ(v.line.rfind("claim1: inconclusive (check 1 real-office: 0.667 [", 0), 0u) << v.line;

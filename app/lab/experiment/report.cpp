@@ -202,13 +202,13 @@ bool claimSection(const ExperimentResults& results, const Claim& claim, std::str
   ClaimOutcome co;
   if (!decideClaim(results, claim, co, error)) return false;
   out = "### " + claim.name + "\n\n> " + claim.text + "\n\n";
-  out += std::string("Rule: ") +
-         (claim.combineAll ? "the claim holds if every check holds"
-                           : "the claim holds if any check holds") +
-         (claim.forEach.empty() ? "" : " for every " + claim.forEach) +
-         (claim.combineAll ? "; it does not hold if any check fails."
-                           : "; it does not hold if every check fails.") +
-         "\n\n";
+  // The combination rule in words (docs/experiments.md, How a verdict is decided).
+  std::string each = claim.forEach.empty() ? "" : " for every " + claim.forEach;
+  std::string some = claim.forEach.empty() ? "" : " for some " + claim.forEach;
+  out += claim.combineAll ? "Rule: the claim holds if every check holds" + each +
+                                "; it does not hold if any check fails" + some + ".\n\n"
+                          : "Rule: the claim holds if some check holds" + some +
+                                "; it does not hold if every check fails" + each + ".\n\n";
   for (size_t k = 0; k < claim.checks.size(); ++k)
     out += std::to_string(k + 1) + ". " + checkText(results.spec, claim.checks[k], claim.forEach) +
            ".\n";
