@@ -80,6 +80,27 @@ void FileBrowser::confirm() {
   if (request_.done) request_.done(p.string());
 }
 
+void FileBrowser::drawEntries() {
+  const float footer = ImGui::GetFrameHeightWithSpacing() * 2.6f;
+  ImGui::BeginChild("entries", ImVec2(0, -footer), true);
+  if (ImGui::Selectable("[..]  parent folder")) list(fs::path(folder_).parent_path().string());
+  std::string enter;
+  for (const Entry& e : entries_) {
+    std::string label = e.dir ? "[" + e.name + "]" : e.name;
+    bool selected = fs::path(pathText_).filename() == e.name;
+    if (ImGui::Selectable(label.c_str(), selected, ImGuiSelectableFlags_AllowDoubleClick)) {
+      pathText_ = (fs::path(folder_) / e.name).string();
+      if (e.dir || ImGui::IsMouseDoubleClicked(0)) enter = pathText_;
+    }
+  }
+  ImGui::EndChild();
+  // A folder (or a double-clicked file) is entered once the list is drawn.
+  if (!enter.empty()) {
+    pathText_ = enter;
+    confirm();
+  }
+}
+
 void FileBrowser::draw() {
   if (!open_ && !shown_) return;
   const char* title = request_.title.c_str();
@@ -110,23 +131,7 @@ void FileBrowser::draw() {
     ImGui::SameLine();
     ImGui::TextDisabled("(%s)", filter.c_str());
   }
-  const float footer = ImGui::GetFrameHeightWithSpacing() * 2.6f;
-  ImGui::BeginChild("entries", ImVec2(0, -footer), true);
-  if (ImGui::Selectable("[..]  parent folder")) list(fs::path(folder_).parent_path().string());
-  std::string enter;
-  for (const Entry& e : entries_) {
-    std::string label = e.dir ? "[" + e.name + "]" : e.name;
-    bool selected = fs::path(pathText_).filename() == e.name;
-    if (ImGui::Selectable(label.c_str(), selected, ImGuiSelectableFlags_AllowDoubleClick)) {
-      pathText_ = (fs::path(folder_) / e.name).string();
-      if (e.dir || ImGui::IsMouseDoubleClicked(0)) enter = pathText_;
-    }
-  }
-  ImGui::EndChild();
-  if (!enter.empty()) {
-    pathText_ = enter;
-    confirm();
-  }
+  drawEntries();
   ImGui::SetNextItemWidth(-1.0f);
   if (ImGui::InputText("##path", &pathText_, ImGuiInputTextFlags_EnterReturnsTrue)) confirm();
   if (!error_.empty()) ImGui::TextColored(ImVec4(0.8f, 0.1f, 0.1f, 1.0f), "%s", error_.c_str());

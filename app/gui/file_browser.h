@@ -38,6 +38,7 @@ class FileBrowser {
  private:
   void list(const std::string& folder);
   void confirm();
+  void drawEntries();
 
   BrowseRequest request_;
   bool open_ = false;

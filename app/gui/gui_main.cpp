@@ -76,6 +76,104 @@ bool displayAvailable(std::string& why) {
   return true;
 }
 
+namespace {
+
+// The editor's start-up settings from the command line.
+EditorConfig editorConfig(const GuiOptions& o) {
+  EditorConfig ec;
+  ec.mapPath = o.mapPath;
+  ec.preset = o.preset;
+  ec.uiScale = o.uiScale;
+  ec.captureDir = o.captureDir;
+  ec.training.repr = o.repr;
+  ec.training.method = o.method;
+  ec.training.seed = o.seed;
+  ec.train = o.train || o.benchmarkSeconds > 0.0;
+  ec.panel = o.panel;
+  return ec;
+}
+
+// The frame-rate benchmark: after a warm-up (fonts, first Q field, caches) it counts frames,
+// training actions and CPU time for `seconds`, then prints them once.
+class Benchmark {
+ public:
+  explicit Benchmark(double seconds) : seconds_(seconds) {}
+  // Called after every frame; true once the numbers are printed.
+  bool frame(const EditorApp& app) {
+    if (seconds_ <= 0.0) return false;
+    if (actions_ < 0) {
+      if (secondsSince(created_) >= kWarmupSeconds) begin(app);
+      return false;
+    }
+    ++frames_;
+    const double t = secondsSince(start_);
+    if (t < seconds_) return false;
+    report(app, t);
+    return true;
+  }
+
+ private:
+  static constexpr double kWarmupSeconds = 1.0;
+  using Clock = std::chrono::steady_clock;
+  static double secondsSince(Clock::time_point t) {
+    return std::chrono::duration<double>(Clock::now() - t).count();
+  }
+  void begin(const EditorApp& app) {
+    start_ = Clock::now();
+    actions_ = app.live(0).actions;
+    frames_ = 0;
+    cpu_ = threadCpuSeconds();
+    raster_ = threadsCpuSeconds("llvmpipe");
+  }
+  void report(const EditorApp& app, double t) const {
+    const long actions = app.live(0).actions - actions_;
+    const double cpu = threadCpuSeconds() - cpu_;
+    const double raster = threadsCpuSeconds("llvmpipe") - raster_;
+    const double frames = static_cast<double>(std::max(1, frames_));
+    std::printf("benchmark: %.1f s, %d frames: %.1f frames/s; training %ld actions: %.0f "
+                "actions/s (episode %d); CPU per frame: GUI thread %.1f ms, llvmpipe "
+                "threads %.1f ms; %s\n",
+                t, frames_, frames_ / t, actions, static_cast<double>(actions) / t,
+                app.live(0).episodes, 1e3 * cpu / frames, 1e3 * raster / frames,
+                engine::currentRendererName().c_str());
+  }
+
+  double seconds_;
+  Clock::time_point created_ = Clock::now();
+  Clock::time_point start_;
+  long actions_ = -1;  // actions when measuring began (-1: warming up)
+  int frames_ = 0;
+  double cpu_ = 0.0;
+  double raster_ = 0.0;
+};
+
+// At most maxFps frames a second: sleeps out the rest of each frame (a late frame resets the
+// schedule).
+class FramePacer {
+ public:
+  explicit FramePacer(double maxFps)
+      : period_(std::chrono::duration_cast<Clock::duration>(
+            std::chrono::duration<double>(maxFps > 0.0 ? 1.0 / maxFps : 0.0))),
+        on_(maxFps > 0.0) {}
+  void wait() {
+    if (!on_) return;
+    next_ += period_;
+    const Clock::time_point now = Clock::now();
+    if (next_ > now)
+      std::this_thread::sleep_until(next_);
+    else
+      next_ = now;
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  Clock::duration period_;
+  bool on_;
+  Clock::time_point next_ = Clock::now();
+};
+
+}  // namespace
+
 int runGui(const GuiOptions& o) {
   engine::GlfwWindow window;
   engine::WindowConfig wc;
@@ -87,63 +185,35 @@ int runGui(const GuiOptions& o) {
     std::fprintf(stderr, "rlpr-lab: %s\n", error.c_str());
     return 1;
   }
-  EditorConfig ec;
-  ec.mapPath = o.mapPath;
-  ec.preset = o.preset;
-  ec.uiScale = o.uiScale;
-  ec.captureDir = o.captureDir;
-  ec.training.repr = o.repr;
-  ec.training.method = o.method;
-  ec.training.seed = o.seed;
-  ec.train = o.train || o.benchmarkSeconds > 0.0;
-  ec.panel = o.panel;
-  auto app = std::make_unique<EditorApp>(ec);
+  auto app = std::make_unique<EditorApp>(editorConfig(o));
   if (!app->init(error)) {
     std::fprintf(stderr, "rlpr-lab: %s\n", error.c_str());
     return 1;
   }
   GlfwInput input(window.handle());
-  std::string title;
   using Clock = std::chrono::steady_clock;
   const Clock::time_point start = Clock::now();
-  Clock::time_point benchStart = start;
-  long benchActions = -1;
-  int benchFrames = 0;
-  double benchCpu = 0.0;
-  double benchRaster = 0.0;
-  // The benchmark measures after a short warm-up (fonts, first Q field, caches).
-  const double warmup = o.benchmarkSeconds > 0.0 ? 1.0 : 0.0;
   // The automation ends after `frames` frames and `seconds` seconds, whichever is later.
-  const int lastFrames = std::max(1, o.frames);
   auto automationDone = [&](int frame) {
-    return frame >= lastFrames &&
+    return frame >= std::max(1, o.frames) &&
            std::chrono::duration<double>(Clock::now() - start).count() >= o.seconds;
   };
+  Benchmark benchmark(o.benchmarkSeconds);
+  FramePacer pacer(o.maxFps);
+  std::string title;
   bool shotRequested = false;
-  const auto framePeriod = std::chrono::duration_cast<Clock::duration>(
-      std::chrono::duration<double>(o.maxFps > 0.0 ? 1.0 / o.maxFps : 0.0));
-  Clock::time_point nextFrame = Clock::now();
   for (int frame = 1;; ++frame) {
-    // At most maxFps: sleep out the rest of the frame (a late frame resets the schedule).
-    if (o.maxFps > 0.0) {
-      nextFrame += framePeriod;
-      const Clock::time_point now = Clock::now();
-      if (nextFrame > now)
-        std::this_thread::sleep_until(nextFrame);
-      else
-        nextFrame = now;
-    }
+    pacer.wait();
     window.pollEvents();
     if (window.shouldClose()) {
       glfwSetWindowShouldClose(window.handle(), GLFW_FALSE);
       app->requestQuit();
     }
-    InputState in = input.collect();
     if (!o.screenshot.empty() && !shotRequested && automationDone(frame)) {
       app->requestScreenshot(o.screenshot);
       shotRequested = true;
     }
-    app->frame(in);
+    app->frame(input.collect());
     window.swapBuffers();
     if (app->title() != title) {
       title = app->title();
@@ -159,32 +229,7 @@ int runGui(const GuiOptions& o) {
       break;
     }
     if (o.screenshot.empty() && (o.frames > 0 || o.seconds > 0.0) && automationDone(frame)) break;
-    if (o.benchmarkSeconds > 0.0) {
-      double t = std::chrono::duration<double>(Clock::now() - start).count();
-      if (benchActions < 0 && t >= warmup) {
-        benchStart = Clock::now();
-        benchActions = app->live(0).actions;
-        benchFrames = 0;
-        benchCpu = threadCpuSeconds();
-        benchRaster = threadsCpuSeconds("llvmpipe");
-      } else if (benchActions >= 0) {
-        ++benchFrames;
-        double bt = std::chrono::duration<double>(Clock::now() - benchStart).count();
-        if (bt >= o.benchmarkSeconds) {
-          long actions = app->live(0).actions - benchActions;
-          double cpu = threadCpuSeconds() - benchCpu;
-          double raster = threadsCpuSeconds("llvmpipe") - benchRaster;
-          const double frames = static_cast<double>(std::max(1, benchFrames));
-          std::printf("benchmark: %.1f s, %d frames: %.1f frames/s; training %ld actions: %.0f "
-                      "actions/s (episode %d); CPU per frame: GUI thread %.1f ms, llvmpipe "
-                      "threads %.1f ms; %s\n",
-                      bt, benchFrames, benchFrames / bt, actions, static_cast<double>(actions) / bt,
-                      app->live(0).episodes, 1e3 * cpu / frames, 1e3 * raster / frames,
-                      engine::currentRendererName().c_str());
-          break;
-        }
-      }
-    }
+    if (benchmark.frame(*app)) break;
   }
   app.reset();
   return 0;

@@ -206,6 +206,16 @@ lab::TrainConfig LiveTrainer::config() const {
   return config_;
 }
 
+// The commands the worker took at once from the GUI.
+struct LiveTrainer::Commands {
+  std::vector<int> drives;
+  std::optional<engine::Pose> inspect;
+  std::optional<std::pair<std::string, lab::VideoExportConfig>> video;
+  long budget = 0;     // actions to take (-1: as many as fit before the next publication)
+  bool field = false;  // sample the Q field
+  bool idle() const { return drives.empty() && !inspect && !video && budget == 0 && !field; }
+};
+
 void LiveTrainer::run() {
 #ifdef __linux__
   tid_ = static_cast<long>(syscall(SYS_gettid));
@@ -226,31 +236,8 @@ void LiveTrainer::run() {
       lk.lock();
       continue;
     }
-    // Take the commands.
-    std::vector<int> drives;
-    drives.swap(drives_);
-    std::optional<engine::Pose> inspect = inspect_;
-    inspect_.reset();
-    auto video = std::move(video_);
-    video_.reset();
-    long budget = steps_;
-    steps_ = 0;
-    w.running = running_ && w.session;
-    if (w.running) {
-      if (speed_ == 0) {
-        budget = -1;
-      } else {
-        budget += credits_;
-        credits_ = 0;
-      }
-    }
-    bool field = wantField_ && w.session &&
-                 (!w.field || w.fieldProbe != w.probe ||
-                  ((w.fieldEpisodes != w.session->episodesDone() ||
-                    w.fieldStates != w.session->agent().distinctObservations()) &&
-                   secondsSince(w.fieldTime) >= live_.qFieldSeconds));
-    bool idle = drives.empty() && !inspect && !video && budget == 0 && !field;
-    if (idle) {
+    Commands c = takeCommands(w);
+    if (c.idle()) {
       // Publish once more when stopping (running off, rate 0), then sleep until a command.
       if (w.rate != 0.0 || w.publishedRunning != w.running) {
         lk.unlock();
@@ -262,42 +249,74 @@ void LiveTrainer::run() {
       continue;
     }
     lk.unlock();
-    if (inspect && w.session) {
-      w.probe = true;
-      w.probePose = *inspect;
-      w.probeCollision = false;
-      w.trail.beginEpisode(engine::Vec2(inspect->x, inspect->y));
-    }
-    for (int a : drives) probeAction(w, a);
-    if (video && w.session) {
-      w.busy = true;
-      publish(w, true);
-      lab::VideoExportResult result;
-      std::string error;
-      if (lab::exportVideo(*w.session, video->second, video->first, result, error)) {
-        w.videoPath = video->first;
-        w.notice = "video written: " + video->first + " (" + std::to_string(result.frames) +
-                   " frames)";
-      } else {
-        w.notice = "video failed: " + error;
-      }
-      w.busy = false;
-      w.needBegin = true;
-    }
-    if (budget != 0 && w.session) trainSome(w, budget);
-    if (field) {
-      auto f = std::make_shared<lab::views::QField>();
-      lab::views::sampleQField(*w.session, live_.field, *f);
-      w.field = std::move(f);
-      ++w.fieldSerial;
-      w.fieldEpisodes = w.session->episodesDone();
-      w.fieldStates = w.session->agent().distinctObservations();
-      w.fieldProbe = w.probe;
-      w.fieldTime = Clock::now();
-    }
-    publish(w, budget >= 0);
+    execute(w, c);
+    publish(w, c.budget >= 0);
     lk.lock();
   }
+}
+
+LiveTrainer::Commands LiveTrainer::takeCommands(Work& w) {
+  Commands c;
+  c.drives.swap(drives_);
+  c.inspect = std::exchange(inspect_, std::nullopt);
+  c.video = std::exchange(video_, std::nullopt);
+  c.budget = std::exchange(steps_, 0L);
+  w.running = running_ && w.session;
+  if (w.running) {
+    if (speed_ == 0) {
+      c.budget = -1;
+    } else {
+      c.budget += std::exchange(credits_, 0L);
+    }
+  }
+  // A new field when asked for one and none fits what is shown, or when learning moved on and
+  // the last one is old enough.
+  c.field = wantField_ && w.session &&
+            (!w.field || w.fieldProbe != w.probe ||
+             ((w.fieldEpisodes != w.session->episodesDone() ||
+               w.fieldStates != w.session->agent().distinctObservations()) &&
+              secondsSince(w.fieldTime) >= live_.qFieldSeconds));
+  return c;
+}
+
+void LiveTrainer::execute(Work& w, Commands& c) {
+  if (c.inspect && w.session) {
+    w.probe = true;
+    w.probePose = *c.inspect;
+    w.probeCollision = false;
+    w.trail.beginEpisode(engine::Vec2(c.inspect->x, c.inspect->y));
+  }
+  for (int a : c.drives) probeAction(w, a);
+  if (c.video && w.session) exportVideo(w, c.video->first, c.video->second);
+  if (c.budget != 0 && w.session) trainSome(w, c.budget);
+  if (c.field) sampleField(w);
+}
+
+void LiveTrainer::exportVideo(Work& w, const std::string& path,
+                              const lab::VideoExportConfig& config) {
+  w.busy = true;
+  publish(w, true);
+  lab::VideoExportResult result;
+  std::string error;
+  if (lab::exportVideo(*w.session, config, path, result, error)) {
+    w.videoPath = path;
+    w.notice = "video written: " + path + " (" + std::to_string(result.frames) + " frames)";
+  } else {
+    w.notice = "video failed: " + error;
+  }
+  w.busy = false;
+  w.needBegin = true;
+}
+
+void LiveTrainer::sampleField(Work& w) {
+  auto f = std::make_shared<lab::views::QField>();
+  lab::views::sampleQField(*w.session, live_.field, *f);
+  w.field = std::move(f);
+  ++w.fieldSerial;
+  w.fieldEpisodes = w.session->episodesDone();
+  w.fieldStates = w.session->agent().distinctObservations();
+  w.fieldProbe = w.probe;
+  w.fieldTime = Clock::now();
 }
 
 void LiveTrainer::rebuild(Work& w) {
@@ -380,12 +399,8 @@ void LiveTrainer::probeAction(Work& w, int action) {
   w.trail.add(engine::Vec2(r.after.x, r.after.y));
 }
 
-void LiveTrainer::publish(Work& w, bool force) {
-  Clock::time_point now = Clock::now();
-  double since = std::chrono::duration<double>(now - w.lastPublish).count();
-  if (!force && since < live_.publishSeconds) return;
-  w.lastPublish = now;
-  double windowSeconds = std::chrono::duration<double>(now - w.rateStart).count();
+void LiveTrainer::measureRate(Work& w, Clock::time_point now) const {
+  const double windowSeconds = std::chrono::duration<double>(now - w.rateStart).count();
   if (!w.running) {
     w.rate = 0.0;
     w.rateStart = now;
@@ -395,7 +410,29 @@ void LiveTrainer::publish(Work& w, bool force) {
     w.rateStart = now;
     w.rateActions = w.actions;
   }
+}
 
+void LiveTrainer::describeSession(const Work& w, LiveSnapshot& s) {
+  const lab::Session& ses = *w.session;
+  s.method = ses.config().agent.method;
+  s.episodes = ses.episodesDone();
+  s.statesSeen = ses.agent().distinctObservations();
+  s.epsilon = ses.agent().epsilon();
+  s.schema = ses.observer().schema();
+  lab::views::captureScene(ses, w.probe ? w.probePose : ses.pose(), s.scene);
+  ses.agent().qValues(s.scene.observation, s.q.data());
+  s.known = ses.agent().known(s.scene.observation);
+  s.greedyAction = 0;
+  for (int a = 1; a < engine::kNumActions; ++a)
+    if (s.q[static_cast<size_t>(a)] > s.q[static_cast<size_t>(s.greedyAction)]) s.greedyAction = a;
+}
+
+void LiveTrainer::publish(Work& w, bool force) {
+  const Clock::time_point now = Clock::now();
+  const double since = std::chrono::duration<double>(now - w.lastPublish).count();
+  if (!force && since < live_.publishSeconds) return;
+  w.lastPublish = now;
+  measureRate(w, now);
   w.publishedRunning = w.running;
   LiveSnapshot s;
   s.ready = w.session != nullptr;
@@ -416,21 +453,7 @@ void LiveTrainer::publish(Work& w, bool force) {
   s.videoPath = w.videoPath;
   s.repr = w.config.repr;
   s.generation = w.generation;
-  if (w.session) {
-    const lab::Session& ses = *w.session;
-    s.method = ses.config().agent.method;
-    s.episodes = ses.episodesDone();
-    s.statesSeen = ses.agent().distinctObservations();
-    s.epsilon = ses.agent().epsilon();
-    s.schema = ses.observer().schema();
-    lab::views::captureScene(ses, w.probe ? w.probePose : ses.pose(), s.scene);
-    ses.agent().qValues(s.scene.observation, s.q.data());
-    s.known = ses.agent().known(s.scene.observation);
-    s.greedyAction = 0;
-    for (int a = 1; a < engine::kNumActions; ++a)
-      if (s.q[static_cast<size_t>(a)] > s.q[static_cast<size_t>(s.greedyAction)])
-        s.greedyAction = a;
-  }
+  if (w.session) describeSession(w, s);
   // Publishing swaps a pointer; the replaced snapshot is freed after unlocking (old outlives lk).
   auto next = std::make_shared<LiveSnapshot>(std::move(s));
   std::shared_ptr<const LiveSnapshot> old;

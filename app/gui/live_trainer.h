@@ -6,6 +6,7 @@
 
 #include <array>
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <memory>
@@ -120,10 +121,18 @@ class LiveTrainer {
 
  private:
   struct Work;
+  struct Commands;
+  using Clock = std::chrono::steady_clock;
   void run();
+  Commands takeCommands(Work& w);
+  void execute(Work& w, Commands& c);
   void rebuild(Work& w);
   void trainSome(Work& w, long budget);
   void probeAction(Work& w, int action);
+  void exportVideo(Work& w, const std::string& path, const lab::VideoExportConfig& config);
+  void sampleField(Work& w);
+  void measureRate(Work& w, Clock::time_point now) const;
+  static void describeSession(const Work& w, LiveSnapshot& s);
   void publish(Work& w, bool force);
 
   LiveConfig live_;

@@ -195,12 +195,14 @@ TEST_F(LiveTest, TheQFieldIsDrawnOnlyWhenItChangesWhileTheRobotMoves) {
   const MapViewport& vp = g.app().viewport(0);
   const long base = vp.baseRenders(), overlay = vp.overlayRenders();
   const uint64_t field = g.app().live().fieldSerial;
-  // About a second of frames at full training speed: the robot is redrawn many times, the
-  // map and the Q field only when a new field arrives (at most every LiveConfig::qFieldSeconds).
-  g.waitFor([&] { return vp.overlayRenders() >= overlay + 20; }, 10.0);
-  EXPECT_GE(vp.overlayRenders(), overlay + 20);
-  EXPECT_LE(vp.baseRenders() - base,
-            static_cast<long>(g.app().live().fieldSerial - field) + 1);
+  // Frames at full training speed: the robot is redrawn many times (each time it moved, at most
+  // MapPane's redraw rate), the map and the Q field only when a new field arrives (at most every
+  // LiveConfig::qFieldSeconds). On a loaded machine the worker moves the robot less often: the
+  // wait ends as soon as it has moved 20 times.
+  g.waitFor([&] { return vp.overlayRenders() >= overlay + 20; }, 30.0);
+  EXPECT_GE(vp.overlayRenders(), overlay + 20) << "episode " << g.app().live().episodes;
+  EXPECT_LE(vp.baseRenders() - base, static_cast<long>(g.app().live().fieldSerial - field) + 1)
+      << "overlay renders " << vp.overlayRenders() - overlay;
   // What the overlay redraw copied and blended is a part of the picture, not all of it.
   const engine::LayerCompositor& c = vp.compositor();
   EXPECT_GT(c.lastBlended(), 0);
