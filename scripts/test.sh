@@ -1,18 +1,46 @@
 #!/usr/bin/env bash
-# Installs dependencies, builds with warnings as errors, runs the whole test suite, then runs the
-# tests again under AddressSanitizer + UndefinedBehaviorSanitizer (long learning runs excluded).
+# The test command: installs the dependencies, builds with warnings as errors and runs every test,
+# then builds again with AddressSanitizer + UndefinedBehaviorSanitizer and runs the tests there
+# (long learning runs excluded), then runs each extra check in scripts/ci/ (in name order).
+# Prints the time of every step at the end.
+#   RLPR_SKIP_ASAN=1      leave the sanitizer pass out
+#   RLPR_CI_SKIP=REGEX    leave out the extra checks whose name matches (e.g. 'slurm|fuzz')
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/setup.sh
-bash scripts/check_layers.sh
 jobs=$(nproc)
-cmake --preset ci >/dev/null
-cmake --build --preset ci -j "$jobs"
-ctest --preset ci -j "$jobs"
+times=()
+report() {
+  [ ${#times[@]} -eq 0 ] && return
+  echo "step times:"
+  printf '%s\n' "${times[@]}"
+}
+trap report EXIT
+step() {
+  local name=$1 start=$SECONDS
+  shift
+  echo "== $name"
+  "$@"
+  times+=("$(printf '  %-24s %5d s' "$name" $((SECONDS - start)))")
+}
+build() { cmake --preset "$1" >/dev/null && cmake --build --preset "$1" -j "$jobs"; }
+
+step setup bash scripts/setup.sh
+step layers bash scripts/check_layers.sh
+step build-ci build ci
+step test-ci ctest --preset ci -j "$jobs"
 if [ "${RLPR_SKIP_ASAN:-0}" != "1" ]; then
-  cmake --preset asan >/dev/null
-  cmake --build --preset asan -j "$jobs"
-  # Every suite runs here, the GL and GUI ones included (the preset sets detect_leaks=0 for
-  # Mesa's allocations); RLPR_ASAN_EXCLUDE=REGEX leaves suites out by hand.
-  ctest --preset asan -j "$jobs" ${RLPR_ASAN_EXCLUDE:+-E "$RLPR_ASAN_EXCLUDE"}
+  step build-asan build asan
+  # Every suite runs here, the GL and GUI ones included; RLPR_ASAN_EXCLUDE=REGEX leaves suites
+  # out by hand.
+  step test-asan ctest --preset asan -j "$jobs" ${RLPR_ASAN_EXCLUDE:+-E "$RLPR_ASAN_EXCLUDE"}
 fi
+# Extra checks: each script builds only the targets it runs (the ci tree is built already).
+for check in scripts/ci/*.sh; do
+  [ -e "$check" ] || continue
+  name=$(basename "$check" .sh)
+  if [ -n "${RLPR_CI_SKIP:-}" ] && [[ "$name" =~ $RLPR_CI_SKIP ]]; then
+    echo "== $name (skipped: RLPR_CI_SKIP)"
+    continue
+  fi
+  step "$name" bash "$check"
+done
