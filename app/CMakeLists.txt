@@ -16,6 +16,7 @@ set(LAB_SOURCES
   app/lab/session.cpp
   app/lab/sha256.cpp
   app/lab/stats.cpp
+  app/lab/trace.cpp
   app/lab/training.cpp
   app/lab/transfer.cpp
   app/lab/video_export.cpp

@@ -11,6 +11,7 @@
 #include "app/cli/common.h"
 #include "app/cli/progress.h"
 #include "app/lab/eval_json.h"
+#include "app/lab/trace.h"
 #include "app/lab/training.h"
 #include "app/lab/transfer.h"
 #include "engine/map/atomic_file.h"
@@ -161,8 +162,35 @@ void runTrain(const ConfigFlags& flags, std::string out, int runs, int threads, 
   }
 }
 
+// Shares of a trace's decision counts as JSON (each field over the decisions).
+nlohmann::ordered_json traceJson(const lab::TraceCounts& c) {
+  auto share = [&](long k) { return lab::share(k, c.decisions); };
+  nlohmann::ordered_json j;
+  j["decisions"] = c.decisions;
+  j["turn_share"] = share(c.turns);
+  j["unseen_share"] = share(c.unseen);
+  j["rare_share"] = share(c.rare);
+  j["tie_share"] = share(c.ties);
+  j["open_share"] = share(c.open);
+  j["open_turn_share"] = lab::share(c.openTurns, c.open);
+  j["task_override_share"] = share(c.taskOverrides);
+  j["revisit_share"] = share(c.revisits);
+  return j;
+}
+
+void printTrace(const char* what, const lab::TraceCounts& c) {
+  auto pct = [&](long k) { return 100.0 * lab::share(k, c.decisions); };
+  std::printf("  %s: %ld decisions; turns %.1f %%, unseen %.1f %%, visited < %llu times %.1f %%, "
+              "ties %.1f %%, open (no wall within d_near) %.1f %% (turning there %.1f %%), task "
+              "part overrides structure %.1f %%, revisits %.1f %%\n",
+              what, c.decisions, pct(c.turns), pct(c.unseen),
+              static_cast<unsigned long long>(lab::kRareVisits), pct(c.rare), pct(c.ties),
+              pct(c.open), 100.0 * lab::share(c.openTurns, c.open), pct(c.taskOverrides),
+              pct(c.revisits));
+}
+
 void runEval(const std::string& runDir, const std::string& mapPath, int starts, long long seed,
-             bool json, bool quiet) {
+             bool json, bool quiet, const std::string& tracePath) {
   lab::LoadedRun run;
   std::string error;
   if (!lab::loadRunFolder(runDir, run, error)) fail(error);
@@ -175,13 +203,26 @@ void runEval(const std::string& runDir, const std::string& mapPath, int starts, 
   auto session = lab::Session::create(map, c, error);
   if (!session) fail(error);
   session->setAgent(std::move(run.agent));
-  lab::EvalRecord e = session->evaluate(session->testStarts());
+  std::ostringstream csv;
+  lab::Tracer tracer(*session, &csv);
+  lab::EvalRecord e = session->evaluate(session->testStarts(), {},
+                                        tracePath.empty() ? lab::EvalStepFn{} : tracer.callback());
+  if (!tracePath.empty() && !engine::writeFileAtomic(tracePath, csv.str(), error)) fail(error);
+  const lab::TraceSummary& t = tracer.summary();
   if (json) {
     nlohmann::ordered_json j;
     j["run"] = runDir;
     j["map"] = c.map;
     j["starts"] = c.eval.starts;
     j.update(lab::evalJson(e));
+    if (!tracePath.empty()) {
+      j["trace"]["file"] = tracePath;
+      j["trace"]["all"] = traceJson(t.all);
+      j["trace"]["successful"] = traceJson(t.successful);
+      for (double q : {0.25, 0.5, 0.75, 0.9})
+        j["trace"]["path_ratio_quantiles"][std::to_string(q).substr(0, 4)] =
+            lab::quantile(t.pathRatios, q);
+    }
     std::printf("%s\n", j.dump(2).c_str());
   } else if (!quiet) {
     std::string quality = "no successful episode";
@@ -197,6 +238,15 @@ void runEval(const std::string& runDir, const std::string& mapPath, int starts, 
     std::printf("%s on %s, %d test starts: success %.1f %% (%d), collisions %.1f %%, %s\n",
                 runDir.c_str(), c.map.c_str(), c.eval.starts, 100.0 * e.successRate, e.successes,
                 100.0 * e.collisionRate, quality.c_str());
+    if (!tracePath.empty()) {
+      std::printf("trace (%s):\n", tracePath.c_str());
+      printTrace("all episodes", t.all);
+      printTrace("successful episodes", t.successful);
+      std::printf("  path ratio of the successful episodes: quartiles %.2f, %.2f, %.2f; 90 %% "
+                  "below %.2f\n",
+                  lab::quantile(t.pathRatios, 0.25), lab::quantile(t.pathRatios, 0.5),
+                  lab::quantile(t.pathRatios, 0.75), lab::quantile(t.pathRatios, 0.9));
+    }
   }
 }
 
@@ -230,6 +280,7 @@ void addTrainCommands(CLI::App& app) {
   auto seed = std::make_shared<long long>(-1);
   auto json = std::make_shared<bool>(false);
   auto equiet = std::make_shared<bool>(false);
+  auto trace = std::make_shared<std::string>();
   CLI::App* eval = app.add_subcommand("eval", "evaluate a learned table greedily (also on another map)");
   eval->add_option("--run", *run, "run folder")->required();
   eval->add_option("--map", *map, "evaluate on this map instead (transfer without learning)");
@@ -238,7 +289,10 @@ void addTrainCommands(CLI::App& app) {
   eval->add_option("--seed", *seed, "seed of the test starts (default: the run's)");
   eval->add_flag("--json", *json, "print JSON");
   eval->add_flag("--quiet", *equiet, "print nothing but errors");
-  eval->callback([=] { runEval(*run, *map, *starts, *seed, *json, *equiet); });
+  eval->add_option("--trace", *trace,
+                   "write one CSV row per greedy decision (pose, action, Q, task and structure "
+                   "part, visits) and print where the decisions go");
+  eval->callback([=] { runEval(*run, *map, *starts, *seed, *json, *equiet, *trace); });
 }
 
 }  // namespace cli

@@ -224,8 +224,8 @@ double Session::shortestPathToGoal(const engine::Pose& start) const {
   return paths_->toGoal(engine::Vec2(start.x, start.y));
 }
 
-EvalRecord Session::evaluate(const std::vector<engine::Pose>& starts,
-                             const PolicyFn& policy) const {
+EvalRecord Session::evaluate(const std::vector<engine::Pose>& starts, const PolicyFn& policy,
+                             const EvalStepFn& onStep) const {
   // A separate world so evaluation never disturbs a running episode.
   engine::World world(map_, config_.motion);
   engine::Episode episode(world, config_.episode);
@@ -244,9 +244,28 @@ EvalRecord Session::evaluate(const std::vector<engine::Pose>& starts,
     double travelled = 0.0;
     for (;;) {
       const int action = policy ? policy(obs, rng) : agent_->greedyAction(obs, rng);
+      EvalStep traced;
+      rl::Observation decidedIn;
+      if (onStep) {
+        decidedIn = obs;
+        traced.before = world.pose();
+        traced.step = episode.steps();
+      }
       Decision d = decide(action, rng, world, episode, percept, rp, obs);
       travelled += d.travelled;
       const engine::EpisodeStep& st = d.last;
+      if (onStep) {
+        traced.start = i;
+        traced.after = world.pose();
+        traced.observation = &decidedIn;
+        traced.action = action;
+        traced.duration = d.duration;
+        traced.travelled = d.travelled;
+        traced.goal = st.goal;
+        traced.collision = st.collision && st.done;
+        traced.timeout = st.timeout && !st.goal && !st.collision;
+        onStep(traced);
+      }
       if (!st.done) continue;
       if (st.goal) {
         ++e.successes;

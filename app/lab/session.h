@@ -55,6 +55,23 @@ struct EvalRecord {
 /// A policy on observations (no learning): observation, generator -> action.
 using PolicyFn = std::function<int(const rl::Observation&, std::mt19937_64&)>;
 
+/// One decision of an evaluation episode as it happened (for traces: `eval --trace`).
+struct EvalStep {
+  size_t start = 0;                          ///< index into the evaluated starts
+  int step = 0;                              ///< actions taken in the episode before it
+  engine::Pose before, after;                ///< robot pose before and after the decision
+  const rl::Observation* observation = nullptr;  ///< the observation it was decided in
+  int action = 0;                            ///< the action chosen (0 forward, 1 left, 2 right)
+  int duration = 1;                          ///< primitive actions it lasted
+  double travelled = 0.0;                    ///< path of the robot centre, metres
+  bool goal = false;                         ///< the episode reached the goal with it
+  bool collision = false;                    ///< the episode ended in a collision with it
+  bool timeout = false;                      ///< the episode hit the step cap with it
+};
+
+/// Called after every decision of an evaluation.
+using EvalStepFn = std::function<void(const EvalStep&)>;
+
 /// The outcome of one action, for step-wise drivers (GUI, video, simulate).
 struct StepInfo {
   engine::Pose before, after;
@@ -98,8 +115,10 @@ class Session {
   /// Runs one learning episode from a random start (ε-greedy, learning on).
   EpisodeRecord trainEpisode();
   /// Evaluation without learning from the given starts, deterministic per start: the agent's
-  /// greedy policy, or `policy` when one is given (e.g. a transferred structure policy).
-  EvalRecord evaluate(const std::vector<engine::Pose>& starts, const PolicyFn& policy = {}) const;
+  /// greedy policy, or `policy` when one is given (e.g. a transferred structure policy);
+  /// `onStep`, when given, sees every decision (it does not change the episodes).
+  EvalRecord evaluate(const std::vector<engine::Pose>& starts, const PolicyFn& policy = {},
+                      const EvalStepFn& onStep = {}) const;
   /// Shortest collision-free path length (m) from a pose's position into a goal (infinity if
   /// none); the yardstick of EvalRecord::meanPathRatio.
   double shortestPathToGoal(const engine::Pose& start) const;

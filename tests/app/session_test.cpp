@@ -1,8 +1,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "app/lab/session.h"
+#include "app/lab/trace.h"
 #include "app/lab/training.h"
 #include "engine/map/free_space.h"
 #include "engine/sim/sensors.h"
@@ -340,4 +344,98 @@ TEST(Session, ObservationCensusIsRepeatableAndGrowsWithHeadings) {
   EXPECT_GE(c.distinctTask, a.distinctTask);
   EXPECT_FALSE(lab::observationCensus(*s, 0.0, 12, a, error));
   EXPECT_EQ(error, "census: cell must be > 0 m and headings >= 1");
+}
+
+TEST(Session, EvalStepsSeeEveryDecisionAndChangeNothing) {
+  engine::Map map = smallRoom();
+  std::string error;
+  auto s = lab::Session::create(map, smallConfig(), error);
+  ASSERT_TRUE(s) << error;
+  for (int i = 0; i < 60; ++i) s->trainEpisode();
+  const lab::EvalRecord plain = s->evaluate(s->testStarts());
+  std::vector<lab::EvalStep> steps;
+  std::vector<rl::Observation> seen;
+  const lab::EvalRecord traced = s->evaluate(s->testStarts(), {}, [&](const lab::EvalStep& st) {
+    steps.push_back(st);
+    seen.push_back(*st.observation);
+  });
+  EXPECT_EQ(traced.successRate, plain.successRate);
+  EXPECT_EQ(traced.meanSteps, plain.meanSteps);
+  EXPECT_EQ(traced.meanPathRatio, plain.meanPathRatio);
+  // Per start: the decisions follow each other (step counts, poses) and exactly the last one
+  // ends the episode; the ends add up to the record's rates.
+  int goals = 0, collisions = 0, ends = 0;
+  for (size_t k = 0; k < steps.size(); ++k) {
+    const lab::EvalStep& st = steps[k];
+    const bool end = st.goal || st.collision || st.timeout;
+    ends += end;
+    goals += st.goal;
+    collisions += st.collision;
+    if (st.step == 0) {
+      EXPECT_EQ(st.before.x, s->testStarts()[st.start].x);
+      EXPECT_EQ(seen[k].n, s->agent().schema().names.size());
+    }
+    if (!end) {
+      ASSERT_LT(k + 1, steps.size());
+      EXPECT_EQ(steps[k + 1].start, st.start);
+      EXPECT_EQ(steps[k + 1].step, st.step + st.duration);
+      EXPECT_EQ(steps[k + 1].before.x, st.after.x);
+    } else if (k + 1 < steps.size()) {
+      EXPECT_EQ(steps[k + 1].start, st.start + 1);
+      EXPECT_EQ(steps[k + 1].step, 0);
+    }
+  }
+  const double n = static_cast<double>(s->testStarts().size());
+  EXPECT_EQ(ends, static_cast<int>(n));
+  EXPECT_EQ(goals, static_cast<int>(std::lround(plain.successRate * n)));
+  EXPECT_EQ(collisions, static_cast<int>(std::lround(plain.collisionRate * n)));
+}
+
+TEST(Tracer, CountsAndRowsMatchTheEvaluation) {
+  engine::Map map = smallRoom();
+  std::string error;
+  auto s = lab::Session::create(map, smallConfig(), error);
+  ASSERT_TRUE(s) << error;
+  for (int i = 0; i < 60; ++i) s->trainEpisode();
+  std::ostringstream csv;
+  lab::Tracer tracer(*s, &csv);
+  const lab::EvalRecord e = s->evaluate(s->testStarts(), {}, tracer.callback());
+  const lab::TraceSummary& t = tracer.summary();
+  EXPECT_EQ(t.episodes, static_cast<int>(s->testStarts().size()));
+  EXPECT_EQ(t.successes, static_cast<int>(std::lround(e.successRate * t.episodes)));
+  // One row per decision after the header; the action column agrees with the turn count.
+  std::istringstream in(csv.str());
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line.rfind("start,step,x,y,theta_deg,action,", 0), 0u);
+  long rows = 0, turns = 0, unseen = 0;
+  while (std::getline(in, line)) {
+    ++rows;
+    std::vector<std::string> f;
+    std::stringstream ls(line);
+    for (std::string x; std::getline(ls, x, ',');) f.push_back(x);
+    ASSERT_GE(f.size(), 18u) << line;
+    turns += f[5] != "0";
+    unseen += f[14] == "0";
+  }
+  EXPECT_EQ(rows, t.all.decisions);
+  EXPECT_EQ(turns, t.all.turns);
+  EXPECT_EQ(unseen, t.all.unseen);
+  EXPECT_GT(t.all.decisions, t.all.turns);
+  EXPECT_LE(t.successful.decisions, t.all.decisions);
+  EXPECT_LE(t.all.openTurns, t.all.open);
+  // Revisits: a decision in a cell already used in the episode; the first decision never is.
+  EXPECT_LT(t.all.revisits, t.all.decisions - t.episodes + 1);
+  // The per-episode ratios are the ones the record averages.
+  ASSERT_FALSE(t.pathRatios.empty());
+  double sum = 0.0;
+  for (double r : t.pathRatios) sum += r;
+  EXPECT_NEAR(sum / static_cast<double>(t.pathRatios.size()), e.meanPathRatio, 1e-9);
+}
+
+TEST(Tracer, QuantileInterpolatesBetweenOrderStatistics) {
+  EXPECT_EQ(lab::quantile({}, 0.5), 0.0);
+  EXPECT_EQ(lab::quantile({3.0, 1.0, 2.0}, 0.5), 2.0);
+  EXPECT_EQ(lab::quantile({2.0, 1.0}, 0.25), 1.25);
+  EXPECT_EQ(lab::quantile({2.0, 1.0}, 1.0), 2.0);
 }
