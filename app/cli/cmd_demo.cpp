@@ -8,11 +8,15 @@
 #include "app/cli/commands.h"
 #include "app/cli/common.h"
 #include "app/lab/training.h"
+#include "app/lab/video_export.h"
 
 namespace fs = std::filesystem;
 
 namespace cli {
 namespace {
+
+// Longest demo video, seconds: the episodes of the greedy policy are cut to fit.
+constexpr double kDemoVideoSeconds = 60.0;
 
 // Runs one subcommand line through a fresh parser with every command registered.
 void runLine(const std::vector<std::string>& args) {
@@ -73,8 +77,17 @@ void runDemo(const std::string& mapPath, const std::string& out, int episodes, l
   runLine({"render", "--run", run, "--views", "map,q", "--out", (dir / "q-field.png").string()});
   runLine({"render", "--run", run, "--views", "map,decision", "--out",
            (dir / "decision-states.png").string()});
-  runLine({"video", "--run", run, "--episodes", std::to_string(videoEpisodes), "--out",
-           (dir / "greedy-episodes.mp4").string()});
+  // The video stays within kDemoVideoSeconds: longer episodes are cut, and the frame says so.
+  lab::VideoExportConfig videoConfig;
+  videoConfig.episodes = videoEpisodes;
+  std::vector<std::string> video = {"video", "--run", run, "--episodes",
+                                    std::to_string(videoEpisodes), "--out",
+                                    (dir / "greedy-episodes.mp4").string()};
+  if (const int cut = lab::maxActionsWithin(videoConfig, kDemoVideoSeconds); cut > 0) {
+    video.push_back("--max-steps");
+    video.push_back(std::to_string(cut));
+  }
+  runLine(video);
   std::printf(
       "\ndemo done. In %s/:\n"
       "  le-rlpr-tstc/          run folder (config.json, episodes.csv, eval.csv, agent.bin, ...)\n"
@@ -82,7 +95,7 @@ void runDemo(const std::string& mapPath, const std::string& out, int episodes, l
       "  le-rlpr-explained.png  the RLPR regions and colour views at one pose\n"
       "  q-field.png            the learned Q-values projected onto the map\n"
       "  decision-states.png    decision / non-decision states\n"
-      "  greedy-episodes.mp4    %d greedy episodes of the learned policy\n",
+      "  greedy-episodes.mp4    %d greedy episodes of the learned policy (at most 60 s)\n",
       out.c_str(), videoEpisodes);
 }
 

@@ -60,7 +60,7 @@ void prepareOutput(const std::string& path) {
 
 // A session for a run folder (config + agent), optionally on another map, or a fresh one.
 std::unique_ptr<lab::Session> openSession(const std::string& runDir, const std::string& mapPath,
-                                          const uint64_t* seed, int maxSteps = 0) {
+                                          const uint64_t* seed) {
   lab::TrainConfig config;
   std::unique_ptr<rl::Agent> agent;
   std::string error;
@@ -82,7 +82,6 @@ std::unique_ptr<lab::Session> openSession(const std::string& runDir, const std::
     haveMap = false;
   }
   if (seed) config.seed = *seed;
-  if (maxSteps > 0) config.episode.maxSteps = maxSteps;
   if (!haveMap && !lab::loadConfigMap(config.map, map, error)) fail(error);
   auto session = lab::Session::create(map, config, error);
   if (!session) fail(error);
@@ -324,26 +323,38 @@ void runVideo(const VideoFlags& f) {
   vc.fps = f.fps;
   vc.framesPerAction = f.framesPerAction;
   vc.titleSeconds = f.titleSeconds;
+  vc.maxActions = f.maxSteps;
   vc.style.scale = f.picture.scale;
-  auto session = openSession(f.run, f.map, f.seedGiven ? &f.seed : nullptr, f.maxSteps);
+  auto session = openSession(f.run, f.map, f.seedGiven ? &f.seed : nullptr);
   prepareOutput(f.picture.out);
   lab::VideoExportResult result;
   auto progress = [&](const lab::VideoEpisode& e) {
     if (f.picture.quiet) return;
     std::printf("episode %d (test start %d): %s after %d actions\n",
                 static_cast<int>(result.episodes.size()), e.start + 1,
-                e.success ? "goal" : e.collision ? "collision" : "step cap", e.actions);
+                e.success     ? "goal"
+                : e.collision ? "collision"
+                : e.cut       ? "cut"
+                              : "step cap",
+                e.actions);
     std::fflush(stdout);
   };
   if (!lab::exportVideo(*session, vc, f.picture.out, result, error, progress)) fail(error);
   if (!f.picture.quiet) {
-    int goals = 0;
-    for (const auto& e : result.episodes) goals += e.success ? 1 : 0;
+    int goals = 0, cut = 0;
+    for (const auto& e : result.episodes) {
+      goals += e.success ? 1 : 0;
+      cut += e.cut ? 1 : 0;
+    }
+    std::string cutText;
+    if (cut > 0)
+      cutText = ", " + std::to_string(cut) + " cut at " + std::to_string(vc.maxActions) +
+                " actions";
     std::printf("wrote %s (%dx%d, %d frames, %.1f s at %d fps; %d of %zu episodes reached the "
-                "goal; %.1f frames/s)\n",
+                "goal%s; %.1f frames/s)\n",
                 f.picture.out.c_str(), vc.width, vc.height, result.frames,
                 static_cast<double>(result.frames) / vc.fps, vc.fps, goals,
-                result.episodes.size(),
+                result.episodes.size(), cutText.c_str(),
                 result.seconds > 0 ? result.frames / result.seconds : 0.0);
   }
 }
@@ -425,7 +436,9 @@ void addRenderCommands(CLI::App& app) {
                     "title card before each episode, seconds (default 1); grid views: how long "
                     "the first and last pictures are held")
       ->check(CLI::Range(0.0, 60.0));
-  video->add_option("--max-steps", v->maxSteps, "step cap of each episode (default: the run's)")
+  video->add_option("--max-steps", v->maxSteps,
+                    "cut each episode after N actions, saying so in the frame (default: no cut); "
+                    "grid views: the step cap of each episode")
       ->check(CLI::Range(1, 1000000));
   video->add_option("--views", v->views, viewHelp() + " (default map,robot,perception,rlpr)");
   video->add_option("--heading", v->heading, "Q field heading in degrees, or 'best'");

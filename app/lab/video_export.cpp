@@ -30,6 +30,29 @@ int resultFrameCount(const VideoExportConfig& c) {
   return std::max(1, static_cast<int>(std::lround(c.resultSeconds * c.fps)));
 }
 
+std::vector<std::string> outcomeCard(const VideoEpisode& ep, int index,
+                                     const VideoExportConfig& c) {
+  const std::string outcome = ep.success     ? "goal reached"
+                              : ep.collision ? "collision"
+                              : ep.cut       ? "cut"
+                                             : "step cap reached";
+  std::vector<std::string> lines = {
+      outcome + " after " + std::to_string(ep.actions) + " actions",
+      "episode " + std::to_string(index + 1) + " of " + std::to_string(c.episodes)};
+  // A cut episode was still running: say so, so that nobody takes it for where the policy ends.
+  if (ep.cut)
+    lines.insert(lines.begin() + 1, "still running: the video shows at most " +
+                                        std::to_string(c.maxActions) + " actions per episode");
+  return lines;
+}
+
+int maxActionsWithin(const VideoExportConfig& c, double seconds) {
+  if (c.episodes < 1 || c.framesPerAction < 1) return 0;
+  const long frames = static_cast<long>(std::floor(seconds * c.fps + 1e-9));
+  const long perEpisode = frames / c.episodes - titleFrameCount(c) - resultFrameCount(c);
+  return perEpisode < c.framesPerAction ? 0 : static_cast<int>(perEpisode / c.framesPerAction);
+}
+
 namespace {
 
 // H.264 encoding on a worker thread: the next frame renders while the last one encodes. At most
@@ -272,17 +295,13 @@ bool exportVideo(Session& session, const VideoExportConfig& config, const std::s
           return false;
       }
       ex.trail.add(Vec2(info.after.x, info.after.y));
-    } while (session.inEpisode());
+    } while (session.inEpisode() && (config.maxActions <= 0 || ep.actions < config.maxActions));
     ep.success = info.goal;
     ep.collision = info.collision;
     ep.timeout = info.timeout && !info.goal && !info.collision;
+    ep.cut = session.inEpisode();
 
-    std::string outcome = ep.success     ? "goal reached"
-                          : ep.collision ? "collision"
-                                         : "step cap reached";
-    std::vector<std::string> end = {
-        outcome + " after " + std::to_string(ep.actions) + " actions",
-        "episode " + std::to_string(e + 1) + " of " + std::to_string(config.episodes)};
+    const std::vector<std::string> end = outcomeCard(ep, e, config);
     Color endAccent = ep.success     ? Color::hex(0x2CA02C)
                       : ep.collision ? Color::hex(0xD62728)
                                      : Color::hex(0x6E6E6E);

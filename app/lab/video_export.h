@@ -22,6 +22,7 @@ struct VideoExportConfig {
   int framesPerAction = 4;     ///< frames per action (simulation time, not wall time)
   double titleSeconds = 1.0;   ///< title card before each episode
   double resultSeconds = 1.0;  ///< the last frame held with the outcome after each episode
+  int maxActions = 0;          ///< cut each episode after this many actions (0: never)
   int width = 1280;            ///< frame width, pixels (even)
   int height = 720;            ///< frame height, pixels (even)
   views::ViewSet views = {true, true, true, true, false, false, true};
@@ -39,6 +40,7 @@ struct VideoEpisode {
   bool success = false;
   bool collision = false;
   bool timeout = false;
+  bool cut = false;            ///< stopped by maxActions while still running
 };
 
 /// What exportVideo wrote.
@@ -54,6 +56,15 @@ struct VideoExportResult {
 int titleFrameCount(const VideoExportConfig& config);
 /// Outcome-hold frames of a config (round(resultSeconds * fps)).
 int resultFrameCount(const VideoExportConfig& config);
+
+/// The lines of the card shown after episode `index` (0-based): the outcome and its length,
+/// for a cut episode that it was still running and the cut.
+std::vector<std::string> outcomeCard(const VideoEpisode& episode, int index,
+                                     const VideoExportConfig& config);
+
+/// The largest maxActions with which config.episodes episodes fit into `seconds` of video (title
+/// cards and outcome holds included); 0 if not even one action per episode fits.
+int maxActionsWithin(const VideoExportConfig& config, double seconds);
 
 /// Called after each episode with its record (for progress output).
 using VideoProgressFn = std::function<void(const VideoEpisode&)>;

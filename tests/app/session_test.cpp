@@ -430,7 +430,8 @@ TEST(Tracer, CountsAndRowsMatchTheEvaluation) {
   ASSERT_FALSE(t.pathRatios.empty());
   double sum = 0.0;
   for (double r : t.pathRatios) sum += r;
-  EXPECT_NEAR(sum / static_cast<double>(t.pathRatios.size()), e.meanPathRatio, 1e-9);
+  ASSERT_TRUE(e.meanPathRatio.has_value());
+  EXPECT_NEAR(sum / static_cast<double>(t.pathRatios.size()), *e.meanPathRatio, 1e-9);
 }
 
 TEST(Tracer, QuantileInterpolatesBetweenOrderStatistics) {

@@ -103,6 +103,55 @@ TEST(VideoExport, FramesFollowSimulationTime) {
     EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();
 }
 
+TEST(VideoExport, MaxActionsCutsLongEpisodesAndSaysSo) {
+  TrainConfig config = views::test::testConfig();
+  config.episode.maxSteps = 30;
+  std::vector<int> full = replayActions(config, 2);
+  auto session = views::test::makeSession(config);
+  views::test::fillAgentByHand(*session);
+  VideoExportConfig vc;
+  vc.episodes = 2;
+  vc.fps = 10;
+  vc.framesPerAction = 2;
+  vc.titleSeconds = 0.2;
+  vc.resultSeconds = 0.2;
+  vc.width = 160;
+  vc.height = 96;
+  vc.style.scale = 0.25f;
+  vc.maxActions = 4;
+  ASSERT_GT(full[0], vc.maxActions);  // the test needs at least one episode longer than the cut
+  fs::path out = fs::path(RLPR_BINARY_DIR) / "test-output" / "views" / "cut.mp4";
+  fs::create_directories(out.parent_path());
+  VideoExportResult result;
+  std::string error;
+  ASSERT_TRUE(exportVideo(*session, vc, out.string(), result, error)) << error;
+  ASSERT_EQ(result.episodes.size(), 2u);
+  int expected = 0;
+  for (size_t e = 0; e < 2; ++e) {
+    const VideoEpisode& ep = result.episodes[e];
+    EXPECT_EQ(ep.actions, std::min(full[e], vc.maxActions));
+    EXPECT_EQ(ep.cut, full[e] > vc.maxActions);
+    expected += result.titleFrames + vc.framesPerAction * ep.actions + result.resultFrames;
+  }
+  EXPECT_EQ(result.frames, expected);
+  const std::vector<std::string> card = outcomeCard(result.episodes[0], 0, vc);
+  ASSERT_EQ(card.size(), 3u);
+  EXPECT_EQ(card[0], "cut after 4 actions");
+  EXPECT_EQ(card[1], "still running: the video shows at most 4 actions per episode");
+  EXPECT_EQ(card[2], "episode 1 of 2");
+}
+
+TEST(VideoExport, MaxActionsWithinFitsTheEpisodesIntoTheDuration) {
+  VideoExportConfig vc;  // 30 frames/s, 4 frames per action, 1 s title and outcome per episode
+  vc.episodes = 3;
+  // 60 s = 1800 frames = 3 x (30 + 4 x 135 + 30).
+  EXPECT_EQ(maxActionsWithin(vc, 60.0), 135);
+  EXPECT_EQ(maxActionsWithin(vc, 59.9), 134);
+  EXPECT_EQ(maxActionsWithin(vc, 6.0), 0);  // the cards alone fill 6 s
+  vc.episodes = 1;
+  EXPECT_EQ(maxActionsWithin(vc, 10.0), 60);
+}
+
 TEST(VideoExport, RejectsOddSizesAndEmptyRequests) {
   auto session = views::test::makeSession();
   VideoExportConfig vc;
