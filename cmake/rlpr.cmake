@@ -8,6 +8,16 @@ if(RLPR_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+if(RLPR_SANITIZE_THREAD)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+endif()
+if(RLPR_FUZZ)
+  # Coverage instrumentation for libFuzzer in every library; the fuzz targets link the runtime.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # rlpr_library(NAME SOURCES ... DEPS ...): a static library with the repo root on the include path.
 function(rlpr_library name)
@@ -15,6 +25,22 @@ function(rlpr_library name)
   add_library(${name} STATIC ${ARG_SOURCES})
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(${name} PUBLIC ${ARG_DEPS} PRIVATE rlpr_warnings)
+endfunction()
+
+# Per-test CTest TIMEOUT (seconds) by label, scaled for the sanitizer builds (slower by 2-15x):
+# a hang fails its test instead of stalling CI. Not a speed check: the limits are far above the
+# times the tests take.
+set(RLPR_TEST_TIMEOUT_SCALE 1 CACHE STRING "Factor on every test's CTest TIMEOUT")
+function(rlpr_test_timeout out labels)
+  set(t 300)
+  if("cli" IN_LIST labels OR "xvfb" IN_LIST labels)
+    set(t 600)
+  endif()
+  if("slow" IN_LIST labels)
+    set(t 3600)
+  endif()
+  math(EXPR t "${t} * ${RLPR_TEST_TIMEOUT_SCALE}")
+  set(${out} ${t} PARENT_SCOPE)
 endfunction()
 
 # rlpr_test(NAME SOURCES ... DEPS ... [LABELS ...]): a GoogleTest binary, discovered by CTest.
@@ -26,6 +52,7 @@ function(rlpr_test name)
   if(NOT labels)
     set(labels unit)
   endif()
+  rlpr_test_timeout(timeout "${labels}")
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-    PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
+    PROPERTIES LABELS "${labels}" TIMEOUT ${timeout} DISCOVERY_TIMEOUT 60)
 endfunction()

@@ -107,47 +107,6 @@ AgentConfig readConfig(ByteReader& r) {
   return c;
 }
 
-std::string serialize(const Agent& agent, const std::string& version) {
-  ByteWriter w;
-  w.b.append(kMagic, sizeof(kMagic));
-  w.u32(kTableFormatVersion);
-  w.u64(0);  // file size, patched below
-  w.str(version);
-  writeSchema(w, agent.schema());
-  writeConfig(w, agent.config());
-  const int na = agent.numActions();
-  w.i32(na);
-  w.i32(agent.episodes());
-  const Encoder& enc = agent.encoder();
-  const LinearQ& q = agent.table();
-  // Block 1 (structure rows) first, so that loading re-creates them with the same rows.
-  w.u64(enc.structures().size());
-  for (size_t i = 0; i < enc.structures().size(); ++i) w.obs(enc.structures().at(i));
-  for (size_t i = 0; i < enc.structures().size(); ++i)
-    w.row(q.row(featureId(1, static_cast<uint32_t>(i))), na);
-  w.u64(enc.exact().size());
-  for (size_t i = 0; i < enc.exact().size(); ++i) {
-    w.obs(enc.exact().at(i));
-    w.u64(enc.visitsAt(i));
-  }
-  for (size_t i = 0; i < enc.exact().size(); ++i)
-    w.row(q.row(featureId(0, static_cast<uint32_t>(i))), na);
-  // Tiles: only touched rows (untouched rows still hold the initial weight).
-  const size_t tileRows = agent.method() == Method::kTiles ? q.rows(0) : 0;
-  w.u64(agent.method() == Method::kTiles ? enc.distinct() : 0);
-  for (size_t i = 0; i < tileRows; ++i) {
-    if (enc.visitsAt(i) == 0) continue;
-    w.u32(static_cast<uint32_t>(i));
-    w.u64(enc.visitsAt(i));
-    w.row(q.row(featureId(0, static_cast<uint32_t>(i))), na);
-  }
-  const uint64_t size = w.b.size() + kChecksumBytes;
-  for (int i = 0; i < 8; ++i)
-    w.b[sizeof(kMagic) + 4 + static_cast<size_t>(i)] = static_cast<char>((size >> (8 * i)) & 0xff);
-  w.u64(fnv1a(w.b.data(), w.b.size()));
-  return std::move(w.b);
-}
-
 bool readWholeFile(const std::string& path, std::string& out, std::string& error) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
@@ -247,6 +206,47 @@ bool readTables(ByteReader& r, Agent& agent) {
 
 }  // namespace
 
+std::string serializeAgent(const Agent& agent, const std::string& version) {
+  ByteWriter w;
+  w.b.append(kMagic, sizeof(kMagic));
+  w.u32(kTableFormatVersion);
+  w.u64(0);  // file size, patched below
+  w.str(version);
+  writeSchema(w, agent.schema());
+  writeConfig(w, agent.config());
+  const int na = agent.numActions();
+  w.i32(na);
+  w.i32(agent.episodes());
+  const Encoder& enc = agent.encoder();
+  const LinearQ& q = agent.table();
+  // Block 1 (structure rows) first, so that loading re-creates them with the same rows.
+  w.u64(enc.structures().size());
+  for (size_t i = 0; i < enc.structures().size(); ++i) w.obs(enc.structures().at(i));
+  for (size_t i = 0; i < enc.structures().size(); ++i)
+    w.row(q.row(featureId(1, static_cast<uint32_t>(i))), na);
+  w.u64(enc.exact().size());
+  for (size_t i = 0; i < enc.exact().size(); ++i) {
+    w.obs(enc.exact().at(i));
+    w.u64(enc.visitsAt(i));
+  }
+  for (size_t i = 0; i < enc.exact().size(); ++i)
+    w.row(q.row(featureId(0, static_cast<uint32_t>(i))), na);
+  // Tiles: only touched rows (untouched rows still hold the initial weight).
+  const size_t tileRows = agent.method() == Method::kTiles ? q.rows(0) : 0;
+  w.u64(agent.method() == Method::kTiles ? enc.distinct() : 0);
+  for (size_t i = 0; i < tileRows; ++i) {
+    if (enc.visitsAt(i) == 0) continue;
+    w.u32(static_cast<uint32_t>(i));
+    w.u64(enc.visitsAt(i));
+    w.row(q.row(featureId(0, static_cast<uint32_t>(i))), na);
+  }
+  const uint64_t size = w.b.size() + kChecksumBytes;
+  for (int i = 0; i < 8; ++i)
+    w.b[sizeof(kMagic) + 4 + static_cast<size_t>(i)] = static_cast<char>((size >> (8 * i)) & 0xff);
+  w.u64(fnv1a(w.b.data(), w.b.size()));
+  return std::move(w.b);
+}
+
 std::string schemaDifference(const Schema& a, const Schema& e) {
   if (a.names.size() != e.names.size())
     return "schema has " + std::to_string(a.names.size()) + " dimensions, expected " +
@@ -300,16 +300,22 @@ bool writeFileAtomically(const std::string& path, const std::string& bytes, std:
 
 bool saveAgent(const Agent& agent, const std::string& path, const std::string& version,
                std::string& error) {
-  return writeFileAtomically(path, serialize(agent, version), error);
+  return writeFileAtomically(path, serializeAgent(agent, version), error);
 }
 
 std::unique_ptr<Agent> loadAgent(const std::string& path, const Schema& expected,
                                  const std::string& expectedVersion, std::string& error) {
   std::string bytes;
   if (!readWholeFile(path, bytes, error)) return nullptr;
+  return parseAgent(bytes, path, expected, expectedVersion, error);
+}
+
+std::unique_ptr<Agent> parseAgent(const std::string& bytes, const std::string& source,
+                                  const Schema& expected, const std::string& expectedVersion,
+                                  std::string& error) {
   ByteReader r{bytes, 0, 0, {}};
   auto failed = [&](const std::string& what) {
-    error = path + ": " + what;
+    error = source + ": " + what;
     return nullptr;
   };
   if (!checkEnvelope(bytes, r)) return failed(r.error);

@@ -29,6 +29,14 @@ bool saveAgent(const Agent& agent, const std::string& path, const std::string& v
 std::unique_ptr<Agent> loadAgent(const std::string& path, const Schema& expected,
                                  const std::string& expectedVersion, std::string& error);
 
+/// The bytes saveAgent writes: the whole table file.
+std::string serializeAgent(const Agent& agent, const std::string& version);
+
+/// loadAgent on bytes in memory; errors start with `source` instead of a path.
+std::unique_ptr<Agent> parseAgent(const std::string& bytes, const std::string& source,
+                                  const Schema& expected, const std::string& expectedVersion,
+                                  std::string& error);
+
 /// Empty if a and b are the same schema, else what differs first (e.g. "dimension 3 is named
 /// 'c4', expected 'c3'").
 std::string schemaDifference(const Schema& a, const Schema& expected);

@@ -212,7 +212,11 @@ class PointWelder {
   size_t size() const { return points_.size(); }
 
  private:
-  int64_t cell(double v) const { return static_cast<int64_t>(std::floor(v / tol_)); }
+  // Clamped: huge finite coordinates share the outermost cells instead of overflowing the cast.
+  int64_t cell(double v) const {
+    constexpr double kLimit = 4.0e18;
+    return static_cast<int64_t>(std::clamp(std::floor(v / tol_), -kLimit, kLimit));
+  }
   static uint64_t key(int64_t x, int64_t y) {
     return (static_cast<uint64_t>(x) * 0x9E3779B97F4A7C15ull) ^ static_cast<uint64_t>(y);
   }
@@ -284,6 +288,8 @@ std::vector<Wall> sliceTriangles(std::span<const MeshTriangle> triangles, double
   std::vector<Edge> edges;
   std::map<std::tuple<int, int, int>, bool> seen;
   for (const MeshTriangle& t : triangles) {
+    // A triangle with a non-finite vertex has no meaningful cut.
+    if (!t.v[0].allFinite() || !t.v[1].allFinite() || !t.v[2].allFinite()) continue;
     bool up[3];
     for (int k = 0; k < 3; ++k) up[k] = t.v[static_cast<size_t>(k)].z() >= height;
     if (up[0] == up[1] && up[1] == up[2]) continue;
@@ -297,7 +303,8 @@ std::vector<Wall> sliceTriangles(std::span<const MeshTriangle> triangles, double
       Vec3 x = p + s * (q - p);
       cut[n++] = Vec2(x.x(), x.y());
     }
-    if (n < 2) continue;
+    // Cuts of finite vertices can still overflow (coordinates near the largest double).
+    if (n < 2 || !cut[0].allFinite() || !cut[1].allFinite()) continue;
     int a = welder.id(cut[0]), b = welder.id(cut[1]);
     if (a == b) continue;
     auto key = std::make_tuple(std::min(a, b), std::max(a, b), t.color);
@@ -308,7 +315,8 @@ std::vector<Wall> sliceTriangles(std::span<const MeshTriangle> triangles, double
   std::vector<Wall> out;
   std::map<int, std::vector<size_t>> byColor;
   for (size_t i = 0; i < edges.size(); ++i) byColor[edges[i].color].push_back(i);
-  for (const auto& [color, ids] : byColor) {
+  for (const auto& [colorKey, ids] : byColor) {
+    const int color = colorKey;  // a copy: lambdas may not capture structured bindings (clang 14)
     std::unordered_map<int, std::vector<size_t>> adj;
     for (size_t e : ids) {
       adj[edges[e].a].push_back(e);
@@ -343,11 +351,31 @@ std::vector<Wall> sliceTriangles(std::span<const MeshTriangle> triangles, double
 
 std::optional<Map> importMeshSlice(const std::string& path, const MeshImportOptions& options,
                                    std::string& error) {
+  // Cap what assimp is given: its parsers are not ours, and a floor plan is far below both caps.
+  std::error_code ec;
+  const uintmax_t fileBytes = std::filesystem::file_size(path, ec);
+  if (ec) {
+    error = path + ": cannot read mesh: " + ec.message();
+    return std::nullopt;
+  }
+  if (fileBytes > kMaxMeshFileBytes) {
+    error = path + ": " + std::to_string(fileBytes) + " bytes, more than the " +
+            std::to_string(kMaxMeshFileBytes) + " a floor plan may have";
+    return std::nullopt;
+  }
   Assimp::Importer importer;
   const aiScene* s =
-      importer.ReadFile(path, aiProcess_Triangulate | aiProcess_PreTransformVertices);
+      importer.ReadFile(path, aiProcess_Triangulate | aiProcess_PreTransformVertices |
+                                  aiProcess_ValidateDataStructure);
   if (!s || !s->mRootNode) {
     error = path + ": cannot read mesh: " + importer.GetErrorString();
+    return std::nullopt;
+  }
+  uint64_t vertices = 0;
+  for (unsigned m = 0; m < s->mNumMeshes; ++m) vertices += s->mMeshes[m]->mNumVertices;
+  if (vertices > kMaxMeshVertices) {
+    error = path + ": " + std::to_string(vertices) + " vertices, more than the " +
+            std::to_string(kMaxMeshVertices) + " a floor plan may have";
     return std::nullopt;
   }
   std::vector<MeshTriangle> tris;
@@ -370,13 +398,25 @@ std::optional<Map> importMeshSlice(const std::string& path, const MeshImportOpti
       if (face.mNumIndices != 3) continue;
       MeshTriangle t;
       t.color = color;
+      bool finite = true;
       for (unsigned k = 0; k < 3; ++k) {
+        if (face.mIndices[k] >= mesh->mNumVertices) {
+          error = path + ": mesh " + std::to_string(m) + " face " + std::to_string(f) +
+                  ": vertex index out of range";
+          return std::nullopt;
+        }
         const aiVector3D& p = mesh->mVertices[face.mIndices[k]];
         double x = p.x, y = p.y, z = p.z;
         Vec3 v = options.up == UpAxis::kY ? Vec3(x, -z, y) : Vec3(x, y, z);
         t.v[k] = v * options.scale;
-        floor = std::min(floor, t.v[k].z());
+        finite = finite && t.v[k].allFinite();
       }
+      if (!finite) {
+        error = path + ": mesh " + std::to_string(m) + " face " + std::to_string(f) +
+                ": a vertex is not a finite number";
+        return std::nullopt;
+      }
+      for (const Vec3& v : t.v) floor = std::min(floor, v.z());
       tris.push_back(t);
     }
   }

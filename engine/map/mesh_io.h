@@ -7,6 +7,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <string>
@@ -32,6 +33,12 @@ struct MeshExportOptions {
   double wallThickness = 0.1;  ///< box thickness, metres
   bool extendEnds = true;      ///< lengthen each box by half the thickness at both ends (closed corners)
 };
+
+/// Largest mesh file importMeshSlice hands to assimp, bytes (our choice: 256 MiB).
+inline constexpr uint64_t kMaxMeshFileBytes = uint64_t{256} << 20;
+
+/// Most vertices an imported mesh may have (our choice: a floor plan needs far fewer).
+inline constexpr uint64_t kMaxMeshVertices = uint64_t{4} << 20;
 
 /// Which axis of the imported model points up.
 enum class UpAxis { kY, kZ };
@@ -70,11 +77,14 @@ bool exportMesh(const Map& map, const std::string& path, MeshFormat format,
                 const MeshExportOptions& options, std::string& error);
 
 /// Cuts triangles with the plane z = height and joins the cut segments into outlines (walls of
-/// one colour are joined only with each other), simplified by Douglas-Peucker.
+/// one colour are joined only with each other), simplified by Douglas-Peucker. Triangles with a
+/// non-finite vertex, and cuts that overflow, are skipped.
 std::vector<Wall> sliceTriangles(std::span<const MeshTriangle> triangles, double height,
                                  const MeshImportOptions& options = {});
 
 /// Reads a mesh file (any format assimp imports), bakes the node transforms and slices it.
+/// Refuses (error naming the file) files over kMaxMeshFileBytes, meshes over kMaxMeshVertices,
+/// vertex indices out of range and non-finite vertices.
 /// Materials named "landmark_<k>" (as exportMesh writes them) give walls colour k if k is in
 /// the default palette. The map is named after the file's stem and has no goal (read it with
 /// MapReadOptions{.requireGoal = false} after saving).

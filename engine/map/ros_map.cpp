@@ -23,17 +23,6 @@ constexpr uint8_t kFreeGray = 254;
 constexpr uint8_t kOccupiedGray = 0;
 constexpr uint8_t kUnknownGray = 205;
 
-// The keys of a map_server YAML file that the importer uses.
-struct RosYaml {
-  std::string image;
-  double resolution = 0.0;
-  Vec2 origin = Vec2::Zero();
-  double yaw = 0.0;
-  bool negate = false;
-  double occupiedThresh = 0.65;
-  double freeThresh = 0.196;
-};
-
 std::string trim(const std::string& s) {
   const size_t a = s.find_first_not_of(" \t\r");
   if (a == std::string::npos) return "";
@@ -84,7 +73,7 @@ bool parseTriple(const std::string& v, double out[3]) {
 }
 
 // Parses one "key: value" pair into `y`; returns an error message ("" if fine).
-std::string readKey(const std::string& key, const std::string& value, RosYaml& y) {
+std::string readKey(const std::string& key, const std::string& value, RosMapYaml& y) {
   const std::string got = ", got '" + value + "'";
   if (key == "image") {
     y.image = unquote(value);
@@ -117,9 +106,18 @@ std::string readKey(const std::string& key, const std::string& value, RosYaml& y
   return "";
 }
 
-std::optional<RosYaml> parseRosYaml(const std::string& text, const std::string& name,
-                                    std::string& error) {
-  RosYaml y;
+std::string yamlScalar(const std::string& s) {
+  if (s.find_first_of(":#'\"") == std::string::npos && trim(s) == s) return s;
+  std::string q = "\"";
+  for (char c : s) q += (c == '"') ? std::string("\\\"") : std::string(1, c);
+  return q + "\"";
+}
+
+}  // namespace
+
+std::optional<RosMapYaml> parseRosYaml(const std::string& text, const std::string& name,
+                                       std::string& error) {
+  RosMapYaml y;
   std::map<std::string, int> lineOf;
   std::stringstream ss(text);
   std::string raw;
@@ -165,15 +163,6 @@ std::optional<RosYaml> parseRosYaml(const std::string& text, const std::string& 
   }
   return y;
 }
-
-std::string yamlScalar(const std::string& s) {
-  if (s.find_first_of(":#'\"") == std::string::npos && trim(s) == s) return s;
-  std::string q = "\"";
-  for (char c : s) q += (c == '"') ? std::string("\\\"") : std::string(1, c);
-  return q + "\"";
-}
-
-}  // namespace
 
 Vec2 OccupancyGrid::toWorld(double col, double row) const {
   const Vec2 local((col + 0.5) * resolution, (height - 1 - row + 0.5) * resolution);
@@ -293,7 +282,7 @@ bool exportRosMap(const Map& map, const std::string& yamlPath, const RosExportOp
 std::optional<OccupancyGrid> loadRosMap(const std::string& yamlPath, std::string& error) {
   std::optional<std::string> text = readFile(yamlPath, error);
   if (!text) return std::nullopt;
-  std::optional<RosYaml> y = parseRosYaml(*text, yamlPath, error);
+  std::optional<RosMapYaml> y = parseRosYaml(*text, yamlPath, error);
   if (!y) return std::nullopt;
   fs::path imagePath(y->image);
   if (imagePath.is_relative()) imagePath = fs::path(yamlPath).parent_path() / imagePath;
@@ -301,20 +290,24 @@ std::optional<OccupancyGrid> loadRosMap(const std::string& yamlPath, std::string
   if (!bytes) return std::nullopt;
   std::optional<GrayImage> im = decodeImage(*bytes, imagePath.string(), error);
   if (!im) return std::nullopt;
+  return classifyOccupancy(*y, *im);
+}
+
+OccupancyGrid classifyOccupancy(const RosMapYaml& yaml, const GrayImage& image) {
   OccupancyGrid g;
-  g.width = im->width;
-  g.height = im->height;
-  g.resolution = y->resolution;
-  g.origin = y->origin;
-  g.yaw = y->yaw;
-  g.cells.resize(im->pixels.size());
-  for (size_t i = 0; i < im->pixels.size(); ++i) {
-    const double v = im->pixels[i];
-    const double p = y->negate ? v / 255.0 : (255.0 - v) / 255.0;
+  g.width = image.width;
+  g.height = image.height;
+  g.resolution = yaml.resolution;
+  g.origin = yaml.origin;
+  g.yaw = yaml.yaw;
+  g.cells.resize(image.pixels.size());
+  for (size_t i = 0; i < image.pixels.size(); ++i) {
+    const double v = image.pixels[i];
+    const double p = yaml.negate ? v / 255.0 : (255.0 - v) / 255.0;
     Occupancy o = Occupancy::kUnknown;
-    if (p > y->occupiedThresh) o = Occupancy::kOccupied;
-    if (p < y->freeThresh) o = Occupancy::kFree;
-    if (!im->alpha.empty() && im->alpha[i] == 0) o = Occupancy::kUnknown;
+    if (p > yaml.occupiedThresh) o = Occupancy::kOccupied;
+    if (p < yaml.freeThresh) o = Occupancy::kFree;
+    if (!image.alpha.empty() && image.alpha[i] == 0) o = Occupancy::kUnknown;
     g.cells[i] = o;
   }
   return g;

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/map/gray_image.h"
 #include "engine/map/map.h"
 #include "engine/map/wall_extraction.h"
 
@@ -60,6 +61,25 @@ bool exportRosMap(const Map& map, const std::string& yamlPath, double resolution
 /// As above with all options.
 bool exportRosMap(const Map& map, const std::string& yamlPath, const RosExportOptions& options,
                   std::string& error);
+
+/// The keys of a map_server YAML file that the importer uses.
+struct RosMapYaml {
+  std::string image;             ///< image file name, relative to the YAML's folder or absolute
+  double resolution = 0.0;       ///< metres per pixel, > 0
+  Vec2 origin = Vec2::Zero();    ///< world position of the image's lower-left corner, metres
+  double yaw = 0.0;              ///< rotation of the image about `origin`, radians
+  bool negate = false;           ///< true: white is occupied
+  double occupiedThresh = 0.65;  ///< occupancy above this is occupied, in [0, 1]
+  double freeThresh = 0.196;     ///< occupancy below this is free, in [0, 1], < occupiedThresh
+};
+
+/// Parses map_server YAML text (flat "key: value" lines); errors name `name` and the line
+/// ("office.yaml:3: resolution: ..."). image, resolution and origin are required.
+std::optional<RosMapYaml> parseRosYaml(const std::string& text, const std::string& name,
+                                       std::string& error);
+
+/// Classifies the pixels of `image` with the YAML's thresholds, as loadRosMap does.
+OccupancyGrid classifyOccupancy(const RosMapYaml& yaml, const GrayImage& image);
 
 /// Reads the YAML and its image (PGM P5/P2 or PNG) and classifies the pixels like map_server
 /// (trinary/scale): occupancy p = (255 - v) / 255, or v / 255 with negate; p > occupied_thresh

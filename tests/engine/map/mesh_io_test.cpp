@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -132,6 +133,28 @@ TEST(MeshIo, SliceThroughVertexDoesNotDuplicate) {
   EXPECT_NEAR((walls[0].b - walls[0].a).norm(), 2.0, 1e-9);
 }
 
+// Found by fuzz/fuzz_mesh_slice: a NaN vertex reached an undefined float-to-integer cast in the
+// point welder; huge finite coordinates overflowed the same cast.
+TEST(MeshIo, SliceSkipsNonFiniteAndHugeVertices) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double huge = std::numeric_limits<double>::max();
+  Eigen::Vector3d a(0, 0, 0), b(2, 0, 0), c(2, 0, 1), d(0, 0, 1);
+  std::vector<MeshTriangle> tris = {
+      {{Eigen::Vector3d(nan, 0, -1), Eigen::Vector3d(1, 0, -1), Eigen::Vector3d(1, 0, 1)}, 0},
+      {{Eigen::Vector3d(-huge, 0, -1), Eigen::Vector3d(huge, 0, -1), Eigen::Vector3d(huge, 5, 1)},
+       0},
+      {{Eigen::Vector3d(0, 1e300, -1), Eigen::Vector3d(0, -1e300, -1), Eigen::Vector3d(0, 0, 1)},
+       0},
+      {{a, b, c}, 1},
+      {{a, c, d}, 1}};
+  std::vector<Wall> walls = sliceTriangles(tris, 0.5);
+  for (const Wall& w : walls) EXPECT_TRUE(w.a.allFinite() && w.b.allFinite());
+  const auto coloured = std::count_if(walls.begin(), walls.end(), [](const Wall& w) {
+    return w.color == 1 && std::abs((w.b - w.a).norm() - 2.0) < 1e-9;
+  });
+  EXPECT_EQ(coloured, 1);
+}
+
 class MeshRoundTrip : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(MeshRoundTrip, ExportThenSliceImport) {
@@ -203,6 +226,16 @@ TEST(MeshIo, ImportErrorsNameTheFile) {
   opt.sliceHeight = 5.0;
   EXPECT_FALSE(importMeshSlice(path, opt, error).has_value());
   EXPECT_NE(error.find("cuts no wall"), std::string::npos) << error;
+}
+
+TEST(MeshIo, ImportRefusesOverflowingVertices) {
+  // 1e39 does not fit a float: assimp reads it as infinity, which the import refuses.
+  fs::path dir = tempDir("overflow");
+  const std::string path = (dir / "plan.obj").string();
+  std::ofstream(path) << "v 0 0 0\nv 1e39 0 0\nv 1 1 0\nf 1 2 3\n";
+  std::string error;
+  EXPECT_FALSE(importMeshSlice(path, {}, error).has_value());
+  EXPECT_EQ(error.rfind(path + ": ", 0), 0u) << error;
 }
 
 }  // namespace

@@ -24,5 +24,6 @@ if(RLPR_XVFB_RUN)
 else()
   add_test(NAME engine_render_window_tests COMMAND engine_render_window_tests)
 endif()
+rlpr_test_timeout(window_timeout "xvfb")
 set_tests_properties(engine_render_window_tests PROPERTIES LABELS unit
-  ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
+  ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1" TIMEOUT ${window_timeout})
