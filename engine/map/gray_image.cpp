@@ -2,6 +2,7 @@
 
 #include <png.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cstring>
 
@@ -69,7 +70,7 @@ std::optional<GrayImage> decodePgm(const std::string& bytes, const std::string& 
   im.width = static_cast<int>(w);
   im.height = static_cast<int>(h);
   const size_t count = static_cast<size_t>(w * h);
-  im.pixels.resize(count);
+  // The size check comes before the allocation: a header alone must not cost kMaxImagePixels.
   if (binary) {
     // Exactly one whitespace byte separates the header from the samples.
     const size_t start = header.pos() + 1;
@@ -81,6 +82,7 @@ std::optional<GrayImage> decodePgm(const std::string& bytes, const std::string& 
               std::to_string(need) + " bytes)";
       return std::nullopt;
     }
+    im.pixels.resize(count);
     for (size_t i = 0; i < count; ++i) {
       const auto* p = reinterpret_cast<const unsigned char*>(bytes.data() + start + i * bytesPer);
       const int64_t v = bytesPer == 2 ? (p[0] << 8) | p[1] : p[0];
@@ -93,6 +95,14 @@ std::optional<GrayImage> decodePgm(const std::string& bytes, const std::string& 
     }
     return im;
   }
+  // ASCII samples take at least a digit and a separator each.
+  const size_t have = bytes.size() - std::min(bytes.size(), header.pos());
+  if (have < 2 * count - 1) {
+    error = name + ": truncated PGM pixel data (" + std::to_string(have) + " bytes for " +
+            std::to_string(count) + " samples)";
+    return std::nullopt;
+  }
+  im.pixels.resize(count);
   for (size_t i = 0; i < count; ++i) {
     int64_t v = 0;
     if (!header.next(v)) {
@@ -123,6 +133,16 @@ std::optional<GrayImage> decodePng(const std::string& bytes, const std::string& 
   if (static_cast<int64_t>(png.width) * png.height > kMaxImagePixels) {
     error = name + ": unsupported PNG size " + std::to_string(png.width) + " x " +
             std::to_string(png.height);
+    png_image_free(&png);
+    return std::nullopt;
+  }
+  // Deflate compresses at most about 1032:1, so a small file declaring a huge image is corrupt;
+  // refuse it before allocating the image.
+  constexpr int64_t kMaxDeflateRatio = 1032;
+  if (static_cast<int64_t>(png.width) * png.height >
+      kMaxDeflateRatio * static_cast<int64_t>(bytes.size()) + 65536) {
+    error = name + ": PNG of " + std::to_string(png.width) + " x " + std::to_string(png.height) +
+            " pixels cannot be stored in " + std::to_string(bytes.size()) + " bytes (truncated?)";
     png_image_free(&png);
     return std::nullopt;
   }

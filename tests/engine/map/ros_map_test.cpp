@@ -195,6 +195,38 @@ TEST(RosMap, ImageErrors) {
   EXPECT_EQ(error, dir.file("missing.pgm") + ": cannot open: No such file or directory");
 }
 
+// PNG chunk CRC (CRC-32, ISO 3309) of `data`.
+uint32_t pngCrc(const std::string& data) {
+  uint32_t c = 0xffffffffu;
+  for (unsigned char b : data) {
+    c ^= b;
+    for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xedb88320u & (0u - (c & 1u)));
+  }
+  return c ^ 0xffffffffu;
+}
+
+// Found by fuzz/fuzz_image: a few header bytes claiming a 16384 x 16384 image made the decoder
+// allocate (and clear) 256 MiB before noticing the data was missing.
+TEST(RosMap, HugeImageHeadersAreRefusedBeforeAllocating) {
+  std::string error;
+  EXPECT_FALSE(decodeImage("P2\n16384 16384\n255\n0 1", "a.pgm", error));
+  EXPECT_EQ(error, "a.pgm: truncated PGM pixel data (4 bytes for 268435456 samples)");
+  EXPECT_FALSE(decodeImage("P285572226\n3\n1", "c.pgm", error));  // the fuzzer's input
+  EXPECT_EQ(error, "c.pgm: truncated PGM pixel data (0 bytes for 256716678 samples)");
+  GrayImage one;
+  one.width = one.height = 1;
+  one.pixels = {128};
+  std::optional<std::string> png = encodePng(one, error);
+  ASSERT_TRUE(png) << error;
+  // IHDR: length at 8, type at 12, width and height (big-endian) at 16 and 20, CRC at 29.
+  std::string& b = *png;
+  for (int i = 0; i < 4; ++i) b[16 + i] = b[20 + i] = "\x00\x00\x40\x00"[i];
+  const uint32_t crc = pngCrc(b.substr(12, 17));
+  for (int i = 0; i < 4; ++i) b[29 + i] = static_cast<char>((crc >> (24 - 8 * i)) & 0xff);
+  EXPECT_FALSE(decodeImage(b, "b.png", error));
+  EXPECT_EQ(error.rfind("b.png: PNG of 16384 x 16384 pixels cannot be stored in ", 0), 0u) << error;
+}
+
 std::string yamlError(const std::string& text) {
   TempDir dir;
   writeBytes(dir.file("i.pgm"), levelsPgm());
