@@ -130,11 +130,6 @@ bool runTransfer(LoadedRun& source, const engine::Map& sourceMap, const TrainCon
     error = "transfer method " + options.method + " is unknown (apsst or tstc)";
     return false;
   }
-  if (options.method == "tstc" && source.agent->method() != rl::Method::kTstc) {
-    error = "cannot transfer with tstc: the source run learned with method " +
-            source.config.agent.method + ", which has no structure part";
-    return false;
-  }
   if (options.method == "apsst" && source.agent->method() == rl::Method::kTiles) {
     error = "cannot transfer with apsst: the source run learned with tiles (no observations)";
     return false;
@@ -149,18 +144,14 @@ bool runTransfer(LoadedRun& source, const engine::Map& sourceMap, const TrainCon
   out.untrained = scratch->evaluate(starts);
   if (options.method == "apsst") {
     rl::ApsstResult apsst = rl::computeApsst(*source.agent);
-    rl::StructurePolicy policy(apsst, options.apsst);
-    out.zeroShot = transfer->evaluate(starts, [&](const rl::Observation& o, std::mt19937_64& rng) {
-      return policy.act(o, rng);
-    });
+    out.zeroShot = transfer->evaluate(starts, structurePolicy(apsst, options.apsst));
     if (!rl::initFromStructure(transfer->agent(), apsst, options.apsst)) {
       error = "cannot seed the new agent from the structure statistics (method " +
               transfer->config().agent.method + ")";
       return false;
     }
   } else {
-    source.agent->resetTaskPart();
-    transfer->setAgent(std::move(source.agent));
+    if (!adoptStructureKnowledge(*transfer, source, error)) return false;
     out.zeroShot = transfer->evaluate(starts);
   }
 
@@ -198,20 +189,46 @@ bool runTransfer(LoadedRun& source, const engine::Map& sourceMap, const TrainCon
                                  error);
 }
 
-bool applyReuse(Session& session, const ReuseOptions& options, ReuseReport& report,
-                std::string& error) {
-  LoadedRun source;
-  if (!loadRunFolder(options.from, source, error)) return false;
+PolicyFn structurePolicy(rl::ApsstResult apsst, const rl::ApsstConfig& config) {
+  auto policy = std::make_shared<const rl::StructurePolicy>(std::move(apsst), config);
+  return [policy](const rl::Observation& o, std::mt19937_64& rng) { return policy->act(o, rng); };
+}
+
+bool adoptStructureKnowledge(Session& target, LoadedRun& source, std::string& error) {
+  if (source.agent->method() != rl::Method::kTstc) {
+    // config.json records the method as asked for ("auto" too): name the one it resolved to.
+    TrainConfig resolved = source.config;
+    std::string ignored;
+    resolveConfig(resolved, ignored);
+    error = "cannot transfer with tstc: the source run learned with method " +
+            resolved.agent.method + ", which has no structure part";
+    return false;
+  }
+  source.agent->resetTaskPart();
+  target.setAgent(std::move(source.agent));
+  return true;
+}
+
+bool loadReuseSource(const std::string& dir, const Session& target, LoadedRun& source,
+                     std::string& error) {
+  if (!loadRunFolder(dir, source, error)) return false;
   std::string diff =
-      transferIncompatibility(source.config, source.map, session.config(), session.map());
+      transferIncompatibility(source.config, source.map, target.config(), target.map());
   if (!diff.empty()) {
-    error = "cannot reuse " + options.from + ": " + diff;
+    error = "cannot reuse " + dir + ": " + diff;
     return false;
   }
   if (source.agent->method() == rl::Method::kTiles) {
-    error = "cannot reuse " + options.from + ": it learned with tiles (no observations)";
+    error = "cannot reuse " + dir + ": it learned with tiles (no observations)";
     return false;
   }
+  return true;
+}
+
+bool applyReuse(Session& session, const ReuseOptions& options, ReuseReport& report,
+                std::string& error) {
+  LoadedRun source;
+  if (!loadReuseSource(options.from, session, source, error)) return false;
   rl::ApsstResult apsst = rl::computeApsst(*source.agent);
   report.sourceStructures = apsst.structures.size();
   report.sourceConf = apsst.conf;

@@ -39,6 +39,19 @@ std::string analysisJson(const RunAnalysis& a, const rl::Schema& schema,
 std::string transferIncompatibility(const TrainConfig& source, const engine::Map& sourceMap,
                                     const TrainConfig& target, const engine::Map& targetMap);
 
+/// The APSST structure policy pi_S of a source agent's statistics as a policy on observations
+/// (book 5.4): it acts on ssd(o) only, so it runs in any map with the same schema.
+PolicyFn structurePolicy(rl::ApsstResult apsst, const rl::ApsstConfig& config = {});
+
+/// Ad hoc transfer (book 5.3): gives `target` the source's agent with theta_F reset and theta_S
+/// kept (the source is consumed). False with a message if the source learned without tstc.
+bool adoptStructureKnowledge(Session& target, LoadedRun& source, std::string& error);
+
+/// Loads the run folder `dir` for reuse in `target`: false with a message if it does not load,
+/// cannot act in the target (transferIncompatibility) or learned with tiles (no observations).
+bool loadReuseSource(const std::string& dir, const Session& target, LoadedRun& source,
+                     std::string& error);
+
 /// What `transfer` does (our choices, docs/learning.md).
 struct TransferOptions {
   std::string method = "apsst";  ///< apsst (structure policy, initFromStructure) | tstc
