@@ -17,7 +17,7 @@ namespace lab::experiment {
 /// One configuration assignment "path = value" as written in the file.
 struct Assignment {
   std::string path;   ///< configuration field path, e.g. "agent.alpha"
-  std::string value;  ///< the value as --set text ("0.2", "metric", "true")
+  std::string value;  ///< the value as JSON text ("0.2", "\"metric\"", "true"), as --set takes it
   std::string where;  ///< JSON path in the experiment file, for errors ("groups[0].set.agent.alpha")
 };
 
@@ -139,9 +139,11 @@ struct Cell {
   int stage = 0;         ///< 0 without from, else the source's stage + 1
 };
 
-/// The cells of `spec` for seeds 1..seeds (quick: the quick block's seeds unless seeds > 0 was
-/// given explicitly, and its scaling and assignments). False with a message naming the file and
-/// JSON path of an assignment the configuration refuses.
+/// The cells of `spec` for seeds 1..seeds (seeds <= 0: the file's, or with quick the quick
+/// block's), with quick's scaling and assignments; in group order, then condition (the last axis
+/// fastest), then seed. Two conditions with the same definition give the same key (one cell).
+/// False with a message naming the file and the JSON path of the assignment at fault (a value
+/// the configuration refuses, a map that does not load, a repr that differs from the source's).
 bool expandCells(const Spec& spec, int seeds, bool quick, std::vector<Cell>& cells,
                  std::string& error);
 
@@ -149,5 +151,19 @@ bool expandCells(const Spec& spec, int seeds, bool quick, std::vector<Cell>& cel
 const char* kindName(CellKind k);
 const char* reuseName(Reuse r);
 const char* policyName(EvalPolicy p);
+
+/// The measures.json names a cell of `kind` writes (docs/experiments.md, measures.json).
+std::vector<std::string> measureNames(CellKind kind);
+
+/// The canonical JSON (sorted keys, no spaces) of what defines a cell: kind, reuse (train),
+/// policy (eval), params (agreement, census), the resolved configuration and the source's key.
+/// Its hash is the cell's key; a cell folder keeps it as cell.json.
+std::string cellDefinitionJson(const Cell& cell);
+
+/// 64-bit FNV-1a of `bytes` as 16 lower-case hex digits (cell keys, experiment file hashes).
+std::string fnv1aHex(const std::string& bytes);
+
+/// "group/level/level" of a cell, the condition's name in messages and reports.
+std::string conditionName(const Cell& cell);
 
 }  // namespace lab::experiment

@@ -1,0 +1,567 @@
+// The experiment file reader and the cell expansion (docs/experiments.md).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "app/lab/experiment/cell_index.h"
+#include "app/lab/experiment/spec.h"
+#include "engine/map/atomic_file.h"
+
+namespace {
+
+namespace ex = lab::experiment;
+using nlohmann::ordered_json;
+
+// A small valid experiment: two methods trained on the small room, evaluated with two noise
+// levels, a census, a figure and a claim.
+ordered_json baseSpec() {
+  return ordered_json::parse(R"({
+    "format": "rlpr-experiment", "version": 1, "name": "t", "title": "T",
+    "seeds": 2,
+    "set": {"map": "tests/app/data/small_room.json", "episodes": 40, "eval.every": 20,
+            "eval.starts": 5},
+    "quick": {"seeds": 1, "episodes_scale": 0.5, "set": {"eval.starts": 3}},
+    "groups": [
+      {"name": "learn", "set": {"agent.alpha": 0.2},
+       "axes": [{"name": "method", "levels": [
+         {"name": "tstc", "label": "TSTC", "set": {"method": "tstc"}},
+         {"name": "plain", "set": {"method": "plain", "agent.alpha": 0.3}}]}]},
+      {"name": "noisy", "kind": "eval", "from": "learn", "set": {"agent.alpha": 0.2},
+       "axes": [
+         {"name": "method", "levels": [{"name": "tstc"}, {"name": "plain"}]},
+         {"name": "noise", "levels": [{"name": "none", "value": 0},
+                                      {"name": "some", "value": 0.3,
+                                       "set": {"motion.zeta": 0.3}}]}]},
+      {"name": "count", "kind": "census", "params": {"cell": 0.5, "headings": 4}}
+    ],
+    "figures": [
+      {"name": "curves", "kind": "curve", "group": "learn", "series": "method",
+       "metric": "success"},
+      {"name": "robust", "kind": "level", "group": "noisy", "x": "noise", "series": "method",
+       "measure": "final_success"}
+    ],
+    "claims": [
+      {"name": "c1", "text": "TSTC is faster", "checks": [
+        {"statistic": "probability_of_improvement", "measure": "episodes_to_80",
+         "better": "lower", "a": {"group": "learn", "method": "tstc"},
+         "b": {"group": "learn", "method": "plain"},
+         "holds_if": {"lower_above": 0.5}, "fails_if": {"upper_below": 0.5}}]}
+    ],
+    "discussion": ["text"]
+  })");
+}
+
+std::string parseError(const ordered_json& j) {
+  ex::Spec s;
+  std::string error;
+  EXPECT_FALSE(ex::parseSpec(j.dump(), "x.json", s, error));
+  return error;
+}
+
+TEST(ExperimentSpec, ReadsTheBaseSpec) {
+  ex::Spec s;
+  std::string error;
+  ASSERT_TRUE(ex::parseSpec(baseSpec().dump(), "x.json", s, error)) << error;
+  EXPECT_EQ(s.name, "t");
+  ASSERT_EQ(s.groups.size(), 3u);
+  EXPECT_EQ(s.groups[1].kind, ex::CellKind::kEval);
+  EXPECT_EQ(s.groups[1].from, "learn");
+  EXPECT_EQ(s.groups[0].axes[0].levels[0].label, "TSTC");
+  EXPECT_EQ(s.groups[0].axes[0].levels[1].label, "plain");
+  EXPECT_EQ(s.groups[1].axes[1].levels[1].value, 0.3);
+  EXPECT_DOUBLE_EQ(s.groups[2].cell, 0.5);
+  EXPECT_EQ(s.groups[2].headings, 4);
+  EXPECT_DOUBLE_EQ(s.quick.episodesScale, 0.5);
+  ASSERT_EQ(s.claims.size(), 1u);
+  EXPECT_EQ(s.claims[0].checks[0].statistic, ex::Statistic::kProbabilityOfImprovement);
+  EXPECT_TRUE(s.claims[0].checks[0].lowerIsBetter);
+  EXPECT_EQ(s.claims[0].checks[0].a.levels.at("method"), "tstc");
+  EXPECT_EQ(s.figures[1].x, "noise");
+}
+
+struct BadSpec {
+  const char* name;
+  std::function<void(ordered_json&)> edit;
+  const char* message;
+};
+
+std::ostream& operator<<(std::ostream& os, const BadSpec& b) { return os << b.name; }
+
+class ExperimentSpecErrors : public ::testing::TestWithParam<BadSpec> {};
+
+TEST_P(ExperimentSpecErrors, NameTheFileAndJsonPath) {
+  ordered_json j = baseSpec();
+  GetParam().edit(j);
+  EXPECT_EQ(parseError(j), GetParam().message);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    All, ExperimentSpecErrors,
+    ::testing::Values(
+        BadSpec{"unknown_top_key", [](ordered_json& j) { j["seed"] = 3; },
+                "x.json: seed: unknown key (allowed: format, version, name, title, claim, book, "
+                "seeds, set, quick, groups, figures, claims, discussion)"},
+        BadSpec{"wrong_format", [](ordered_json& j) { j["format"] = "rlpr-map"; },
+                "x.json: format: 'rlpr-map' is not rlpr-experiment"},
+        BadSpec{"bad_name", [](ordered_json& j) { j["name"] = "Claim 1"; },
+                "x.json: name: 'Claim 1' is not a name (lower-case letters, digits, - and _)"},
+        BadSpec{"seeds_type", [](ordered_json& j) { j["seeds"] = "ten"; },
+                "x.json: seeds: expected an integer"},
+        BadSpec{"unknown_group_key", [](ordered_json& j) { j["groups"][0]["reuses"] = "x"; },
+                "x.json: groups[0].reuses: unknown key (allowed: name, kind, axes, set, from, "
+                "reuse, policy, params)"},
+        BadSpec{"unknown_level_key", [](ordered_json& j) {
+                  j["groups"][0]["axes"][0]["levels"][0]["sett"] = ordered_json::object();
+                },
+                "x.json: groups[0].axes[0].levels[0].sett: unknown key (allowed: name, label, "
+                "value, set)"},
+        BadSpec{"unknown_quick_key", [](ordered_json& j) { j["quick"]["scale"] = 2; },
+                "x.json: quick.scale: unknown key (allowed: seeds, episodes_scale, set)"},
+        BadSpec{"bad_kind", [](ordered_json& j) { j["groups"][0]["kind"] = "learn"; },
+                "x.json: groups[0].kind: 'learn' is not one of train, eval, agreement, census"},
+        BadSpec{"axes_not_array", [](ordered_json& j) { j["groups"][0]["axes"] = 1; },
+                "x.json: groups[0].axes: expected an array"},
+        BadSpec{"empty_levels", [](ordered_json& j) {
+                  j["groups"][0]["axes"][0]["levels"] = ordered_json::array();
+                },
+                "x.json: groups[0].axes[0].levels: an axis needs at least one level"},
+        BadSpec{"level_twice", [](ordered_json& j) {
+                  j["groups"][0]["axes"][0]["levels"][1]["name"] = "tstc";
+                },
+                "x.json: groups[0].axes[0].levels[1].name: level \"tstc\" is named twice on "
+                "axis method"},
+        BadSpec{"axis_twice", [](ordered_json& j) {
+                  j["groups"][1]["axes"][1]["name"] = "method";
+                },
+                "x.json: groups[1].axes[1].name: axis \"method\" is named twice in group noisy"},
+        BadSpec{"group_twice", [](ordered_json& j) { j["groups"][2]["name"] = "learn"; },
+                "x.json: groups[2].name: group \"learn\" is named twice"},
+        BadSpec{"axis_named_group", [](ordered_json& j) {
+                  j["groups"][2]["axes"] = {{{"name", "group"}, {"levels", {{{"name", "a"}}}}}};
+                },
+                "x.json: groups[2].axes[0].name: 'group' is reserved (selectors use it for the "
+                "group)"},
+        BadSpec{"assignment_unknown_field", [](ordered_json& j) {
+                  j["groups"][0]["set"]["agent.alfa"] = 0.2;
+                },
+                "x.json: groups[0].set.agent.alfa: no configuration field 'agent.alfa' (see "
+                "--help-config for the list)"},
+        BadSpec{"assignment_out_of_range", [](ordered_json& j) {
+                  j["groups"][0]["axes"][0]["levels"][1]["set"]["agent.alpha"] = 1.5;
+                },
+                "x.json: groups[0].axes[0].levels[1].set.agent.alpha: 1.5 is outside [1e-09, 1]"},
+        BadSpec{"assignment_bad_choice", [](ordered_json& j) { j["set"]["repr"] = "coords"; },
+                "x.json: set.repr: 'coords' is not one of le-rlpr, rlpr, task-space, "
+                "point-landmarks, metric"},
+        BadSpec{"assignment_wrong_type", [](ordered_json& j) { j["set"]["episodes"] = "many"; },
+                "x.json: set.episodes: expected an integer"},
+        BadSpec{"assignment_object", [](ordered_json& j) {
+                  j["set"]["agent"] = {{"alpha", 0.1}};
+                },
+                "x.json: set.agent: expected a number, string or boolean (assignments are "
+                "\"path\": value)"},
+        BadSpec{"assignment_seed", [](ordered_json& j) { j["quick"]["set"]["seed"] = 4; },
+                "x.json: quick.set.seed: the seed is set per cell (seeds 1 ... N), not by an "
+                "assignment"},
+        BadSpec{"from_no_group", [](ordered_json& j) { j["groups"][1]["from"] = "lern"; },
+                "x.json: groups[1].from: no group \"lern\" (groups: learn, noisy, count)"},
+        BadSpec{"from_census", [](ordered_json& j) { j["groups"][1]["from"] = "count"; },
+                "x.json: groups[1].from: group count is a census group; from names a train group "
+                "(its agents)"},
+        BadSpec{"from_cycle", [](ordered_json& j) {
+                  j["groups"][0]["from"] = "again";
+                  j["groups"][0]["reuse"] = "table";
+                  j["groups"].push_back(ordered_json::parse(
+                      R"({"name": "again", "from": "learn", "reuse": "table",
+                          "axes": [{"name": "method", "levels": [{"name": "tstc"}]}]})"));
+                },
+                "x.json: groups[0].from: from makes a cycle (learn -> again -> ... -> learn)"},
+        BadSpec{"from_self", [](ordered_json& j) {
+                  j["groups"][0]["from"] = "learn";
+                  j["groups"][0]["reuse"] = "table";
+                },
+                "x.json: groups[0].from: from makes a cycle (learn -> learn -> ... -> learn)"},
+        BadSpec{"from_missing_axis", [](ordered_json& j) { j["groups"][1]["axes"].erase(0); },
+                "x.json: groups[1].from: group learn has axis method that noisy lacks, so the "
+                "source cell is not unique (add axis method to noisy)"},
+        BadSpec{"from_level_unknown", [](ordered_json& j) {
+                  j["groups"][1]["axes"][0]["levels"][1]["name"] = "metric";
+                },
+                "x.json: groups[1].axes[0].levels[1].name: no level \"metric\" on axis method of "
+                "group learn (from; levels: tstc, plain)"},
+        BadSpec{"reuse_on_eval", [](ordered_json& j) { j["groups"][1]["reuse"] = "tstc"; },
+                "x.json: groups[1].reuse: only a train group with from reuses a source (this is "
+                "an eval group)"},
+        BadSpec{"reuse_without_from", [](ordered_json& j) { j["groups"][0]["reuse"] = "sitsa"; },
+                "x.json: groups[0].reuse: only a train group with from reuses a source (this is "
+                "a train group without from)"},
+        BadSpec{"reuse_unknown", [](ordered_json& j) { j["groups"][0]["reuse"] = "copy"; },
+                "x.json: groups[0].reuse: 'copy' is not one of sitsa, tstc, apsst, table"},
+        BadSpec{"train_from_without_reuse", [](ordered_json& j) {
+                  j["groups"][1]["kind"] = "train";
+                },
+                "x.json: groups[1].from: a train group with from needs reuse (sitsa, tstc, "
+                "apsst, table)"},
+        BadSpec{"policy_on_train", [](ordered_json& j) { j["groups"][0]["policy"] = "greedy"; },
+                "x.json: groups[0].policy: only an eval group has a policy (this is a train "
+                "group)"},
+        BadSpec{"eval_without_from", [](ordered_json& j) { j["groups"][1].erase("from"); },
+                "x.json: groups[1]: an eval group needs from (the trained group it evaluates), "
+                "unless its policy is untrained"},
+        BadSpec{"params_on_train", [](ordered_json& j) {
+                  j["groups"][0]["params"] = {{"cell", 0.5}};
+                },
+                "x.json: groups[0].params: only agreement and census groups have params (this is "
+                "a train group)"},
+        BadSpec{"params_unknown", [](ordered_json& j) { j["groups"][2]["params"]["grid"] = 1; },
+                "x.json: groups[2].params.grid: unknown key (allowed: cell, headings)"},
+        BadSpec{"params_bad_cell", [](ordered_json& j) { j["groups"][2]["params"]["cell"] = 0; },
+                "x.json: groups[2].params.cell: the grid spacing must be > 0 m"},
+        BadSpec{"census_from", [](ordered_json& j) { j["groups"][2]["from"] = "learn"; },
+                "x.json: groups[2].from: a census group reads no trained agent (no from)"},
+        BadSpec{"figure_no_axis", [](ordered_json& j) { j["figures"][0]["series"] = "map"; },
+                "x.json: figures[0].series: no axis \"map\" in group learn (axes: method)"},
+        BadSpec{"figure_panels_no_axis", [](ordered_json& j) {
+                  j["figures"][0]["panels"] = "noise";
+                },
+                "x.json: figures[0].panels: no axis \"noise\" in group learn (axes: method)"},
+        BadSpec{"figure_no_group", [](ordered_json& j) { j["figures"][0]["group"] = "lern"; },
+                "x.json: figures[0].group: no group \"lern\" (groups: learn, noisy, count)"},
+        BadSpec{"figure_curve_of_eval", [](ordered_json& j) {
+                  j["figures"][0]["group"] = "noisy";
+                },
+                "x.json: figures[0].group: a curve draws learning curves: group noisy is an eval "
+                "group, not train"},
+        BadSpec{"figure_key_of_other_kind", [](ordered_json& j) {
+                  j["figures"][0]["measure"] = "final_success";
+                },
+                "x.json: figures[0].measure: unknown key (allowed: name, kind, group, panels, "
+                "series, metric)"},
+        BadSpec{"figure_level_without_value", [](ordered_json& j) {
+                  j["groups"][1]["axes"][1]["levels"][0].erase("value");
+                },
+                "x.json: figures[1].x: level \"none\" of axis noise has no value (a level figure "
+                "plots against it)"},
+        BadSpec{"figure_bad_metric", [](ordered_json& j) { j["figures"][0]["metric"] = "speed"; },
+                "x.json: figures[0].metric: 'speed' is not one of success, collision, steps, "
+                "path_ratio"},
+        BadSpec{"figure_measure_of_other_kind", [](ordered_json& j) {
+                  j["figures"][1]["measure"] = "mean_success";
+                },
+                "x.json: figures[1].measure: no measure \"mean_success\" in eval group noisy "
+                "(measures: final_success, final_collisions, final_path_ratio, final_steps, "
+                "final_successes)"},
+        BadSpec{"selector_no_level", [](ordered_json& j) {
+                  j["claims"][0]["checks"][0]["a"]["method"] = "tsc";
+                },
+                "x.json: claims[0].checks[0].a.method: no level \"tsc\" on axis method (levels: "
+                "tstc, plain)"},
+        BadSpec{"selector_no_axis", [](ordered_json& j) {
+                  j["claims"][0]["checks"][0]["b"]["map"] = "office";
+                },
+                "x.json: claims[0].checks[0].b.map: no axis \"map\" in group learn (axes: "
+                "method)"},
+        BadSpec{"selector_no_group", [](ordered_json& j) {
+                  j["claims"][0]["checks"][0]["a"]["group"] = "nope";
+                },
+                "x.json: claims[0].checks[0].a.group: no group \"nope\" (groups: learn, noisy, "
+                "count)"},
+        BadSpec{"selector_without_group", [](ordered_json& j) {
+                  j["claims"][0]["checks"][0]["a"].erase("group");
+                },
+                "x.json: claims[0].checks[0].a.group: missing (required)"},
+        BadSpec{"check_unknown_measure", [](ordered_json& j) {
+                  j["claims"][0]["checks"][0]["measure"] = "episodes_to_90";
+                },
+                "x.json: claims[0].checks[0].measure: no measure \"episodes_to_90\" in train "
+                "group learn (measures: final_success, final_collisions, final_path_ratio, "
+                "final_steps, final_successes, episodes_to_80_sustained, episodes_to_80, "
+                "mean_success, distinct_observations, actions, cpu_seconds, actions_per_s)"},
+        BadSpec{"check_bad_statistic", [](ordered_json& j) {
+                  j["claims"][0]["checks"][0]["statistic"] = "mean";
+                },
+                "x.json: claims[0].checks[0].statistic: 'mean' is not one of iqm, "
+                "iqm_difference, iqm_ratio, probability_of_improvement"},
+        BadSpec{"check_poi_without_better", [](ordered_json& j) {
+                  j["claims"][0]["checks"][0].erase("better");
+                },
+                "x.json: claims[0].checks[0].better: missing (probability_of_improvement needs "
+                "lower or higher)"},
+        BadSpec{"check_better_on_iqm", [](ordered_json& j) {
+                  j["claims"][0]["checks"][0]["statistic"] = "iqm_difference";
+                },
+                "x.json: claims[0].checks[0].better: only probability_of_improvement has a better "
+                "direction"},
+        BadSpec{"check_iqm_with_b", [](ordered_json& j) {
+                  j["claims"][0]["checks"][0]["statistic"] = "iqm";
+                  j["claims"][0]["checks"][0].erase("better");
+                },
+                "x.json: claims[0].checks[0].b: iqm reads one selector (a) only"},
+        BadSpec{"check_without_b", [](ordered_json& j) {
+                  j["claims"][0]["checks"][0].erase("b");
+                },
+                "x.json: claims[0].checks[0].b: missing (required)"},
+        BadSpec{"rules_both_possible", [](ordered_json& j) {
+                  j["claims"][0]["checks"][0]["fails_if"] = {{"upper_below", 0.6}};
+                },
+                "x.json: claims[0].checks[0].fails_if: holds_if and fails_if can both be met by "
+                "one interval (use lower_above x with upper_below y <= x, or the reverse)"},
+        BadSpec{"rules_same_kind", [](ordered_json& j) {
+                  j["claims"][0]["checks"][0]["fails_if"] = {{"lower_above", 0.9}};
+                },
+                "x.json: claims[0].checks[0].fails_if: holds_if and fails_if can both be met by "
+                "one interval (use lower_above x with upper_below y <= x, or the reverse)"},
+        BadSpec{"rule_unknown", [](ordered_json& j) {
+                  j["claims"][0]["checks"][0]["holds_if"] = {{"above", 0.5}};
+                },
+                "x.json: claims[0].checks[0].holds_if.above: unknown rule (allowed: lower_above, "
+                "upper_below)"},
+        BadSpec{"rule_two_keys", [](ordered_json& j) {
+                  j["claims"][0]["checks"][0]["holds_if"]["upper_below"] = 0.2;
+                },
+                "x.json: claims[0].checks[0].holds_if: expected {\"lower_above\": x} or "
+                "{\"upper_below\": x}"},
+        BadSpec{"rule_missing", [](ordered_json& j) {
+                  j["claims"][0]["checks"][0].erase("fails_if");
+                },
+                "x.json: claims[0].checks[0].fails_if: missing (required)"},
+        BadSpec{"claim_for_each_no_axis", [](ordered_json& j) {
+                  j["claims"][0]["for_each"] = "map";
+                },
+                "x.json: claims[0].checks[0].a: no axis \"map\" in group learn (axes: method)"},
+        BadSpec{"claim_for_each_set_twice", [](ordered_json& j) {
+                  j["claims"][0]["for_each"] = "method";
+                },
+                "x.json: claims[0].checks[0].a.method: the claim's for_each sets this axis "
+                "already"},
+        BadSpec{"claim_combine", [](ordered_json& j) { j["claims"][0]["combine"] = "most"; },
+                "x.json: claims[0].combine: 'most' is not one of all, any"},
+        BadSpec{"claim_no_checks", [](ordered_json& j) {
+                  j["claims"][0]["checks"] = ordered_json::array();
+                },
+                "x.json: claims[0].checks: a claim needs at least one check"},
+        BadSpec{"discussion_not_text", [](ordered_json& j) { j["discussion"][0] = 3; },
+                "x.json: discussion[0]: expected a string"}),
+    [](const ::testing::TestParamInfo<BadSpec>& p) { return std::string(p.param.name); });
+
+TEST(ExperimentSpec, RejectsInvalidJson) {
+  ex::Spec s;
+  std::string error;
+  EXPECT_FALSE(ex::parseSpec("{\"format\": ", "y.json", s, error));
+  EXPECT_EQ(error, "y.json: not valid JSON");
+}
+
+// --- expansion ---
+
+std::vector<ex::Cell> expand(const ordered_json& j, int seeds = 0, bool quick = false) {
+  ex::Spec s;
+  std::string error;
+  EXPECT_TRUE(ex::parseSpec(j.dump(), "x.json", s, error)) << error;
+  std::vector<ex::Cell> cells;
+  EXPECT_TRUE(ex::expandCells(s, seeds, quick, cells, error)) << error;
+  return cells;
+}
+
+std::string expandError(const ordered_json& j) {
+  ex::Spec s;
+  std::string error;
+  EXPECT_TRUE(ex::parseSpec(j.dump(), "x.json", s, error)) << error;
+  std::vector<ex::Cell> cells;
+  EXPECT_FALSE(ex::expandCells(s, 0, false, cells, error));
+  return error;
+}
+
+const ex::Cell& find(const std::vector<ex::Cell>& cells, const std::string& condition,
+                     uint64_t seed) {
+  for (const ex::Cell& c : cells)
+    if (ex::conditionName(c) == condition && c.seed == seed) return c;
+  ADD_FAILURE() << "no cell " << condition << " seed " << seed;
+  return cells.front();
+}
+
+TEST(ExperimentExpand, CountsAreConditionsTimesSeeds) {
+  std::vector<ex::Cell> cells = expand(baseSpec());
+  // learn: 2 methods x 2 seeds; noisy: 2 x 2 x 2 seeds; count: 1 x 2 seeds.
+  ASSERT_EQ(cells.size(), 4u + 8u + 2u);
+  EXPECT_EQ(expand(baseSpec(), 5).size(), 7u * 5u);
+  EXPECT_EQ(expand(baseSpec(), 0, true).size(), 7u);  // the quick block's 1 seed
+  EXPECT_EQ(expand(baseSpec(), 3, true).size(), 7u * 3u);
+  // Group order, then condition (last axis fastest), then seed.
+  EXPECT_EQ(ex::conditionName(cells[0]), "learn/tstc");
+  EXPECT_EQ(cells[1].seed, 2u);
+  EXPECT_EQ(ex::conditionName(cells[4]), "noisy/tstc/none");
+  EXPECT_EQ(ex::conditionName(cells[6]), "noisy/tstc/some");
+  EXPECT_EQ(ex::conditionName(cells[12]), "count");
+  EXPECT_EQ(cells[12].kind, ex::CellKind::kCensus);
+  EXPECT_EQ(cells[12].headings, 4);
+}
+
+TEST(ExperimentExpand, AssignmentsFollowThePrecedence) {
+  ordered_json j = baseSpec();
+  j["set"]["agent.gamma"] = 0.9;
+  j["groups"][0]["set"]["agent.gamma"] = 0.8;                          // group beats top level
+  j["groups"][0]["axes"][0]["levels"][1]["set"]["agent.gamma"] = 0.7;  // level beats group
+  j["quick"]["set"]["agent.lambda"] = 0.5;
+  std::vector<ex::Cell> cells = expand(j);
+  EXPECT_DOUBLE_EQ(find(cells, "learn/tstc", 1).config.agent.gamma, 0.8);
+  EXPECT_DOUBLE_EQ(find(cells, "learn/plain", 1).config.agent.gamma, 0.7);
+  EXPECT_DOUBLE_EQ(find(cells, "learn/plain", 1).config.agent.alpha, 0.3);
+  EXPECT_DOUBLE_EQ(find(cells, "learn/tstc", 1).config.agent.alpha, 0.2);
+  EXPECT_DOUBLE_EQ(find(cells, "count", 1).config.agent.gamma, 0.9);
+  EXPECT_DOUBLE_EQ(find(cells, "noisy/plain/some", 2).config.motion.zeta, 0.3);
+  EXPECT_EQ(find(cells, "learn/plain", 2).config.agent.method, "plain");
+  EXPECT_EQ(find(cells, "learn/plain", 2).config.seed, 2u);
+  EXPECT_DOUBLE_EQ(find(cells, "learn/tstc", 1).config.agent.lambda, 0.9);
+  // The quick set comes last, after the levels.
+  j["quick"]["set"]["agent.gamma"] = 0.6;
+  std::vector<ex::Cell> quick = expand(j, 0, true);
+  EXPECT_DOUBLE_EQ(find(quick, "learn/plain", 1).config.agent.gamma, 0.6);
+  EXPECT_DOUBLE_EQ(find(quick, "learn/plain", 1).config.agent.lambda, 0.5);
+}
+
+TEST(ExperimentExpand, QuickScalesEpisodeBudgets) {
+  ordered_json j = baseSpec();
+  std::vector<ex::Cell> quick = expand(j, 0, true);
+  EXPECT_EQ(find(quick, "learn/tstc", 1).config.episodes, 20);  // 40 x 0.5
+  EXPECT_EQ(find(quick, "learn/tstc", 1).config.eval.every, 10);
+  EXPECT_EQ(find(quick, "learn/tstc", 1).config.eval.starts, 3);  // the quick set
+  EXPECT_EQ(find(expand(j), "learn/tstc", 1).config.episodes, 40);
+  j["quick"]["episodes_scale"] = 0.001;  // rounded, at least 1
+  EXPECT_EQ(find(expand(j, 0, true), "learn/tstc", 1).config.episodes, 1);
+  j["set"]["eval.every"] = 0;  // 0 (only at the end) stays 0
+  EXPECT_EQ(find(expand(j, 0, true), "learn/tstc", 1).config.eval.every, 0);
+}
+
+TEST(ExperimentExpand, KeysAreStableAndDistinct) {
+  std::vector<ex::Cell> a = expand(baseSpec()), b = expand(baseSpec());
+  std::set<std::string> keys;
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].key, b[i].key);
+    EXPECT_EQ(a[i].key.size(), 16u);
+    keys.insert(a[i].key);
+  }
+  EXPECT_EQ(keys.size(), a.size());
+  // Anything in the definition changes the key: a parameter, a census param, the source.
+  ordered_json j = baseSpec();
+  j["groups"][0]["axes"][0]["levels"][0]["set"]["agent.epsilon"] = 0.2;
+  j["groups"][2]["params"]["headings"] = 8;
+  std::vector<ex::Cell> c = expand(j);
+  EXPECT_NE(find(c, "learn/tstc", 1).key, find(a, "learn/tstc", 1).key);
+  EXPECT_EQ(find(c, "learn/plain", 1).key, find(a, "learn/plain", 1).key);
+  EXPECT_NE(find(c, "noisy/tstc/none", 1).key, find(a, "noisy/tstc/none", 1).key);
+  EXPECT_EQ(find(c, "noisy/plain/none", 1).key, find(a, "noisy/plain/none", 1).key);
+  EXPECT_NE(find(c, "count", 1).key, find(a, "count", 1).key);
+  // Names do not enter the key: a renamed experiment or group shares its cells.
+  j = baseSpec();
+  j["name"] = "other";
+  j["groups"][0]["axes"][0]["levels"][0]["name"] = "tstc2";
+  j["groups"][1]["axes"][0]["levels"][0]["name"] = "tstc2";
+  j["claims"][0]["checks"][0]["a"]["method"] = "tstc2";
+  EXPECT_EQ(find(expand(j), "learn/tstc2", 2).key, find(a, "learn/tstc", 2).key);
+}
+
+TEST(ExperimentExpand, SameDefinitionSameKey) {
+  ordered_json j = baseSpec();
+  j["groups"].push_back(
+      ordered_json::parse(R"({"name": "again", "set": {"agent.alpha": 0.2, "method": "tstc"}})"));
+  std::vector<ex::Cell> cells = expand(j);
+  EXPECT_EQ(find(cells, "again", 1).key, find(cells, "learn/tstc", 1).key);
+}
+
+TEST(ExperimentExpand, FromMatchesSharedAxesAndSeeds) {
+  std::vector<ex::Cell> cells = expand(baseSpec());
+  for (uint64_t seed : {1u, 2u})
+    for (const char* method : {"tstc", "plain"})
+      for (const char* noise : {"none", "some"}) {
+        const ex::Cell& e = find(cells, std::string("noisy/") + method + "/" + noise, seed);
+        const ex::Cell& src = find(cells, std::string("learn/") + method, seed);
+        EXPECT_EQ(e.fromKey, src.key);
+        EXPECT_EQ(e.stage, 1);
+        EXPECT_EQ(src.stage, 0);
+        EXPECT_TRUE(src.fromKey.empty());
+      }
+  // A second reuse step is one stage later.
+  ordered_json j = baseSpec();
+  j["groups"].push_back(ordered_json::parse(
+      R"({"name": "relearn", "from": "learn", "reuse": "table", "set": {"agent.alpha": 0.2},
+          "axes": [{"name": "method", "levels": [{"name": "plain", "set": {"agent.alpha": 0.3}}]}]})"));
+  j["groups"].push_back(ordered_json::parse(
+      R"({"name": "check", "kind": "eval", "from": "relearn",
+          "axes": [{"name": "method", "levels": [{"name": "plain"}]}]})"));
+  cells = expand(j);
+  EXPECT_EQ(find(cells, "relearn/plain", 2).fromKey, find(cells, "learn/plain", 2).key);
+  EXPECT_EQ(find(cells, "relearn/plain", 2).stage, 1);
+  EXPECT_EQ(find(cells, "check/plain", 2).fromKey, find(cells, "relearn/plain", 2).key);
+  EXPECT_EQ(find(cells, "check/plain", 2).stage, 2);
+}
+
+TEST(ExperimentExpand, ErrorsNameTheAssignment) {
+  ordered_json j = baseSpec();
+  j["groups"][0]["axes"][0]["levels"][1]["set"]["repr"] = "rlpr";
+  j["groups"][0]["axes"][0]["levels"][1]["set"]["method"] = "tstc";
+  EXPECT_EQ(expandError(j),
+            "x.json: groups[0] (learn/plain): method tstc needs both task and structure space; "
+            "repr rlpr has only one of them: use --method plain (repr from "
+            "groups[0].axes[0].levels[1].set.repr, method from "
+            "groups[0].axes[0].levels[1].set.method)");
+  j = baseSpec();
+  j["groups"][0]["axes"][0]["levels"][0]["set"]["map"] = "maps/nowhere.json";
+  EXPECT_EQ(
+      expandError(j).rfind("x.json: groups[0].axes[0].levels[0].set.map: maps/nowhere.json", 0), 0u)
+      << expandError(j);
+  // An evaluation observes like the agent it reads.
+  j = baseSpec();
+  j["groups"][1]["set"]["repr"] = "point-landmarks";
+  EXPECT_EQ(expandError(j),
+            "x.json: groups[1] (noisy/tstc/none): repr point-landmarks (from groups[1].set.repr) "
+            "differs from the source's repr le-rlpr (group learn); the agent it reads observes "
+            "with le-rlpr");
+  // TSTC transfer goes on with the source's agent: other learning parameters are refused.
+  j = baseSpec();
+  j["groups"].push_back(ordered_json::parse(
+      R"({"name": "moved", "from": "learn", "reuse": "tstc",
+          "axes": [{"name": "method", "levels": [{"name": "tstc"}]}]})"));
+  EXPECT_EQ(expandError(j),
+            "x.json: groups[3] (moved/tstc): reuse tstc goes on learning with the source's agent, "
+            "but agent.alpha differs from group learn's (set it the same in both)");
+}
+
+TEST(ExperimentCellIndex, RoundTripsThroughCellsJson) {
+  std::vector<ex::Cell> cells = expand(baseSpec());
+  ex::CellIndex index;
+  index.programVersion = "9.9";
+  index.experiments.push_back({"t", "x.json", "0123"});
+  index.seeds = 2;
+  index.cells = cells;
+  const std::string dir = ::testing::TempDir() + "/cell_index_test";
+  std::filesystem::create_directories(dir);
+  std::string error;
+  ASSERT_TRUE(ex::writeCellIndex(dir, index, error)) << error;
+  ex::CellIndex back;
+  ASSERT_TRUE(ex::loadCellIndex(dir, back, error)) << error;
+  EXPECT_EQ(back.programVersion, "9.9");
+  ASSERT_EQ(back.experiments.size(), 1u);
+  EXPECT_EQ(back.experiments[0].hash, "0123");
+  ASSERT_EQ(back.cells.size(), cells.size());
+  for (size_t i = 0; i < cells.size(); ++i) {
+    EXPECT_EQ(back.cells[i].key, cells[i].key);
+    EXPECT_EQ(back.cells[i].levels, cells[i].levels);
+    EXPECT_EQ(back.cells[i].fromKey, cells[i].fromKey);
+    EXPECT_EQ(back.cells[i].stage, cells[i].stage);
+    EXPECT_EQ(lab::configToJson(back.cells[i].config), lab::configToJson(cells[i].config));
+  }
+  EXPECT_EQ(ex::cellIndexJson(back), ex::cellIndexJson(index));
+  // An edited configuration no longer matches its key.
+  auto j = ordered_json::parse(ex::cellIndexJson(index));
+  j["cells"][0]["config"]["agent"]["alpha"] = 0.5;
+  ASSERT_TRUE(engine::writeFileAtomic(dir + "/cells.json", j.dump(), error)) << error;
+  EXPECT_FALSE(ex::loadCellIndex(dir, back, error));
+  EXPECT_EQ(error, dir + "/cells.json: cells[0].key: " + cells[0].key +
+                       " is not the hash of the cell's definition (the file was edited)");
+}
+
+}  // namespace
