@@ -4,10 +4,17 @@ set(LAB_SOURCES
   app/lab/version.cpp
   app/lab/config.cpp
   app/lab/config_io.cpp
+  app/lab/experiment/backends.cpp
+  app/lab/experiment/cell_index.cpp
+  app/lab/experiment/compare.cpp
+  app/lab/experiment/expand.cpp
   app/lab/experiment/figures.cpp
   app/lab/experiment/placeholders.cpp
   app/lab/experiment/report.cpp
   app/lab/experiment/results.cpp
+  app/lab/experiment/run_cell.cpp
+  app/lab/experiment/runner.cpp
+  app/lab/experiment/spec.cpp
   app/lab/experiment/suite_report.cpp
   app/lab/experiment/verdict.cpp
   app/lab/grid_census.cpp
@@ -53,6 +60,7 @@ set(CLI_SOURCES
   app/cli/cmd_render.cpp
   app/cli/cmd_grid.cpp
   app/cli/grid_options.cpp
+  app/cli/cmd_experiment.cpp
 )
 list(TRANSFORM CLI_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/)
 add_executable(rlpr-lab ${CLI_SOURCES})

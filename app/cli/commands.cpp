@@ -11,6 +11,7 @@ void addCommands(CLI::App& app) {
   addTransferCommands(app);
   addRenderCommands(app);
   addGridCommand(app);
+  addExperimentCommands(app);
   addGuiCommand(app);
 }
 

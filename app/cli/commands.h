@@ -32,6 +32,9 @@ void addGridCommand(CLI::App& app);
 /// Registers `gui [MAP]`, the editor and live view in a window (app/gui/gui_command.cpp).
 void addGuiCommand(CLI::App& app);
 
+/// Registers `experiment` with run, status, list and cell (app/cli/cmd_experiment.cpp).
+void addExperimentCommands(CLI::App& app);
+
 /// Registers `demo`, the headless main job (app/cli/cmd_demo.cpp).
 void addDemoCommand(CLI::App& app);
 

@@ -15,9 +15,12 @@ struct CmdResult {
   std::string out;  ///< stdout and stderr together
 };
 
-/// Runs `rlpr-lab ARGS` through the shell; code -1 if it could not start or did not exit.
-inline CmdResult run(const std::string& args) {
-  std::string cmd = std::string(RLPR_CLI) + " " + args + " 2>&1";
+/// Runs `rlpr-lab ARGS` through the shell, with `env` ("NAME=VALUE ...") before it and in
+/// folder `cwd` when given; code -1 if it could not start or did not exit.
+inline CmdResult run(const std::string& args, const std::string& env = "",
+                     const std::string& cwd = "") {
+  std::string cmd = (cwd.empty() ? "" : "cd '" + cwd + "' && ") + (env.empty() ? "" : env + " ") +
+                    std::string(RLPR_CLI) + " " + args + " 2>&1";
   CmdResult r;
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return {-1, "popen failed"};

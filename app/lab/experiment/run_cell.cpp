@@ -1,0 +1,235 @@
+#include "app/lab/experiment/run_cell.h"
+
+#include <time.h>
+
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "app/lab/eval_json.h"
+#include "app/lab/experiment/cell_index.h"
+#include "app/lab/training.h"
+#include "app/lab/transfer.h"
+#include "engine/map/atomic_file.h"
+#include "rl/apsst.h"
+
+namespace fs = std::filesystem;
+
+namespace lab::experiment {
+namespace {
+
+using nlohmann::ordered_json;
+
+// CPU time of the calling thread (s): a cell runs on one thread, and CPU time is what the cost
+// model and the speed measures need on a shared machine.
+double threadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// A measure that may not have happened within the budget.
+ordered_json censoredOr(int value, int budget) {
+  if (value >= 0) return value;
+  return {{"censored_above", budget}};
+}
+
+void addEvalMeasures(ordered_json& j, const EvalRecord& e, int testStarts) {
+  const long successes = std::lround(e.successRate * testStarts);
+  j["final_success"] = e.successRate;
+  j["final_collisions"] = e.collisionRate;
+  // Path ratio and steps come from successful episodes only: undefined without one.
+  j["final_path_ratio"] = successes > 0 && e.meanPathRatio > 0.0 ? ordered_json(e.meanPathRatio)
+                                                                 : ordered_json(nullptr);
+  j["final_steps"] = successes > 0 ? ordered_json(e.meanSteps) : ordered_json(nullptr);
+  j["final_successes"] = successes;
+}
+
+// The folder of the cell this one reads, relative to its own folder (so files that name it are
+// the same wherever the experiment folder lives).
+std::string sourceName(const Cell& cell) { return "../" + cell.fromKey; }
+
+bool loadMap(const Cell& cell, engine::Map& map, std::string& error) {
+  if (loadConfigMap(cell.config.map, map, error)) return true;
+  error = "cell " + cell.key + " (" + conditionName(cell) + "): " + error;
+  return false;
+}
+
+bool writeMeasures(const std::string& dir, const std::string& json, std::string& error) {
+  return engine::writeFileAtomic((fs::path(dir) / "measures.json").string(), json, error);
+}
+
+bool runTrainCell(const Cell& cell, const std::string& sourceDir, const std::string& partDir,
+                  const CellProgress& progress, std::string& error) {
+  engine::Map map;
+  if (!loadMap(cell, map, error)) return false;
+  auto session = Session::create(map, cell.config, error);
+  if (!session) return false;
+  const double cpu0 = threadCpuSeconds();
+  std::string reuseText;
+  if (cell.reuse == Reuse::kSitsa || cell.reuse == Reuse::kApsst) {
+    ReuseOptions options;
+    options.from = sourceDir;
+    options.initApsst = cell.reuse == Reuse::kApsst;
+    options.sitsa = cell.reuse == Reuse::kSitsa;
+    options.sitsaConfig = cell.config.sitsa;
+    ReuseReport report;
+    if (!applyReuse(*session, options, report, error)) return false;
+    options.from = sourceName(cell);
+    reuseText = reuseJson(options, report);
+  } else if (cell.reuse == Reuse::kTstc || cell.reuse == Reuse::kTable) {
+    LoadedRun source;
+    if (!loadReuseSource(sourceDir, *session, source, error)) return false;
+    if (cell.reuse == Reuse::kTstc) {
+      if (!adoptStructureKnowledge(*session, source, error)) return false;
+    } else {
+      session->setAgent(std::move(source.agent));
+    }
+    ordered_json j;
+    j["from"] = sourceName(cell);
+    j["reuse"] = reuseName(cell.reuse);
+    reuseText = j.dump(2) + "\n";
+  }
+  const long total = cell.config.episodes;
+  if (progress) progress(0, total);
+  TrainResult result = train(*session, [&](int ep, const EpisodeRecord&, const EvalRecord*) {
+    if (progress && ep % kProgressEvery == 0) progress(ep, total);
+  });
+  const double cpu = threadCpuSeconds() - cpu0;
+  if (!writeRunFolder(partDir, *session, result, error)) return false;
+  if (!reuseText.empty() &&
+      !engine::writeFileAtomic((fs::path(partDir) / "reuse.json").string(), reuseText, error))
+    return false;
+  if (progress) progress(total, total);
+  return writeMeasures(
+      partDir,
+      trainMeasuresJson(result.evals, cell.config.eval.starts, cell.config.episodes,
+                        result.statesSeen, result.actions, cpu),
+      error);
+}
+
+bool runEvalCell(const Cell& cell, const std::string& sourceDir, const std::string& partDir,
+                 const CellProgress& progress, std::string& error) {
+  engine::Map map;
+  if (!loadMap(cell, map, error)) return false;
+  auto session = Session::create(map, cell.config, error);
+  if (!session) return false;
+  const long starts = static_cast<long>(session->testStarts().size());
+  if (progress) progress(0, starts);
+  PolicyFn policy;
+  if (cell.policy != EvalPolicy::kUntrained || !cell.fromKey.empty()) {
+    LoadedRun source;
+    if (!loadReuseSource(sourceDir, *session, source, error)) return false;
+    switch (cell.policy) {
+      case EvalPolicy::kGreedy:
+        session->setAgent(std::move(source.agent));
+        break;
+      case EvalPolicy::kStructureApsst:
+        policy = structurePolicy(rl::computeApsst(*source.agent));
+        break;
+      case EvalPolicy::kStructureTstc:
+        if (!adoptStructureKnowledge(*session, source, error)) return false;
+        break;
+      case EvalPolicy::kUntrained:
+        break;  // the session's fresh agent; the source only checked compatibility
+    }
+  }
+  const EvalRecord e = session->evaluate(session->testStarts(), policy);
+  ordered_json j;
+  j["policy"] = policyName(cell.policy);
+  j["from"] = cell.fromKey.empty() ? ordered_json(nullptr) : ordered_json(sourceName(cell));
+  j["map"] = cell.config.map;
+  j["starts"] = starts;
+  j.update(evalJson(e));
+  if (!engine::writeFileAtomic((fs::path(partDir) / "eval.json").string(), j.dump(2) + "\n", error))
+    return false;
+  if (progress) progress(starts, starts);
+  return writeMeasures(partDir, evalMeasuresJson(e, static_cast<int>(starts)), error);
+}
+
+bool runCensusCell(const Cell& cell, const std::string& partDir, const CellProgress& progress,
+                   std::string& error) {
+  engine::Map map;
+  if (!loadMap(cell, map, error)) return false;
+  auto session = Session::create(map, cell.config, error);
+  if (!session) return false;
+  if (progress) progress(0, 1);
+  ObservationCensus c;
+  if (!observationCensus(*session, cell.cell, cell.headings, c, error)) return false;
+  ordered_json j;
+  j["poses"] = c.poses;
+  j["distinct"] = c.distinct;
+  j["poses_per_observation"] =
+      c.distinct > 0 ? static_cast<double>(c.poses) / static_cast<double>(c.distinct) : 0.0;
+  j["distinct_task"] = c.distinctTask;
+  j["distinct_structure"] = c.distinctStructure;
+  if (progress) progress(1, 1);
+  return writeMeasures(partDir, j.dump(2) + "\n", error);
+}
+
+}  // namespace
+
+std::string trainMeasuresJson(const std::vector<EvalRecord>& evals, int testStarts, int budget,
+                              size_t distinctObservations, long actions, double cpuSeconds) {
+  ordered_json j;
+  addEvalMeasures(j, evals.back(), testStarts);
+  j["episodes_to_80_sustained"] = censoredOr(episodesTo(evals, 0.8, kSustainWindow), budget);
+  j["episodes_to_80"] = censoredOr(episodesTo(evals, 0.8), budget);
+  j["mean_success"] = meanSuccess(evals);
+  j["distinct_observations"] = distinctObservations;
+  j["actions"] = actions;
+  j["cpu_seconds"] = cpuSeconds;
+  j["actions_per_s"] = cpuSeconds > 0.0 ? static_cast<double>(actions) / cpuSeconds : 0.0;
+  return j.dump(2) + "\n";
+}
+
+std::string evalMeasuresJson(const EvalRecord& e, int testStarts) {
+  ordered_json j;
+  addEvalMeasures(j, e, testStarts);
+  return j.dump(2) + "\n";
+}
+
+bool writeProgress(const std::string& dir, long done, long total, double seconds,
+                   std::string& error) {
+  ordered_json j;
+  j["done"] = done;
+  j["total"] = total;
+  j["seconds"] = seconds;
+  return engine::writeFileAtomic((fs::path(dir) / "progress.json").string(), j.dump() + "\n",
+                                 error);
+}
+
+bool runCell(const Cell& cell, const std::string& experimentDir, const std::string& partDir,
+             const CellProgress& progress, std::string& error) {
+  // The definition the key hashes, so a folder says what it holds.
+  if (!engine::writeFileAtomic((fs::path(partDir) / "cell.json").string(),
+                               nlohmann::json::parse(cellDefinitionJson(cell)).dump(2) + "\n",
+                               error))
+    return false;
+  const std::string sourceDir = cell.fromKey.empty() ? "" : cellDir(experimentDir, cell.fromKey);
+  if (!sourceDir.empty() && !fs::is_directory(sourceDir)) {
+    error = "cell " + cell.key + " (" + conditionName(cell) + ") reads cell " + cell.fromKey +
+            ", which is not finished (" + sourceDir + " is missing)";
+    return false;
+  }
+  bool ok = false;
+  switch (cell.kind) {
+    case CellKind::kTrain:
+      ok = runTrainCell(cell, sourceDir, partDir, progress, error);
+      break;
+    case CellKind::kEval:
+      ok = runEvalCell(cell, sourceDir, partDir, progress, error);
+      break;
+    case CellKind::kCensus:
+      ok = runCensusCell(cell, partDir, progress, error);
+      break;
+    case CellKind::kAgreement:
+      error = "agreement cells need the laser-agreement measurement, which this build lacks";
+      break;
+  }
+  if (!ok && error.rfind("cell ", 0) != 0)
+    error = "cell " + cell.key + " (" + conditionName(cell) + "): " + error;
+  return ok;
+}
+
+}  // namespace lab::experiment

@@ -1,0 +1,263 @@
+// Running single cells in-process: the files and measures of each kind, reuse, progress.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "app/lab/experiment/cell_index.h"
+#include "app/lab/experiment/run_cell.h"
+#include "app/lab/experiment/spec.h"
+#include "app/lab/training.h"
+#include "engine/map/atomic_file.h"
+
+namespace {
+
+namespace ex = lab::experiment;
+namespace fs = std::filesystem;
+using nlohmann::json;
+using nlohmann::ordered_json;
+
+// Everything a small experiment can hold, on the small room with short budgets.
+const char* kSpec = R"({
+  "format": "rlpr-experiment", "version": 1, "name": "cells", "title": "cells", "seeds": 1,
+  "set": {"map": "tests/app/data/small_room.json", "episodes": 250, "eval.every": 50,
+          "eval.starts": 6},
+  "groups": [
+    {"name": "learn", "set": {"method": "tstc"}},
+    {"name": "plain", "set": {"method": "plain"}},
+    {"name": "greedy", "kind": "eval", "from": "learn", "set": {"motion.zeta": 0.2}},
+    {"name": "apsst-policy", "kind": "eval", "from": "learn", "policy": "structure-apsst"},
+    {"name": "tstc-policy", "kind": "eval", "from": "learn", "policy": "structure-tstc"},
+    {"name": "untrained", "kind": "eval", "policy": "untrained"},
+    {"name": "sitsa", "from": "learn", "reuse": "sitsa", "set": {"episodes": 60, "eval.every": 30}},
+    {"name": "apsst", "from": "learn", "reuse": "apsst", "set": {"episodes": 60, "eval.every": 30}},
+    {"name": "tstc", "from": "learn", "reuse": "tstc", "set": {"episodes": 60, "eval.every": 30}},
+    {"name": "table", "from": "learn", "reuse": "table", "set": {"episodes": 60, "eval.every": 30}},
+    {"name": "tstc-from-plain", "from": "plain", "reuse": "tstc",
+     "set": {"method": "plain", "episodes": 10}},
+    {"name": "count", "kind": "census", "params": {"cell": 0.5, "headings": 4}}
+  ]
+})";
+
+ordered_json readJson(const fs::path& p) {
+  std::string error;
+  auto text = engine::readFile(p.string(), error);
+  EXPECT_TRUE(text) << error;
+  return text ? ordered_json::parse(*text) : ordered_json();
+}
+
+std::vector<std::string> keysOf(const ordered_json& j) {
+  std::vector<std::string> k;
+  for (auto it = j.begin(); it != j.end(); ++it) k.push_back(it.key());
+  return k;
+}
+
+// Expands kSpec once and runs cells on demand into one experiment folder, sources first.
+class ExperimentCells : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new std::string(::testing::TempDir() + "/experiment_cells");
+    fs::remove_all(*dir_);
+    fs::create_directories(*dir_ + "/cells");
+    ex::Spec spec;
+    std::string error;
+    ASSERT_TRUE(ex::parseSpec(kSpec, "cells.json", spec, error)) << error;
+    cells_ = new std::vector<ex::Cell>();
+    ASSERT_TRUE(ex::expandCells(spec, 0, false, *cells_, error)) << error;
+  }
+  static void TearDownTestSuite() {
+    delete dir_;
+    delete cells_;
+  }
+  static const ex::Cell& cell(const std::string& group) {
+    for (const ex::Cell& c : *cells_)
+      if (c.group == group) return c;
+    throw std::runtime_error("no group " + group);
+  }
+  // Runs the group's cell (and its source) unless done; returns its folder.
+  static fs::path run(const std::string& group, std::string* failure = nullptr) {
+    const ex::Cell& c = cell(group);
+    const fs::path out = ex::cellDir(*dir_, c.key);
+    if (fs::exists(out)) return out;
+    if (!c.fromKey.empty())
+      for (const ex::Cell& s : *cells_)
+        if (s.key == c.fromKey) run(s.group);
+    const fs::path part = out.string() + ".part-test";
+    fs::remove_all(part);
+    fs::create_directories(part);
+    std::string error;
+    const bool ok = ex::runCell(c, *dir_, part.string(), {}, error);
+    if (failure) {
+      *failure = error;
+      return {};
+    }
+    EXPECT_TRUE(ok) << error;
+    fs::rename(part, out);
+    return out;
+  }
+  static std::string* dir_;
+  static std::vector<ex::Cell>* cells_;
+};
+std::string* ExperimentCells::dir_ = nullptr;
+std::vector<ex::Cell>* ExperimentCells::cells_ = nullptr;
+
+TEST_F(ExperimentCells, TrainCellIsARunFolderWithMeasures) {
+  const fs::path d = run("learn");
+  for (const char* f : {"cell.json", "config.json", "episodes.csv", "eval.csv", "agent.bin",
+                        "agent.csv", "summary.json", "measures.json"})
+    EXPECT_TRUE(fs::exists(d / f)) << f;
+  // The folder says what it holds: the definition its key hashes.
+  const ex::Cell& c = cell("learn");
+  const json definition = json::parse(readJson(d / "cell.json").dump());
+  EXPECT_EQ(definition.dump(), ex::cellDefinitionJson(c));
+  EXPECT_EQ(ex::fnv1aHex(definition.dump()), c.key);
+  ordered_json m = readJson(d / "measures.json");
+  EXPECT_EQ(keysOf(m),
+            (std::vector<std::string>{"final_success", "final_collisions", "final_path_ratio",
+                                      "final_steps", "final_successes", "episodes_to_80_sustained",
+                                      "episodes_to_80", "mean_success", "distinct_observations",
+                                      "actions", "cpu_seconds", "actions_per_s"}));
+  ordered_json summary = readJson(d / "summary.json");
+  EXPECT_DOUBLE_EQ(m["final_success"].get<double>(), summary["success_rate"].get<double>());
+  EXPECT_EQ(m["final_successes"].get<long>(),
+            std::lround(summary["success_rate"].get<double>() * 6));
+  EXPECT_EQ(m["actions"].get<long>(), summary["actions"].get<long>());
+  EXPECT_GT(m["cpu_seconds"].get<double>(), 0.0);
+  EXPECT_GT(m["distinct_observations"].get<long>(), 10);
+  // The run folder works like any other.
+  lab::LoadedRun loaded;
+  std::string error;
+  EXPECT_TRUE(lab::loadRunFolder(d.string(), loaded, error)) << error;
+}
+
+TEST_F(ExperimentCells, MeasuresCensorAndLeaveOutUndefinedValues) {
+  std::vector<lab::EvalRecord> evals(5);
+  const double success[] = {0.0, 0.5, 0.9, 0.7, 0.9};
+  for (int i = 0; i < 5; ++i) {
+    evals[i].episode = 100 * i;
+    evals[i].successRate = success[i];
+    evals[i].meanPathRatio = 1.3;
+    evals[i].meanSteps = 40;
+  }
+  json m = json::parse(ex::trainMeasuresJson(evals, 10, 400, 7, 1000, 2.0));
+  EXPECT_EQ(m["episodes_to_80"], 200);
+  EXPECT_EQ(m["episodes_to_80_sustained"], 200);  // (0.9 + 0.7 + 0.9) / 3 >= 0.8
+  EXPECT_EQ(m["final_successes"], 9);
+  EXPECT_DOUBLE_EQ(m["final_path_ratio"].get<double>(), 1.3);
+  EXPECT_DOUBLE_EQ(m["mean_success"].get<double>(), 3.0 / 5.0);
+  EXPECT_DOUBLE_EQ(m["actions_per_s"].get<double>(), 500.0);
+  evals[3].successRate = 0.5;  // 0.9 twice, never sustained
+  m = json::parse(ex::trainMeasuresJson(evals, 10, 400, 7, 1000, 2.0));
+  EXPECT_EQ(m["episodes_to_80"], 200);
+  EXPECT_EQ(m["episodes_to_80_sustained"], json({{"censored_above", 400}}));
+  for (auto& e : evals) e.successRate = 0.0;
+  evals.back().meanPathRatio = 0.0;
+  evals.back().meanSteps = 0.0;
+  m = json::parse(ex::trainMeasuresJson(evals, 10, 400, 7, 1000, 2.0));
+  EXPECT_EQ(m["episodes_to_80"], json({{"censored_above", 400}}));
+  EXPECT_TRUE(m["final_path_ratio"].is_null());
+  EXPECT_TRUE(m["final_steps"].is_null());
+  EXPECT_EQ(m["final_successes"], 0);
+}
+
+TEST_F(ExperimentCells, ProgressIsReportedEveryHundredEpisodes) {
+  const ex::Cell& c = cell("plain");
+  const fs::path part = *dir_ + "/progress-test";
+  fs::remove_all(part);
+  fs::create_directories(part);
+  std::vector<std::pair<long, long>> calls;
+  std::string error;
+  ASSERT_TRUE(ex::runCell(
+      c, *dir_, part.string(), [&](long done, long total) { calls.emplace_back(done, total); },
+      error))
+      << error;
+  EXPECT_EQ(calls,
+            (std::vector<std::pair<long, long>>{{0, 250}, {100, 250}, {200, 250}, {250, 250}}));
+  ASSERT_TRUE(ex::writeProgress(part.string(), 100, 250, 1.5, error)) << error;
+  EXPECT_EQ(readJson(part / "progress.json").dump(), R"({"done":100,"total":250,"seconds":1.5})");
+}
+
+TEST_F(ExperimentCells, EvalCellsEvaluateTheSourceOrItsStructurePolicy) {
+  const fs::path learn = run("learn");
+  const ordered_json summary = readJson(learn / "summary.json");
+  std::map<std::string, ordered_json> evals;
+  for (const char* g : {"greedy", "apsst-policy", "tstc-policy", "untrained"}) {
+    const fs::path d = run(g);
+    evals[g] = readJson(d / "eval.json");
+    ordered_json m = readJson(d / "measures.json");
+    EXPECT_EQ(keysOf(m),
+              (std::vector<std::string>{"final_success", "final_collisions", "final_path_ratio",
+                                        "final_steps", "final_successes"}))
+        << g;
+    EXPECT_DOUBLE_EQ(m["final_success"].get<double>(), evals[g]["success_rate"].get<double>());
+    EXPECT_EQ(evals[g]["starts"], 6);
+    EXPECT_EQ(evals[g]["policy"], g == std::string("greedy")         ? "greedy"
+                                  : g == std::string("untrained")    ? "untrained"
+                                  : g == std::string("apsst-policy") ? "structure-apsst"
+                                                                     : "structure-tstc");
+  }
+  EXPECT_EQ(evals["greedy"]["from"], "../" + cell("learn").key);
+  EXPECT_TRUE(evals["untrained"]["from"].is_null());
+  // The same agent, map and starts but motion noise: a different evaluation than training's
+  // last one would be a coincidence; without noise it is the same.
+  ex::Cell quiet = cell("greedy");
+  quiet.config.motion.zeta = lab::TrainConfig{}.motion.zeta;
+  const fs::path part = *dir_ + "/quiet-eval";
+  fs::remove_all(part);
+  fs::create_directories(part);
+  std::string error;
+  ASSERT_TRUE(ex::runCell(quiet, *dir_, part.string(), {}, error)) << error;
+  EXPECT_DOUBLE_EQ(readJson(part / "eval.json")["success_rate"].get<double>(),
+                   summary["success_rate"].get<double>());
+  EXPECT_DOUBLE_EQ(readJson(part / "eval.json")["mean_return"].get<double>(),
+                   summary["mean_return"].get<double>());
+}
+
+TEST_F(ExperimentCells, TrainCellsReuseTheirSource) {
+  const size_t sourceObservations =
+      readJson(run("learn") / "measures.json")["distinct_observations"].get<size_t>();
+  for (const char* g : {"sitsa", "apsst", "tstc", "table"}) {
+    const fs::path d = run(g);
+    ordered_json reuse = readJson(d / "reuse.json");
+    EXPECT_EQ(reuse["from"], "../" + cell("learn").key) << g;
+    EXPECT_TRUE(fs::exists(d / "measures.json")) << g;
+  }
+  EXPECT_EQ(readJson(run("sitsa") / "reuse.json")["sitsa"], true);
+  EXPECT_EQ(readJson(run("apsst") / "reuse.json")["init"], "apsst");
+  // table keeps every learned observation and goes on; tstc keeps only the structure part.
+  EXPECT_GE(readJson(run("table") / "measures.json")["distinct_observations"].get<size_t>(),
+            sourceObservations);
+  EXPECT_LT(readJson(run("tstc") / "measures.json")["distinct_observations"].get<size_t>(),
+            sourceObservations);
+  std::string failure;
+  run("tstc-from-plain", &failure);
+  EXPECT_EQ(failure, "cell " + cell("tstc-from-plain").key +
+                         " (tstc-from-plain): cannot transfer with tstc: the source run learned "
+                         "with method plain, which has no structure part");
+}
+
+TEST_F(ExperimentCells, CensusCountsObservations) {
+  ordered_json m = readJson(run("count") / "measures.json");
+  EXPECT_EQ(keysOf(m), (std::vector<std::string>{"poses", "distinct", "poses_per_observation",
+                                                 "distinct_task", "distinct_structure"}));
+  EXPECT_GT(m["poses"].get<size_t>(), 50u);
+  EXPECT_GT(m["distinct"].get<size_t>(), 5u);
+  EXPECT_DOUBLE_EQ(m["poses_per_observation"].get<double>(),
+                   m["poses"].get<double>() / m["distinct"].get<double>());
+}
+
+TEST_F(ExperimentCells, MissingSourceIsAnError) {
+  ex::Cell c = cell("greedy");
+  c.fromKey = "0000000000000000";
+  const fs::path part = *dir_ + "/no-source";
+  fs::remove_all(part);
+  fs::create_directories(part);
+  std::string error;
+  EXPECT_FALSE(ex::runCell(c, *dir_, part.string(), {}, error));
+  EXPECT_EQ(error, "cell " + c.key +
+                       " (greedy) reads cell 0000000000000000, which is not "
+                       "finished (" +
+                       *dir_ + "/cells/0000000000000000 is missing)");
+}
+
+}  // namespace

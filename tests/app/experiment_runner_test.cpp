@@ -1,0 +1,309 @@
+// `rlpr-lab experiment` end to end: worker processes, resumption after a killed cell, refusal of
+// another file or version, the same cells with 1 and 2 jobs, status, list.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "app/lab/experiment/cell_index.h"
+#include "app/lab/experiment/compare.h"
+#include "app/lab/version.h"
+#include "engine/map/atomic_file.h"
+#include "tests/app/cli_run.h"
+
+namespace {
+
+namespace ex = lab::experiment;
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+// Two methods learning on the small room, each evaluated with motion noise: 2 seeds, 8 cells in
+// two stages. The learning cells last long enough to be killed in the middle.
+std::string specText(const std::string& title = "runner test") {
+  return R"({
+    "format": "rlpr-experiment", "version": 1, "name": "runner-test", "title": ")" +
+         title + R"(",
+    "seeds": 2,
+    "set": {"map": "tests/app/data/small_room.json", "episodes": 1500, "eval.every": 500,
+            "eval.starts": 10},
+    "groups": [
+      {"name": "learn", "axes": [{"name": "method", "levels": [
+        {"name": "tstc", "set": {"method": "tstc"}}, {"name": "plain", "set": {"method": "plain"}}]}]},
+      {"name": "noisy", "kind": "eval", "from": "learn", "set": {"motion.zeta": 0.3},
+       "axes": [{"name": "method", "levels": [{"name": "tstc"}, {"name": "plain"}]}]}
+    ]
+  })";
+}
+
+std::string tempDir(const std::string& name) {
+  const std::string d = ::testing::TempDir() + "/experiment_runner/" + name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::string writeSpec(const std::string& dir, const std::string& text) {
+  const std::string path = dir + "/runner-test.json";
+  std::string error;
+  EXPECT_TRUE(engine::writeFileAtomic(path, text, error)) << error;
+  return path;
+}
+
+std::vector<std::string> differences(const std::string& a, const std::string& b) {
+  std::vector<std::string> d;
+  std::string error;
+  ex::compareCellFolders(a, b, d, error);
+  EXPECT_EQ(error, "");
+  return d;
+}
+
+size_t finishedCells(const std::string& dir) {
+  size_t n = 0;
+  for (const auto& e : fs::directory_iterator(dir + "/cells"))
+    n += e.is_directory() && e.path().filename().string().find(".part-") == std::string::npos;
+  return n;
+}
+
+// One uninterrupted run with one job: the reference the other tests compare with.
+class ExperimentRunner : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    root_ = new std::string(tempDir("reference"));
+    spec_ = new std::string(writeSpec(*root_, specText()));
+    clitest::CmdResult r =
+        clitest::run("experiment run " + *spec_ + " --jobs 1 --out " + *root_ + "/one");
+    ASSERT_EQ(r.code, 0) << r.out;
+    output_ = new std::string(r.out);
+  }
+  static void TearDownTestSuite() {
+    delete root_;
+    delete spec_;
+    delete output_;
+  }
+  static std::string reference() { return *root_ + "/one"; }
+  static std::string* root_;
+  static std::string* spec_;
+  static std::string* output_;
+};
+std::string* ExperimentRunner::root_ = nullptr;
+std::string* ExperimentRunner::spec_ = nullptr;
+std::string* ExperimentRunner::output_ = nullptr;
+
+TEST_F(ExperimentRunner, RunsEveryCellAndSaysSoFirst) {
+  EXPECT_NE(output_->find("8 cells (0 done, 8 to run): estimated "), std::string::npos) << *output_;
+  EXPECT_NE(output_->find("with 1 jobs (uncalibrated)"), std::string::npos) << *output_;
+  EXPECT_NE(output_->find("runner overhead"), std::string::npos) << *output_;
+  EXPECT_EQ(finishedCells(reference()), 8u);
+  ex::CellIndex index;
+  std::string error;
+  ASSERT_TRUE(ex::loadCellIndex(reference(), index, error)) << error;
+  EXPECT_EQ(index.cells.size(), 8u);
+  EXPECT_EQ(index.programVersion, lab::version());
+  for (const ex::Cell& c : index.cells) {
+    const fs::path d = ex::cellDir(reference(), c.key);
+    EXPECT_TRUE(fs::exists(d / "measures.json")) << c.key;
+    EXPECT_TRUE(fs::exists(d / "timing.json")) << c.key;
+    EXPECT_FALSE(fs::exists(d / "progress.json")) << c.key;
+  }
+  clitest::CmdResult s = clitest::run("experiment status " + reference());
+  EXPECT_EQ(s.code, 0);
+  EXPECT_NE(s.out.find("8 cells: 8 done, 0 running, 0 killed, 0 failed, 0 left"), std::string::npos)
+      << s.out;
+  EXPECT_NE(s.out.find("runner-test learn"), std::string::npos) << s.out;
+  // A second run finds nothing to do and estimates from the finished cells.
+  clitest::CmdResult again = clitest::run("experiment run " + *spec_ + " --out " + reference());
+  EXPECT_EQ(again.code, 0) << again.out;
+  EXPECT_NE(again.out.find("8 cells (8 done, 0 to run)"), std::string::npos) << again.out;
+  EXPECT_NE(again.out.find("(calibrated on 8 cells)"), std::string::npos) << again.out;
+}
+
+TEST_F(ExperimentRunner, TwoJobsGiveTheSameCellsAsOne) {
+  const std::string two = *root_ + "/two";
+  clitest::CmdResult r =
+      clitest::run("experiment run " + *spec_ + " --jobs 2 --quiet --out " + two);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(differences(reference(), two), std::vector<std::string>{});
+  std::string error;
+  EXPECT_EQ(*engine::readFile(two + "/cells.json", error),
+            *engine::readFile(reference() + "/cells.json", error));
+  // The comparison does see a changed learning curve.
+  fs::path eval;
+  for (const auto& e : fs::directory_iterator(two + "/cells"))
+    if (fs::exists(e.path() / "eval.csv")) eval = e.path() / "eval.csv";
+  auto text = engine::readFile(eval.string(), error);
+  ASSERT_TRUE(text);
+  ASSERT_TRUE(engine::writeFileAtomic(eval.string(), *text + "9,0,0,0,0,0,0\n", error));
+  EXPECT_EQ(differences(reference(), two).size(), 1u);
+  clitest::CmdResult c = clitest::run("experiment compare " + reference() + " " + two);
+  EXPECT_EQ(c.code, 1);
+  EXPECT_NE(c.out.find("eval.csv: differs"), std::string::npos) << c.out;
+}
+
+TEST_F(ExperimentRunner, AKilledCellIsRedoneAndFinishedOnesAreNot) {
+  const std::string dir = *root_ + "/killed";
+  fs::remove_all(dir);
+  // The runner in the background; its first worker is killed once it has made progress.
+  const std::string log = *root_ + "/killed.log";
+  pid_t runner = fork();
+  ASSERT_GE(runner, 0);
+  if (runner == 0) {
+    int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(fd, 1);
+    dup2(fd, 2);
+    execl(RLPR_CLI, RLPR_CLI, "experiment", "run", spec_->c_str(), "--jobs", "1", "--out",
+          dir.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  pid_t worker = 0;
+  std::string killedKey;
+  for (int i = 0; i < 6000 && worker == 0; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(dir + "/cells", ec)) {
+      const std::string name = e.path().filename().string();
+      const size_t tag = name.find(".part-");
+      if (tag == std::string::npos) continue;
+      std::string error;
+      auto p = engine::readFile((e.path() / "progress.json").string(), error);
+      if (!p) continue;
+      json j = json::parse(*p, nullptr, false);
+      if (j.is_discarded() || j["done"].get<long>() < 100 || j["done"] == j["total"]) continue;
+      worker = static_cast<pid_t>(std::stol(name.substr(name.rfind('-') + 1)));
+      killedKey = name.substr(0, tag);
+    }
+  }
+  ASSERT_GT(worker, 0) << "no worker made progress";
+  ASSERT_EQ(kill(worker, SIGKILL), 0);
+  int status = 0;
+  ASSERT_EQ(waitpid(runner, &status, 0), runner);
+  std::string error;
+  const std::string out = *engine::readFile(log, error);
+  EXPECT_EQ(WEXITSTATUS(status), 1) << out;
+  EXPECT_NE(out.find(killedKey + " (learn/tstc, seed 1): killed by signal 9"), std::string::npos)
+      << out;
+  EXPECT_NE(out.find("cells not run: they read a cell that failed"), std::string::npos) << out;
+  // status: the killed cell's folder is there, without a live worker.
+  clitest::CmdResult s = clitest::run("experiment status " + dir);
+  EXPECT_NE(s.out.find("1 killed"), std::string::npos) << s.out;
+  EXPECT_FALSE(fs::exists(ex::cellDir(dir, killedKey)));
+  // The cells that finished keep their folders (same inode: not redone).
+  std::map<std::string, ino_t> before;
+  for (const auto& e : fs::directory_iterator(dir + "/cells")) {
+    struct stat st {};
+    stat(e.path().c_str(), &st);
+    if (e.path().filename().string().find(".part-") == std::string::npos)
+      before[e.path().filename().string()] = st.st_ino;
+  }
+  EXPECT_GE(before.size(), 2u);
+  clitest::CmdResult r = clitest::run("experiment run " + *spec_ + " --jobs 2 --out " + dir);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("removed 1 stopped cell folder(s)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("8 cells (" + std::to_string(before.size()) + " done, " +
+                       std::to_string(8 - before.size()) + " to run)"),
+            std::string::npos)
+      << r.out;
+  for (const auto& [name, inode] : before) {
+    struct stat st {};
+    stat((dir + "/cells/" + name).c_str(), &st);
+    EXPECT_EQ(st.st_ino, inode) << name;
+  }
+  EXPECT_EQ(differences(reference(), dir), std::vector<std::string>{});
+}
+
+TEST_F(ExperimentRunner, RefusesAnotherFileOrVersionButTakesMoreSeeds) {
+  const std::string dir = *root_ + "/refuse";
+  fs::remove_all(dir);
+  fs::create_directories(dir + "/cells");
+  fs::copy(reference(), dir, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+  const std::string other = writeSpec(tempDir("other"), specText("another title"));
+  std::string error;
+  const std::string h1 = ex::fnv1aHex(*engine::readFile(*spec_, error));
+  const std::string h2 = ex::fnv1aHex(*engine::readFile(other, error));
+  clitest::CmdResult r = clitest::run("experiment run " + other + " --out " + dir);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.out, "rlpr-lab: " + dir + " was made by runner-test (" + *spec_ + ", hash " + h1 +
+                       ") with rlpr-lab " + lab::version() + "; this run is runner-test (" + other +
+                       ", hash " + h2 + ") with rlpr-lab " + lab::version() +
+                       ": use another --out, or remove the folder to start again\n");
+  // Another program version.
+  json stamp = json::parse(*engine::readFile(dir + "/experiment.json", error));
+  stamp["program_version"] = "0.0.0-old";
+  ASSERT_TRUE(engine::writeFileAtomic(dir + "/experiment.json", stamp.dump(2), error));
+  r = clitest::run("experiment run " + *spec_ + " --out " + dir);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.out.find(" with rlpr-lab 0.0.0-old; this run is runner-test (" + *spec_ + ", hash " +
+                       h1 + ") with rlpr-lab " + lab::version()),
+            std::string::npos)
+      << r.out;
+  stamp["program_version"] = lab::version();
+  ASSERT_TRUE(engine::writeFileAtomic(dir + "/experiment.json", stamp.dump(2), error));
+  // More seeds add cells; the finished ones stay.
+  r = clitest::run("experiment run " + *spec_ + " --seeds 3 --quiet --out " + dir);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(finishedCells(dir), 12u);
+  ex::CellIndex index;
+  ASSERT_TRUE(ex::loadCellIndex(dir, index, error)) << error;
+  EXPECT_EQ(index.seeds, 3);
+}
+
+TEST(ExperimentCommand, AFailedCellIsReportedAndItsDependentsSkipped) {
+  const std::string dir = tempDir("failing");
+  const std::string spec = writeSpec(dir, R"({
+    "format": "rlpr-experiment", "version": 1, "name": "failing", "title": "t", "seeds": 1,
+    "set": {"map": "tests/app/data/small_room.json", "episodes": 20, "eval.starts": 3,
+            "method": "plain"},
+    "groups": [
+      {"name": "learn"},
+      {"name": "moved", "from": "learn", "reuse": "tstc"},
+      {"name": "after", "kind": "eval", "from": "moved"}
+    ]})");
+  clitest::CmdResult r = clitest::run("experiment run " + spec + " --out " + dir + "/out");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.out.find("with tstc: the source run learned with method plain"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("(moved, seed 1): exit code 1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("1 cells not run: they read a cell that failed"), std::string::npos)
+      << r.out;
+  clitest::CmdResult s = clitest::run("experiment status " + dir + "/out");
+  EXPECT_NE(s.out.find("3 cells: 1 done, 0 running, 0 killed, 1 failed, 1 left"), std::string::npos)
+      << s.out;
+  EXPECT_NE(s.out.find("failed: cell "), std::string::npos) << s.out;
+}
+
+TEST(ExperimentCommand, SlurmNeedsSbatch) {
+  const std::string dir = tempDir("slurm");
+  const std::string spec = writeSpec(dir, specText());
+  clitest::CmdResult r = clitest::run(
+      "experiment run " + spec + " --backend slurm --out " + dir + "/out", "PATH=/nonexistent");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.out.find("rlpr-lab: --backend slurm needs sbatch on the PATH, and there is none"),
+            std::string::npos)
+      << r.out;
+}
+
+TEST(ExperimentCommand, ListsTheExperimentsOfTheFolder) {
+  const std::string dir = tempDir("list");
+  fs::create_directories(dir + "/experiments");
+  writeSpec(dir + "/experiments", specText("Two methods"));
+  fs::create_directories(dir + "/tests/app/data");
+  fs::copy("tests/app/data/small_room.json", dir + "/tests/app/data/small_room.json");
+  clitest::CmdResult r = clitest::run("experiment list", "", dir);
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("runner-test       8     12  Two methods"), std::string::npos) << r.out;
+}
+
+TEST(ExperimentCommand, UnknownExperimentIsAnError) {
+  clitest::CmdResult r = clitest::run("experiment run no-such-claim");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.out.find("no-such-claim: no such experiment file"), std::string::npos) << r.out;
+}
+
+}  // namespace
