@@ -1,11 +1,13 @@
 // Running single cells in-process: the files and measures of each kind, reuse, progress.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "app/lab/experiment/cell_index.h"
 #include "app/lab/experiment/run_cell.h"
+#include "app/lab/experiment/runner.h"
 #include "app/lab/experiment/spec.h"
 #include "app/lab/training.h"
 #include "engine/map/atomic_file.h"
@@ -56,7 +58,8 @@ std::vector<std::string> keysOf(const ordered_json& j) {
 class ExperimentCells : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = new std::string(::testing::TempDir() + "/experiment_cells");
+    // Per process: ctest runs the tests of this suite in parallel processes.
+    dir_ = new std::string(::testing::TempDir() + "/experiment_cells_" + std::to_string(getpid()));
     fs::remove_all(*dir_);
     fs::create_directories(*dir_ + "/cells");
     ex::Spec spec;
@@ -66,6 +69,7 @@ class ExperimentCells : public ::testing::Test {
     ASSERT_TRUE(ex::expandCells(spec, 0, false, *cells_, error)) << error;
   }
   static void TearDownTestSuite() {
+    fs::remove_all(*dir_);
     delete dir_;
     delete cells_;
   }
@@ -258,6 +262,60 @@ TEST_F(ExperimentCells, MissingSourceIsAnError) {
                        " (greedy) reads cell 0000000000000000, which is not "
                        "finished (" +
                        *dir_ + "/cells/0000000000000000 is missing)");
+}
+
+}  // namespace
+
+namespace {
+
+ex::Cell costCell(const std::string& key, int episodes, const std::string& from = "") {
+  ex::Cell c;
+  c.key = key;
+  c.fromKey = from;
+  c.config.episodes = episodes;
+  c.config.eval.every = 0;  // evaluations: the first and the last
+  c.config.eval.starts = 10;
+  return c;
+}
+
+TEST(ExperimentCost, WallTimeSchedulesTheLongestFirstAfterTheirSources) {
+  ex::CostModel model;  // uncalibrated: 1 ms per episode for le-RLPR
+  const ex::Cell a = costCell("a", 9980), b = costCell("b", 4980), c = costCell("c", 4980);
+  EXPECT_NEAR(model.estimate(a), 10.0, 1e-9);  // 9980 + 2 evaluations x 10 test episodes
+  EXPECT_NEAR(model.estimate(b), 5.0, 1e-9);
+  // Two workers: a on one, b then c on the other.
+  EXPECT_NEAR(ex::estimateWall({&b, &c, &a}, model, 2), 10.0, 1e-9);
+  EXPECT_NEAR(ex::estimateWall({&b, &c, &a}, model, 1), 20.0, 1e-9);
+  // c reads a: it starts when a is done, whatever the workers.
+  const ex::Cell after = costCell("c", 4980, "a");
+  EXPECT_NEAR(ex::estimateWall({&b, &after, &a}, model, 3), 15.0, 1e-9);
+  // A source that is not pending (finished already) does not wait.
+  const ex::Cell done = costCell("d", 4980, "finished");
+  EXPECT_NEAR(ex::estimateWall({&done}, model, 1), 5.0, 1e-9);
+}
+
+TEST(ExperimentCost, CalibratesFromFinishedCells) {
+  const std::string dir = ::testing::TempDir() + "/experiment_cost_" + std::to_string(getpid());
+  fs::remove_all(dir);
+  ex::CellIndex index;
+  index.cells = {costCell("k1", 980), costCell("k2", 1980)};
+  index.cells[1].config.map = "maps/other.json";
+  ex::Cell metric = costCell("k3", 980);
+  metric.config.repr = "metric";
+  index.cells.push_back(metric);
+  std::string error;
+  // k1 took 4 s of CPU for 1000 units: 4 ms per unit on its map (4x the default).
+  fs::create_directories(ex::cellDir(dir, "k1"));
+  ASSERT_TRUE(engine::writeFileAtomic(ex::cellDir(dir, "k1") + "/timing.json",
+                                      R"({"cpu_seconds": 4.0})", error));
+  ex::CostModel model;
+  model.calibrate(dir, index);
+  EXPECT_EQ(model.calibratedFrom(), 1);
+  EXPECT_NEAR(model.estimate(index.cells[0]), 4.0, 1e-9);
+  // Other maps and representations: their default scaled by what the measured cells showed.
+  EXPECT_NEAR(model.estimate(index.cells[1]), 4.0 * 2.0, 1e-9);
+  EXPECT_NEAR(model.estimate(metric), 4.0 * 2.0, 1e-9);  // metric's default is twice le-RLPR's
+  fs::remove_all(dir);
 }
 
 }  // namespace

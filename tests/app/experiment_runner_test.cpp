@@ -31,7 +31,7 @@ std::string specText(const std::string& title = "runner test") {
     "format": "rlpr-experiment", "version": 1, "name": "runner-test", "title": ")" +
          title + R"(",
     "seeds": 2,
-    "set": {"map": "tests/app/data/small_room.json", "episodes": 1500, "eval.every": 500,
+    "set": {"map": "tests/app/data/small_room.json", "episodes": 5000, "eval.every": 1000,
             "eval.starts": 10},
     "groups": [
       {"name": "learn", "axes": [{"name": "method", "levels": [
@@ -43,7 +43,9 @@ std::string specText(const std::string& title = "runner test") {
 }
 
 std::string tempDir(const std::string& name) {
-  const std::string d = ::testing::TempDir() + "/experiment_runner/" + name;
+  // Per process: ctest runs the tests of this file in parallel processes.
+  const std::string d =
+      ::testing::TempDir() + "/experiment_runner_" + std::to_string(getpid()) + "/" + name;
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
@@ -83,6 +85,7 @@ class ExperimentRunner : public ::testing::Test {
     output_ = new std::string(r.out);
   }
   static void TearDownTestSuite() {
+    fs::remove_all(fs::path(*root_).parent_path());
     delete root_;
     delete spec_;
     delete output_;
@@ -298,6 +301,36 @@ TEST(ExperimentCommand, ListsTheExperimentsOfTheFolder) {
   clitest::CmdResult r = clitest::run("experiment list", "", dir);
   EXPECT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("runner-test       8     12  Two methods"), std::string::npos) << r.out;
+}
+
+TEST(ExperimentCommand, AllRunsEveryFileIntoOneFolderAndSharesTheirCells) {
+  const std::string dir = tempDir("all");
+  fs::create_directories(dir + "/experiments");
+  fs::create_directories(dir + "/tests/app/data");
+  fs::copy("tests/app/data/small_room.json", dir + "/tests/app/data/small_room.json");
+  const std::string common = R"("format": "rlpr-experiment", "version": 1, "title": "t", "seeds": 1,
+    "set": {"map": "tests/app/data/small_room.json", "episodes": 30, "eval.starts": 3},)";
+  std::string error;
+  ASSERT_TRUE(engine::writeFileAtomic(
+      dir + "/experiments/a.json",
+      "{\"name\": \"a\", " + common + R"("groups": [{"name": "learn"}]})", error));
+  ASSERT_TRUE(engine::writeFileAtomic(
+      dir + "/experiments/b.json",
+      "{\"name\": \"b\", " + common +
+          R"("groups": [{"name": "learn"}, {"name": "check", "kind": "eval", "from": "learn"}]})",
+      error));
+  clitest::CmdResult r = clitest::run("experiment run all", "", dir);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("2 cells (0 done, 2 to run)"), std::string::npos) << r.out;
+  ex::CellIndex index;
+  ASSERT_TRUE(ex::loadCellIndex(dir + "/runs/experiments/all", index, error)) << error;
+  ASSERT_EQ(index.experiments.size(), 2u);
+  EXPECT_EQ(index.experiments[0].name, "a");
+  EXPECT_EQ(index.experiments[1].name, "b");
+  ASSERT_EQ(index.cells.size(), 3u);
+  EXPECT_EQ(index.cells[0].key, index.cells[1].key);  // a's learn is b's learn
+  EXPECT_EQ(index.cells[2].fromKey, index.cells[0].key);
+  EXPECT_EQ(finishedCells(dir + "/runs/experiments/all"), 2u);
 }
 
 TEST(ExperimentCommand, UnknownExperimentIsAnError) {

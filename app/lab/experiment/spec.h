@@ -18,7 +18,8 @@ namespace lab::experiment {
 struct Assignment {
   std::string path;   ///< configuration field path, e.g. "agent.alpha"
   std::string value;  ///< the value as JSON text ("0.2", "\"metric\"", "true"), as --set takes it
-  std::string where;  ///< JSON path in the experiment file, for errors ("groups[0].set.agent.alpha")
+  std::string
+      where;  ///< JSON path in the experiment file, for errors ("groups[0].set.agent.alpha")
 };
 
 /// One level of an axis: a name, an optional label and x value, and its assignments.
@@ -46,10 +47,10 @@ struct Group {
   std::vector<Axis> axes;
   std::vector<Assignment> set;
   std::string from;  ///< group whose cell (same seed, same levels on shared axes) this one reads
-  Reuse reuse = Reuse::kNone;                 ///< train with from
-  EvalPolicy policy = EvalPolicy::kGreedy;    ///< eval
-  double cell = 0.25;                         ///< agreement / census: grid spacing, metres
-  int headings = 12;                          ///< agreement / census: headings per cell
+  Reuse reuse = Reuse::kNone;               ///< train with from
+  EvalPolicy policy = EvalPolicy::kGreedy;  ///< eval
+  double cell = 0.25;                       ///< agreement / census: grid spacing, metres
+  int headings = 12;                        ///< agreement / census: headings per cell
 };
 
 /// The --quick block: fewer seeds, scaled budgets, last assignments.
@@ -81,14 +82,14 @@ struct Check {
   bool lowerIsBetter = true;  ///< probability_of_improvement: which direction is better
   Selector a, b;              ///< b unused by kIqm
   Rule holdsIf, failsIf;
-  std::string where;          ///< JSON path, for messages
+  std::string where;  ///< JSON path, for messages
 };
 
 /// A claim of the book, decided by its checks.
 struct Claim {
-  std::string name;     ///< e.g. "claim1"
+  std::string name;  ///< e.g. "claim1"
   std::string text;
-  std::string forEach;  ///< axis: evaluate every check once per level (empty: once)
+  std::string forEach;     ///< axis: evaluate every check once per level (empty: once)
   bool combineAll = true;  ///< all: holds iff every check holds; any: iff one holds
   std::vector<Check> checks;
 };
@@ -96,13 +97,13 @@ struct Claim {
 /// A figure of the report (docs/experiments.md, Figures).
 struct Figure {
   std::string name;
-  std::string kind;    ///< curve | level | bars
+  std::string kind;  ///< curve | level | bars
   std::string group;
-  std::string panels;  ///< curve: axis giving one panel per level (optional)
-  std::string series;  ///< axis giving one line / bar per level (optional for level)
-  std::string x;       ///< level: axis whose levels have values
-  std::string metric;  ///< curve: success | collision | steps | path_ratio
-  std::string measure; ///< level, bars: a measures.json name
+  std::string panels;   ///< curve: axis giving one panel per level (optional)
+  std::string series;   ///< axis giving one line / bar per level (optional for level)
+  std::string x;        ///< level: axis whose levels have values
+  std::string metric;   ///< curve: success | collision | steps | path_ratio
+  std::string measure;  ///< level, bars: a measures.json name
 };
 
 /// A parsed experiment file.
@@ -132,11 +133,11 @@ struct Cell {
   CellKind kind = CellKind::kTrain;
   Reuse reuse = Reuse::kNone;
   EvalPolicy policy = EvalPolicy::kGreedy;
-  TrainConfig config;    ///< resolved: defaults < set < group set < levels < quick
-  std::string fromKey;   ///< key of the cell it reads (empty: none)
-  double cell = 0.25;    ///< agreement / census
+  TrainConfig config;   ///< resolved: defaults < set < group set < levels < quick
+  std::string fromKey;  ///< key of the cell it reads (empty: none)
+  double cell = 0.25;   ///< agreement / census
   int headings = 12;
-  int stage = 0;         ///< 0 without from, else the source's stage + 1
+  int stage = 0;  ///< 0 without from, else the source's stage + 1
 };
 
 /// The cells of `spec` for seeds 1..seeds (seeds <= 0: the file's, or with quick the quick
