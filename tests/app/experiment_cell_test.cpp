@@ -123,8 +123,8 @@ TEST_F(ExperimentCells, TrainCellIsARunFolderWithMeasures) {
                                       "actions", "cpu_seconds", "actions_per_s"}));
   ordered_json summary = readJson(d / "summary.json");
   EXPECT_DOUBLE_EQ(m["final_success"].get<double>(), summary["success_rate"].get<double>());
-  EXPECT_EQ(m["final_successes"].get<long>(),
-            std::lround(summary["success_rate"].get<double>() * 6));
+  EXPECT_EQ(m["final_successes"], summary["successes"]);
+  EXPECT_EQ(m["final_path_ratio"], summary["path_ratio"]);
   EXPECT_EQ(m["actions"].get<long>(), summary["actions"].get<long>());
   EXPECT_GT(m["cpu_seconds"].get<double>(), 0.0);
   EXPECT_GT(m["distinct_observations"].get<long>(), 10);
@@ -139,11 +139,13 @@ TEST_F(ExperimentCells, MeasuresCensorAndLeaveOutUndefinedValues) {
   const double success[] = {0.0, 0.5, 0.9, 0.7, 0.9};
   for (int i = 0; i < 5; ++i) {
     evals[i].episode = 100 * i;
+    evals[i].starts = 10;
+    evals[i].successes = static_cast<int>(std::lround(10 * success[i]));
     evals[i].successRate = success[i];
     evals[i].meanPathRatio = 1.3;
     evals[i].meanSteps = 40;
   }
-  json m = json::parse(ex::trainMeasuresJson(evals, 10, 400, 7, 1000, 2.0));
+  json m = json::parse(ex::trainMeasuresJson(evals, 400, 7, 1000, 2.0));
   EXPECT_EQ(m["episodes_to_80"], 200);
   EXPECT_EQ(m["episodes_to_80_sustained"], 200);  // (0.9 + 0.7 + 0.9) / 3 >= 0.8
   EXPECT_EQ(m["final_successes"], 9);
@@ -151,13 +153,16 @@ TEST_F(ExperimentCells, MeasuresCensorAndLeaveOutUndefinedValues) {
   EXPECT_DOUBLE_EQ(m["mean_success"].get<double>(), 3.0 / 5.0);
   EXPECT_DOUBLE_EQ(m["actions_per_s"].get<double>(), 500.0);
   evals[3].successRate = 0.5;  // 0.9 twice, never sustained
-  m = json::parse(ex::trainMeasuresJson(evals, 10, 400, 7, 1000, 2.0));
+  m = json::parse(ex::trainMeasuresJson(evals, 400, 7, 1000, 2.0));
   EXPECT_EQ(m["episodes_to_80"], 200);
   EXPECT_EQ(m["episodes_to_80_sustained"], json({{"censored_above", 400}}));
-  for (auto& e : evals) e.successRate = 0.0;
-  evals.back().meanPathRatio = 0.0;
-  evals.back().meanSteps = 0.0;
-  m = json::parse(ex::trainMeasuresJson(evals, 10, 400, 7, 1000, 2.0));
+  for (auto& e : evals) {
+    e.successRate = 0.0;
+    e.successes = 0;
+  }
+  evals.back().meanPathRatio.reset();
+  evals.back().meanSteps.reset();
+  m = json::parse(ex::trainMeasuresJson(evals, 400, 7, 1000, 2.0));
   EXPECT_EQ(m["episodes_to_80"], json({{"censored_above", 400}}));
   EXPECT_TRUE(m["final_path_ratio"].is_null());
   EXPECT_TRUE(m["final_steps"].is_null());

@@ -34,15 +34,13 @@ ordered_json censoredOr(int value, int budget) {
   return {{"censored_above", budget}};
 }
 
-void addEvalMeasures(ordered_json& j, const EvalRecord& e, int testStarts) {
-  const long successes = std::lround(e.successRate * testStarts);
+void addEvalMeasures(ordered_json& j, const EvalRecord& e) {
   j["final_success"] = e.successRate;
   j["final_collisions"] = e.collisionRate;
   // Path ratio and steps come from successful episodes only: undefined without one.
-  j["final_path_ratio"] = successes > 0 && e.meanPathRatio > 0.0 ? ordered_json(e.meanPathRatio)
-                                                                 : ordered_json(nullptr);
-  j["final_steps"] = successes > 0 ? ordered_json(e.meanSteps) : ordered_json(nullptr);
-  j["final_successes"] = successes;
+  j["final_path_ratio"] = optionalJson(e.meanPathRatio);
+  j["final_steps"] = optionalJson(e.meanSteps);
+  j["final_successes"] = e.successes;
 }
 
 // The folder of the cell this one reads, relative to its own folder (so files that name it are
@@ -103,8 +101,7 @@ bool runTrainCell(const Cell& cell, const std::string& sourceDir, const std::str
   if (progress) progress(total, total);
   return writeMeasures(
       partDir,
-      trainMeasuresJson(result.evals, cell.config.eval.starts, cell.config.episodes,
-                        result.statesSeen, result.actions, cpu),
+      trainMeasuresJson(result.evals, cell.config.episodes, result.statesSeen, result.actions, cpu),
       error);
 }
 
@@ -139,12 +136,11 @@ bool runEvalCell(const Cell& cell, const std::string& sourceDir, const std::stri
   j["policy"] = policyName(cell.policy);
   j["from"] = cell.fromKey.empty() ? ordered_json(nullptr) : ordered_json(sourceName(cell));
   j["map"] = cell.config.map;
-  j["starts"] = starts;
   j.update(evalJson(e));
   if (!engine::writeFileAtomic((fs::path(partDir) / "eval.json").string(), j.dump(2) + "\n", error))
     return false;
   if (progress) progress(starts, starts);
-  return writeMeasures(partDir, evalMeasuresJson(e, static_cast<int>(starts)), error);
+  return writeMeasures(partDir, evalMeasuresJson(e), error);
 }
 
 bool runCensusCell(const Cell& cell, const std::string& partDir, const CellProgress& progress,
@@ -169,10 +165,10 @@ bool runCensusCell(const Cell& cell, const std::string& partDir, const CellProgr
 
 }  // namespace
 
-std::string trainMeasuresJson(const std::vector<EvalRecord>& evals, int testStarts, int budget,
+std::string trainMeasuresJson(const std::vector<EvalRecord>& evals, int budget,
                               size_t distinctObservations, long actions, double cpuSeconds) {
   ordered_json j;
-  addEvalMeasures(j, evals.back(), testStarts);
+  addEvalMeasures(j, evals.back());
   j["episodes_to_80_sustained"] = censoredOr(episodesTo(evals, 0.8, kSustainWindow), budget);
   j["episodes_to_80"] = censoredOr(episodesTo(evals, 0.8), budget);
   j["mean_success"] = meanSuccess(evals);
@@ -183,9 +179,9 @@ std::string trainMeasuresJson(const std::vector<EvalRecord>& evals, int testStar
   return j.dump(2) + "\n";
 }
 
-std::string evalMeasuresJson(const EvalRecord& e, int testStarts) {
+std::string evalMeasuresJson(const EvalRecord& e) {
   ordered_json j;
-  addEvalMeasures(j, e, testStarts);
+  addEvalMeasures(j, e);
   return j.dump(2) + "\n";
 }
 

@@ -24,11 +24,11 @@ bool runCell(const Cell& cell, const std::string& experimentDir, const std::stri
              const CellProgress& progress, std::string& error);
 
 /// measures.json of a training run: `budget` is the episode budget (censoring level).
-std::string trainMeasuresJson(const std::vector<EvalRecord>& evals, int testStarts, int budget,
+std::string trainMeasuresJson(const std::vector<EvalRecord>& evals, int budget,
                               size_t distinctObservations, long actions, double cpuSeconds);
 
-/// measures.json of one evaluation from `testStarts` starts.
-std::string evalMeasuresJson(const EvalRecord& e, int testStarts);
+/// measures.json of one evaluation.
+std::string evalMeasuresJson(const EvalRecord& e);
 
 /// Writes progress.json ({"done", "total", "seconds"}: units done, units in all, seconds since
 /// the cell started) atomically into `dir`; the heartbeat that `experiment status` reads.
