@@ -37,7 +37,9 @@ const char* kSpec = R"({
     {"name": "table", "from": "learn", "reuse": "table", "set": {"episodes": 60, "eval.every": 30}},
     {"name": "tstc-from-plain", "from": "plain", "reuse": "tstc",
      "set": {"method": "plain", "episodes": 10}},
-    {"name": "count", "kind": "census", "params": {"cell": 0.5, "headings": 4}}
+    {"name": "count", "kind": "census", "params": {"cell": 0.5, "headings": 4}},
+    {"name": "agree", "kind": "agreement", "set": {"sensors.laser_range_noise": 0.05},
+     "params": {"cell": 0.5, "headings": 4}}
   ]
 })";
 
@@ -253,6 +255,27 @@ TEST_F(ExperimentCells, CensusCountsObservations) {
   EXPECT_GT(m["distinct"].get<size_t>(), 5u);
   EXPECT_DOUBLE_EQ(m["poses_per_observation"].get<double>(),
                    m["poses"].get<double>() / m["distinct"].get<double>());
+}
+
+TEST_F(ExperimentCells, AgreementComparesLaserAndGroundTruthBits) {
+  const fs::path d = run("agree");
+  ordered_json m = readJson(d / "measures.json");
+  std::vector<std::string> keys = {"rlpr_equal"};
+  for (int b = 1; b <= 13; ++b) keys.push_back("rlpr_bit_" + std::to_string(b));
+  keys.push_back("poses");
+  EXPECT_EQ(keysOf(m), keys);
+  ordered_json details = readJson(d / "agreement.json");
+  EXPECT_EQ(m["poses"], details["poses"]);
+  EXPECT_GT(m["poses"].get<size_t>(), 50u);
+  EXPECT_DOUBLE_EQ(m["rlpr_equal"].get<double>(),
+                   details["all_equal"].get<double>() / details["poses"].get<double>());
+  ASSERT_EQ(details["dims"].size(), 13u);
+  EXPECT_EQ(m["rlpr_bit_7"], details["dims"][6]["equal_share"]);
+  for (int b = 1; b <= 13; ++b) {
+    const double share = m["rlpr_bit_" + std::to_string(b)].get<double>();
+    EXPECT_GE(share, m["rlpr_equal"].get<double>()) << b;  // all bits equal implies this one
+    EXPECT_LE(share, 1.0) << b;
+  }
 }
 
 TEST_F(ExperimentCells, MissingSourceIsAnError) {

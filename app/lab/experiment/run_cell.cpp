@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "app/lab/agreement.h"
 #include "app/lab/eval_json.h"
 #include "app/lab/experiment/cell_index.h"
 #include "app/lab/training.h"
@@ -163,6 +164,42 @@ bool runCensusCell(const Cell& cell, const std::string& partDir, const CellProgr
   return writeMeasures(partDir, j.dump(2) + "\n", error);
 }
 
+// Ground-truth RLPR against RLPR from laser-extracted lines (book §7.5), laser noise seeded with
+// the cell's seed.
+bool runAgreementCell(const Cell& cell, const std::string& partDir, const CellProgress& progress,
+                      std::string& error) {
+  engine::Map map;
+  if (!loadMap(cell, map, error)) return false;
+  if (progress) progress(0, 1);
+  AgreementResult a;
+  if (!rlprAgreement(map, cell.config, cell.cell, cell.headings, cell.seed, a, error)) return false;
+  ordered_json j;
+  j["rlpr_equal"] = a.allEqualShare;
+  // Bits the RLPR variant drops (rlpr.far_only, rlpr.no_back) are undefined.
+  for (int bit = 1; bit <= 13; ++bit) {
+    ordered_json share = nullptr;
+    for (size_t d = 0; d < a.names.size(); ++d)
+      if (a.names[d] == "R" + std::to_string(bit)) share = a.bitShare[d];
+    j["rlpr_bit_" + std::to_string(bit)] = share;
+  }
+  j["poses"] = a.poses;
+  // The details beside the measures: where the two sources disagree.
+  ordered_json details;
+  details["poses"] = a.poses;
+  details["all_equal"] = a.allEqual;
+  details["dims"] = ordered_json::array();
+  for (size_t d = 0; d < a.names.size(); ++d)
+    details["dims"].push_back({{"name", a.names[d]},
+                               {"equal_share", a.bitShare[d]},
+                               {"laser_only", a.laserOnly[d]},
+                               {"truth_only", a.truthOnly[d]}});
+  if (!engine::writeFileAtomic((fs::path(partDir) / "agreement.json").string(),
+                               details.dump(2) + "\n", error))
+    return false;
+  if (progress) progress(1, 1);
+  return writeMeasures(partDir, j.dump(2) + "\n", error);
+}
+
 }  // namespace
 
 std::string trainMeasuresJson(const std::vector<EvalRecord>& evals, int budget,
@@ -220,7 +257,7 @@ bool runCell(const Cell& cell, const std::string& experimentDir, const std::stri
       ok = runCensusCell(cell, partDir, progress, error);
       break;
     case CellKind::kAgreement:
-      error = "agreement cells need the laser-agreement measurement, which this build lacks";
+      ok = runAgreementCell(cell, partDir, progress, error);
       break;
   }
   if (!ok && error.rfind("cell ", 0) != 0)
