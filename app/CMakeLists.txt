@@ -9,6 +9,7 @@ set(LAB_SOURCES
   app/lab/experiment/compare.cpp
   app/lab/experiment/expand.cpp
   app/lab/experiment/figures.cpp
+  app/lab/experiment/folder_report.cpp
   app/lab/experiment/placeholders.cpp
   app/lab/experiment/report.cpp
   app/lab/experiment/results.cpp

@@ -97,8 +97,9 @@ for i in $(seq 240); do
   [ "$i" -eq 240 ] && { echo "slurm_test: jobs still queued after 2 minutes" >&2; squeue >&2; exit 1; }
   sleep 0.5
 done
-grep -q "8 cells: 8 done" "$tmp/slurm-run/slurm/status.out" || {
-  echo "slurm_test: the status job did not see every cell done" >&2
+grep -q "8 cells: 8 done" "$tmp/slurm-run/slurm/report.out" &&
+  [ -f "$tmp/slurm-run/report.md" ] || {
+  echo "slurm_test: the report job did not see every cell done or wrote no report.md" >&2
   cat "$tmp/slurm-run/slurm/"*.out >&2
   exit 1
 }

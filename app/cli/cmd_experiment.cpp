@@ -1,4 +1,4 @@
-// rlpr-lab experiment run / status / list / cell: the book's claims by one command
+// rlpr-lab experiment run / status / report / list / compare / cell: the book's claims by one command
 // (docs/experiments.md).
 #include <unistd.h>
 
@@ -11,6 +11,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/common.h"
 #include "app/lab/experiment/compare.h"
+#include "app/lab/experiment/folder_report.h"
 #include "app/lab/experiment/runner.h"
 #include "engine/map/atomic_file.h"
 
@@ -79,6 +80,18 @@ void showStatus(const std::string& dir) {
   std::printf("%s", text.c_str());
 }
 
+void writeReports(const std::string& dir, const std::string& docs, bool figures) {
+  ex::ReportOptions options;
+  options.docs = docs;
+  options.figures = figures;
+  std::vector<ex::ExperimentReport> reports;
+  std::string error;
+  if (!ex::writeFolderReport(dir, options, reports, error)) fail(error);
+  for (const ex::ExperimentReport& r : reports)
+    for (const ex::Verdict& v : r.verdicts) std::printf("%s\n", v.line.c_str());
+  std::printf("report: %s/report.md%s%s\n", dir.c_str(), docs.empty() ? "" : ", ", docs.c_str());
+}
+
 void listExperiments() {
   std::vector<std::string> files;
   std::string error;
@@ -131,6 +144,17 @@ void addExperimentCommands(CLI::App& app) {
   CLI::App* status = exp->add_subcommand("status", "cells done, running, killed and left");
   status->add_option("dir", *dir, "experiment folder")->required();
   status->callback([dir] { showStatus(*dir); });
+
+  auto reportDir = std::make_shared<std::string>();
+  auto docs = std::make_shared<std::string>();
+  auto noFigures = std::make_shared<bool>(false);
+  CLI::App* report = exp->add_subcommand(
+      "report", "tables, figures and a verdict per claim from the finished cells (report.md)");
+  report->add_option("dir", *reportDir, "experiment folder")->required();
+  report->add_option("--docs", *docs, "also write the results page (e.g. docs/results.md)");
+  report->add_flag("--no-figures", *noFigures, "tables and verdicts only (no EGL needed)");
+  report->callback(
+      [reportDir, docs, noFigures] { writeReports(*reportDir, *docs, !*noFigures); });
 
   CLI::App* list = exp->add_subcommand("list", "the shipped experiments with their cell counts");
   list->callback([] { listExperiments(); });

@@ -378,7 +378,10 @@ bool submitSlurm(const RunOptions& o, const CellIndex& index, std::vector<std::s
       "exec " +
       shellQuote(o.worker) + " experiment cell " + shellQuote(dir.string()) + " \"$KEY\"\n";
   const std::string reportScript = (slurm / "report.sh").string();
-  const std::string report = "#!/bin/sh\nexec " + shellQuote(o.worker) + " experiment status " +
+  // The status first (what is done), then the report from the finished cells.
+  const std::string report = "#!/bin/sh\n" + shellQuote(o.worker) + " experiment status " +
+                             shellQuote(dir.string()) + " || exit 1\nexec " +
+                             shellQuote(o.worker) + " experiment report " +
                              shellQuote(dir.string()) + "\n";
   if (!engine::writeFileAtomic(cellScript, script, error) ||
       !engine::writeFileAtomic(reportScript, report, error))
@@ -421,15 +424,15 @@ bool submitSlurm(const RunOptions& o, const CellIndex& index, std::vector<std::s
     if (!o.quiet)
       std::printf("stage %d: %zu cells, job array %s\n", stage, cells.size(), previous.c_str());
   }
-  const std::string args = "--job-name=" + shellQuote("rlpr-" + name + "-status") +
-                           " --output=" + shellQuote((slurm / "status.out").string()) + " " +
+  const std::string args = "--job-name=" + shellQuote("rlpr-" + name + "-report") +
+                           " --output=" + shellQuote((slurm / "report.out").string()) + " " +
                            shellQuote(reportScript);
-  if (!submit(args, "the status job")) return false;
+  if (!submit(args, "the report job")) return false;
   if (!o.quiet)
     std::printf(
-        "status job %s (after the last stage) writes %s; rlpr-lab experiment status %s "
-        "reads the folder meanwhile\n",
-        previous.c_str(), (slurm / "status.out").c_str(), o.dir.c_str());
+        "report job %s (after the last stage) writes the status to %s and %s/report.md; "
+        "rlpr-lab experiment status %s reads the folder meanwhile\n",
+        previous.c_str(), (slurm / "report.out").c_str(), o.dir.c_str(), o.dir.c_str());
   return true;
 }
 
