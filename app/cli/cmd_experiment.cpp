@@ -1,5 +1,5 @@
-// rlpr-lab experiment run / status / report / list / compare / cell: the book's claims by one command
-// (docs/experiments.md).
+// rlpr-lab experiment run / status / report / list / compare / cell: the book's claims by one
+// command (docs/experiments.md).
 #include <unistd.h>
 
 #include <cstdio>
@@ -31,6 +31,7 @@ struct RunFlags {
   std::string slurmArgs;
   std::string out;
   bool quiet = false;
+  bool dryRun = false;
 };
 
 // This program, for the workers (an absolute path, so Slurm tasks find it too).
@@ -57,6 +58,12 @@ void runExperiment(const RunFlags& f) {
   o.slurmArgs = f.slurmArgs;
   o.quiet = f.quiet;
   o.worker = selfPath();
+  o.dryRun = f.dryRun;
+  if (f.dryRun) {
+    // The count and the estimate (calibrated on the folder's finished cells, if it exists).
+    if (!ex::runLocal(o, index, error)) fail(error);
+    return;
+  }
   int removed = 0;
   if (!ex::prepareFolder(o.dir, o.files, index, removed, error)) fail(error);
   if (!f.quiet && removed > 0)
@@ -138,6 +145,8 @@ void addExperimentCommands(CLI::App& app) {
   run->add_option("--slurm-args", f->slurmArgs, "options passed to every sbatch");
   run->add_option("--out", f->out, "experiment folder (default runs/experiments/NAME)");
   run->add_flag("--quiet", f->quiet, "print nothing but errors");
+  run->add_flag("--dry-run", f->dryRun,
+                "print the number of cells and the estimated CPU and wall time, run nothing");
   run->callback([f] { runExperiment(*f); });
 
   auto dir = std::make_shared<std::string>();
@@ -153,8 +162,7 @@ void addExperimentCommands(CLI::App& app) {
   report->add_option("dir", *reportDir, "experiment folder")->required();
   report->add_option("--docs", *docs, "also write the results page (e.g. docs/results.md)");
   report->add_flag("--no-figures", *noFigures, "tables and verdicts only (no EGL needed)");
-  report->callback(
-      [reportDir, docs, noFigures] { writeReports(*reportDir, *docs, !*noFigures); });
+  report->callback([reportDir, docs, noFigures] { writeReports(*reportDir, *docs, !*noFigures); });
 
   CLI::App* list = exp->add_subcommand("list", "the shipped experiments with their cell counts");
   list->callback([] { listExperiments(); });

@@ -37,9 +37,9 @@ const char* kSpec = R"({
     {"name": "table", "from": "learn", "reuse": "table", "set": {"episodes": 60, "eval.every": 30}},
     {"name": "tstc-from-plain", "from": "plain", "reuse": "tstc",
      "set": {"method": "plain", "episodes": 10}},
-    {"name": "count", "kind": "census", "params": {"cell": 0.5, "headings": 4}},
+    {"name": "count", "kind": "census", "cell": 0.5, "headings": 4},
     {"name": "agree", "kind": "agreement", "set": {"sensors.laser_range_noise": 0.05},
-     "params": {"cell": 0.5, "headings": 4}}
+     "cell": 0.5, "headings": 4}
   ]
 })";
 

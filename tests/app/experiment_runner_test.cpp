@@ -319,6 +319,11 @@ TEST(ExperimentCommand, AllRunsEveryFileIntoOneFolderAndSharesTheirCells) {
       "{\"name\": \"b\", " + common +
           R"("groups": [{"name": "learn"}, {"name": "check", "kind": "eval", "from": "learn"}]})",
       error));
+  // --dry-run counts and estimates, and makes no folder.
+  clitest::CmdResult dry = clitest::run("experiment run all --dry-run", "", dir);
+  ASSERT_EQ(dry.code, 0) << dry.out;
+  EXPECT_NE(dry.out.find("2 cells (0 done, 2 to run): estimated "), std::string::npos) << dry.out;
+  EXPECT_FALSE(fs::exists(dir + "/runs/experiments/all"));
   clitest::CmdResult r = clitest::run("experiment run all", "", dir);
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("2 cells (0 done, 2 to run)"), std::string::npos) << r.out;
@@ -331,6 +336,19 @@ TEST(ExperimentCommand, AllRunsEveryFileIntoOneFolderAndSharesTheirCells) {
   EXPECT_EQ(index.cells[0].key, index.cells[1].key);  // a's learn is b's learn
   EXPECT_EQ(index.cells[2].fromKey, index.cells[0].key);
   EXPECT_EQ(finishedCells(dir + "/runs/experiments/all"), 2u);
+  // The report of a folder of several experiments: one per experiment and an index.
+  clitest::CmdResult rep =
+      clitest::run("experiment report runs/experiments/all --no-figures", "", dir);
+  ASSERT_EQ(rep.code, 0) << rep.out;
+  EXPECT_NE(rep.out.find("report: runs/experiments/all/report.md"), std::string::npos) << rep.out;
+  for (const char* f : {"report.md", "reports/a/report.md", "reports/b/report.md"})
+    EXPECT_TRUE(fs::exists(dir + "/runs/experiments/all/" + f)) << f;
+  std::string indexText;
+  if (auto text = engine::readFile(dir + "/runs/experiments/all/report.md", error))
+    indexText = *text;
+  EXPECT_NE(indexText.find("reports/b/report.md"), std::string::npos) << indexText;
+  EXPECT_NE(indexText.find("rlpr-lab experiment run all --seeds 1"), std::string::npos)
+      << indexText;
 }
 
 TEST(ExperimentCommand, UnknownExperimentIsAnError) {

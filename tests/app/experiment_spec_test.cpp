@@ -36,7 +36,7 @@ ordered_json baseSpec() {
          {"name": "noise", "levels": [{"name": "none", "value": 0},
                                       {"name": "some", "value": 0.3,
                                        "set": {"motion.zeta": 0.3}}]}]},
-      {"name": "count", "kind": "census", "params": {"cell": 0.5, "headings": 4}}
+      {"name": "count", "kind": "census", "cell": 0.5, "headings": 4}
     ],
     "figures": [
       {"name": "curves", "kind": "curve", "group": "learn", "series": "method",
@@ -109,16 +109,21 @@ INSTANTIATE_TEST_SUITE_P(
                 "x.json: format: 'rlpr-map' is not rlpr-experiment"},
         BadSpec{"bad_name", [](ordered_json& j) { j["name"] = "Claim 1"; },
                 "x.json: name: 'Claim 1' is not a name (lower-case letters, digits, - and _)"},
+        BadSpec{"bad_level_name", [](ordered_json& j) {
+                  j["groups"][0]["axes"][0]["levels"][0]["name"] = "TSTC 1";
+                },
+                "x.json: groups[0].axes[0].levels[0].name: 'TSTC 1' is not a level name "
+                "(lower-case letters, digits, ., - and _)"},
         BadSpec{"seeds_type", [](ordered_json& j) { j["seeds"] = "ten"; },
                 "x.json: seeds: expected an integer"},
         BadSpec{"unknown_group_key", [](ordered_json& j) { j["groups"][0]["reuses"] = "x"; },
                 "x.json: groups[0].reuses: unknown key (allowed: name, kind, axes, set, from, "
-                "reuse, policy, params)"},
+                "reuse, policy, cell, headings, seeds, quick)"},
         BadSpec{"unknown_level_key", [](ordered_json& j) {
                   j["groups"][0]["axes"][0]["levels"][0]["sett"] = ordered_json::object();
                 },
                 "x.json: groups[0].axes[0].levels[0].sett: unknown key (allowed: name, label, "
-                "value, set)"},
+                "value, policy, set)"},
         BadSpec{"unknown_quick_key", [](ordered_json& j) { j["quick"]["scale"] = 2; },
                 "x.json: quick.scale: unknown key (allowed: seeds, episodes_scale, set)"},
         BadSpec{"bad_kind", [](ordered_json& j) { j["groups"][0]["kind"] = "learn"; },
@@ -212,15 +217,80 @@ INSTANTIATE_TEST_SUITE_P(
         BadSpec{"eval_without_from", [](ordered_json& j) { j["groups"][1].erase("from"); },
                 "x.json: groups[1]: an eval group needs from (the trained group it evaluates), "
                 "unless its policy is untrained"},
-        BadSpec{"params_on_train", [](ordered_json& j) {
-                  j["groups"][0]["params"] = {{"cell", 0.5}};
+        BadSpec{"cell_on_train", [](ordered_json& j) { j["groups"][0]["cell"] = 0.5; },
+                "x.json: groups[0].cell: only agreement and census groups have cell (this is a "
+                "train group)"},
+        BadSpec{"bad_cell", [](ordered_json& j) { j["groups"][2]["cell"] = 0; },
+                "x.json: groups[2].cell: the grid spacing must be > 0 m"},
+        BadSpec{"bad_headings", [](ordered_json& j) { j["groups"][2]["headings"] = 0; },
+                "x.json: groups[2].headings: 0 is outside [1, 3600]"},
+        BadSpec{"group_quick_unknown", [](ordered_json& j) {
+                  j["groups"][2]["quick"] = {{"seeds", 1}};
                 },
-                "x.json: groups[0].params: only agreement and census groups have params (this is "
-                "a train group)"},
-        BadSpec{"params_unknown", [](ordered_json& j) { j["groups"][2]["params"]["grid"] = 1; },
-                "x.json: groups[2].params.grid: unknown key (allowed: cell, headings)"},
-        BadSpec{"params_bad_cell", [](ordered_json& j) { j["groups"][2]["params"]["cell"] = 0; },
-                "x.json: groups[2].params.cell: the grid spacing must be > 0 m"},
+                "x.json: groups[2].quick.seeds: unknown key (allowed: cell, headings, set)"},
+        BadSpec{"group_quick_cell_on_eval", [](ordered_json& j) {
+                  j["groups"][1]["quick"] = {{"cell", 1.0}};
+                },
+                "x.json: groups[1].quick.cell: only agreement and census groups have cell (this "
+                "is an eval group)"},
+        BadSpec{"group_quick_bad_assignment", [](ordered_json& j) {
+                  j["groups"][0]["quick"] = {{"set", {{"episodes", -1}}}};
+                },
+                "x.json: groups[0].quick.set.episodes: -1 is outside [0, 100000000]"},
+        BadSpec{"group_seeds_type", [](ordered_json& j) { j["groups"][2]["seeds"] = 1.5; },
+                "x.json: groups[2].seeds: expected an integer"},
+        BadSpec{"group_more_seeds_than_source", [](ordered_json& j) {
+                  j["groups"][0]["seeds"] = 2;
+                  j["groups"][1]["seeds"] = 3;
+                },
+                "x.json: groups[1].seeds: group learn has 2 seeds, fewer than noisy's 3"},
+        BadSpec{"group_all_seeds_from_fewer", [](ordered_json& j) { j["groups"][0]["seeds"] = 2; },
+                "x.json: groups[1].from: group learn has 2 seeds, fewer than noisy (the "
+                "experiment's; give it seeds too)"},
+        BadSpec{"from_selector_no_axis", [](ordered_json& j) {
+                  j["groups"][1]["from"] = {{"group", "learn"}, {"map", "office"}};
+                },
+                "x.json: groups[1].from.map: no axis \"map\" in group learn (axes: method)"},
+        BadSpec{"from_selector_no_level", [](ordered_json& j) {
+                  j["groups"][1]["from"] = {{"group", "learn"}, {"method", "metric"}};
+                },
+                "x.json: groups[1].from.method: no level \"metric\" on axis method of group "
+                "learn (levels: tstc, plain)"},
+        BadSpec{"from_selector_without_group", [](ordered_json& j) {
+                  j["groups"][1]["from"] = {{"method", "tstc"}};
+                },
+                "x.json: groups[1].from.group: missing (required)"},
+        BadSpec{"from_selector_level_type", [](ordered_json& j) {
+                  j["groups"][1]["from"] = {{"group", "learn"}, {"method", 1}};
+                },
+                "x.json: groups[1].from.method: expected a level name (a string)"},
+        BadSpec{"from_wrong_type", [](ordered_json& j) { j["groups"][1]["from"] = 3; },
+                "x.json: groups[1].from: expected a group name or a selector {\"group\": G, "
+                "AXIS: LEVEL, ...}"},
+        BadSpec{"level_policy_on_train", [](ordered_json& j) {
+                  j["groups"][0]["axes"][0]["levels"][0]["policy"] = "greedy";
+                },
+                "x.json: groups[0].axes[0].levels[0].policy: only an eval group's levels have a "
+                "policy (this is a train group)"},
+        BadSpec{"level_policy_unknown", [](ordered_json& j) {
+                  j["groups"][1]["axes"][1]["levels"][0]["policy"] = "random";
+                },
+                "x.json: groups[1].axes[1].levels[0].policy: 'random' is not one of greedy, "
+                "structure-apsst, structure-tstc, untrained"},
+        BadSpec{"level_policy_on_two_axes", [](ordered_json& j) {
+                  j["groups"][1]["axes"][0]["levels"][0]["policy"] = "greedy";
+                  j["groups"][1]["axes"][1]["levels"][1]["policy"] = "untrained";
+                },
+                "x.json: groups[1].axes[1].levels[1].policy: axis method chooses the policy "
+                "already (levels of one axis may set it)"},
+        BadSpec{"level_policy_without_from", [](ordered_json& j) {
+                  j["groups"][1].erase("from");
+                  j["groups"][1]["axes"].erase(0);
+                  j["groups"][1]["axes"][0]["levels"][0]["policy"] = "untrained";
+                  j["figures"].erase(1);
+                },
+                "x.json: groups[1]: an eval group needs from (the trained group it evaluates), "
+                "unless its policy is untrained"},
         BadSpec{"census_from", [](ordered_json& j) { j["groups"][2]["from"] = "learn"; },
                 "x.json: groups[2].from: a census group reads no trained agent (no from)"},
         BadSpec{"figure_no_axis", [](ordered_json& j) { j["figures"][0]["series"] = "map"; },
@@ -448,7 +518,7 @@ TEST(ExperimentExpand, KeysAreStableAndDistinct) {
   // Anything in the definition changes the key: a parameter, a census param, the source.
   ordered_json j = baseSpec();
   j["groups"][0]["axes"][0]["levels"][0]["set"]["agent.epsilon"] = 0.2;
-  j["groups"][2]["params"]["headings"] = 8;
+  j["groups"][2]["headings"] = 8;
   std::vector<ex::Cell> c = expand(j);
   EXPECT_NE(find(c, "learn/tstc", 1).key, find(a, "learn/tstc", 1).key);
   EXPECT_EQ(find(c, "learn/plain", 1).key, find(a, "learn/plain", 1).key);
@@ -497,6 +567,91 @@ TEST(ExperimentExpand, FromMatchesSharedAxesAndSeeds) {
   EXPECT_EQ(find(cells, "relearn/plain", 2).stage, 1);
   EXPECT_EQ(find(cells, "check/plain", 2).fromKey, find(cells, "relearn/plain", 2).key);
   EXPECT_EQ(find(cells, "check/plain", 2).stage, 2);
+}
+
+TEST(ExperimentExpand, FromSelectorFixesTheSourceLevels) {
+  ordered_json j = baseSpec();
+  // Every cell of "after" reads learn/tstc of its seed, whatever its own axes.
+  j["groups"].push_back(ordered_json::parse(
+      R"({"name": "after", "kind": "eval", "from": {"group": "learn", "method": "tstc"},
+          "axes": [{"name": "noise", "levels": [{"name": "a"}, {"name": "b",
+                    "set": {"motion.zeta": 0.2}}]}]})"));
+  // A fixed axis may also be an axis of the reading group: the selector wins.
+  j["groups"].push_back(ordered_json::parse(
+      R"({"name": "fixed", "kind": "eval", "from": {"group": "learn", "method": "plain"},
+          "axes": [{"name": "method", "levels": [{"name": "tstc"}, {"name": "other"}]}]})"));
+  std::vector<ex::Cell> cells = expand(j);
+  for (uint64_t seed : {1u, 2u}) {
+    EXPECT_EQ(find(cells, "after/a", seed).fromKey, find(cells, "learn/tstc", seed).key);
+    EXPECT_EQ(find(cells, "after/b", seed).fromKey, find(cells, "learn/tstc", seed).key);
+    EXPECT_EQ(find(cells, "fixed/tstc", seed).fromKey, find(cells, "learn/plain", seed).key);
+    EXPECT_EQ(find(cells, "fixed/other", seed).fromKey, find(cells, "learn/plain", seed).key);
+    EXPECT_EQ(find(cells, "after/a", seed).stage, 1);
+  }
+  EXPECT_NE(find(cells, "after/a", 1).key, find(cells, "after/b", 1).key);
+}
+
+TEST(ExperimentExpand, LevelsChooseTheEvaluationPolicy) {
+  ordered_json j = baseSpec();
+  j["groups"].push_back(ordered_json::parse(
+      R"({"name": "zero", "kind": "eval", "from": "learn", "policy": "structure-tstc",
+          "set": {"agent.alpha": 0.2},
+          "axes": [{"name": "method", "levels": [{"name": "tstc"}]},
+                   {"name": "policy", "levels": [{"name": "u", "policy": "untrained"},
+                                                 {"name": "s", "policy": "structure-apsst"},
+                                                 {"name": "g", "policy": "greedy"},
+                                                 {"name": "group"}]}]})"));
+  std::vector<ex::Cell> cells = expand(j);
+  EXPECT_EQ(find(cells, "zero/tstc/u", 1).policy, ex::EvalPolicy::kUntrained);
+  EXPECT_EQ(find(cells, "zero/tstc/s", 1).policy, ex::EvalPolicy::kStructureApsst);
+  EXPECT_EQ(find(cells, "zero/tstc/g", 1).policy, ex::EvalPolicy::kGreedy);
+  EXPECT_EQ(find(cells, "zero/tstc/group", 1).policy, ex::EvalPolicy::kStructureTstc);
+  // The policy is part of the definition; greedy equals the noisy group's plain evaluation.
+  EXPECT_NE(find(cells, "zero/tstc/u", 1).key, find(cells, "zero/tstc/s", 1).key);
+  EXPECT_EQ(find(cells, "zero/tstc/g", 1).key, find(cells, "noisy/tstc/none", 1).key);
+  // Without from, levels that are all untrained are allowed.
+  ordered_json k = baseSpec();
+  k["groups"].push_back(ordered_json::parse(
+      R"({"name": "blank", "kind": "eval",
+          "axes": [{"name": "p", "levels": [{"name": "u", "policy": "untrained"}]}]})"));
+  EXPECT_EQ(find(expand(k), "blank/u", 2).policy, ex::EvalPolicy::kUntrained);
+}
+
+TEST(ExperimentExpand, GroupSeedsCapTheRunsSeeds) {
+  ordered_json j = baseSpec();
+  j["seeds"] = 5;
+  j["groups"][2]["seeds"] = 3;
+  auto count = [](const std::vector<ex::Cell>& cells, const std::string& group) {
+    size_t n = 0;
+    for (const ex::Cell& c : cells) n += c.group == group ? 1 : 0;
+    return n;
+  };
+  EXPECT_EQ(count(expand(j), "count"), 3u);
+  EXPECT_EQ(count(expand(j), "learn"), 2u * 5u);
+  EXPECT_EQ(count(expand(j, 2), "count"), 2u);        // --seeds 2: fewer
+  EXPECT_EQ(count(expand(j, 10), "count"), 3u);       // --seeds 10: still at most 3
+  EXPECT_EQ(count(expand(j, 0, true), "count"), 1u);  // the quick block's 1 seed
+  // A reading group with as many seeds as its source.
+  j["groups"][0]["seeds"] = 3;
+  j["groups"][1]["seeds"] = 3;
+  std::vector<ex::Cell> cells = expand(j);
+  EXPECT_EQ(count(cells, "noisy"), 4u * 3u);
+  EXPECT_EQ(find(cells, "noisy/plain/some", 3).fromKey, find(cells, "learn/plain", 3).key);
+}
+
+TEST(ExperimentExpand, GroupQuickBlockAppliesInQuickModeOnly) {
+  ordered_json j = baseSpec();
+  j["groups"][2]["quick"] = ordered_json::parse(R"({"cell": 1.0, "headings": 2})");
+  j["groups"][0]["quick"] = ordered_json::parse(R"({"set": {"eval.starts": 2}})");
+  j["quick"]["set"]["eval.starts"] = 4;
+  std::vector<ex::Cell> full = expand(j), quick = expand(j, 0, true);
+  EXPECT_DOUBLE_EQ(find(full, "count", 1).cell, 0.5);
+  EXPECT_EQ(find(full, "count", 1).headings, 4);
+  EXPECT_DOUBLE_EQ(find(quick, "count", 1).cell, 1.0);
+  EXPECT_EQ(find(quick, "count", 1).headings, 2);
+  EXPECT_EQ(find(full, "learn/tstc", 1).config.eval.starts, 5);
+  EXPECT_EQ(find(quick, "learn/tstc", 1).config.eval.starts, 2);  // after the experiment's
+  EXPECT_EQ(find(quick, "noisy/tstc/none", 1).config.eval.starts, 4);
 }
 
 TEST(ExperimentExpand, ErrorsNameTheAssignment) {
@@ -562,6 +717,31 @@ TEST(ExperimentCellIndex, RoundTripsThroughCellsJson) {
   EXPECT_FALSE(ex::loadCellIndex(dir, back, error));
   EXPECT_EQ(error, dir + "/cells.json: cells[0].key: " + cells[0].key +
                        " is not the hash of the cell's definition (the file was edited)");
+}
+
+}  // namespace
+
+namespace {
+
+// Every shipped experiment (experiments/*.json) parses and expands, with and without --quick.
+TEST(ShippedExperiments, ParseAndExpand) {
+  std::vector<std::filesystem::path> files;
+  for (const auto& e : std::filesystem::directory_iterator("experiments"))
+    if (e.path().extension() == ".json") files.push_back(e.path());
+  ASSERT_GE(files.size(), 7u);
+  for (const auto& f : files) {
+    std::string error;
+    auto text = engine::readFile(f.string(), error);
+    ASSERT_TRUE(text) << error;
+    ex::Spec spec;
+    ASSERT_TRUE(ex::parseSpec(*text, f.string(), spec, error)) << error;
+    EXPECT_EQ(spec.name, f.stem().string());
+    for (bool quick : {false, true}) {
+      std::vector<ex::Cell> cells;
+      ASSERT_TRUE(ex::expandCells(spec, 0, quick, cells, error)) << error;
+      EXPECT_FALSE(cells.empty()) << f;
+    }
+  }
 }
 
 }  // namespace

@@ -200,7 +200,7 @@ bool runLocal(const RunOptions& o, const CellIndex& index, std::string& error) {
             : " (uncalibrated)");
     std::fflush(stdout);
   }
-  if (pending.empty()) return true;
+  if (pending.empty() || o.dryRun) return true;
 
   // SIGCHLD stays blocked here so sigtimedwait wakes the moment a worker ends; workers start
   // with an empty mask.
@@ -380,9 +380,8 @@ bool submitSlurm(const RunOptions& o, const CellIndex& index, std::vector<std::s
   const std::string reportScript = (slurm / "report.sh").string();
   // The status first (what is done), then the report from the finished cells.
   const std::string report = "#!/bin/sh\n" + shellQuote(o.worker) + " experiment status " +
-                             shellQuote(dir.string()) + " || exit 1\nexec " +
-                             shellQuote(o.worker) + " experiment report " +
-                             shellQuote(dir.string()) + "\n";
+                             shellQuote(dir.string()) + " || exit 1\nexec " + shellQuote(o.worker) +
+                             " experiment report " + shellQuote(dir.string()) + "\n";
   if (!engine::writeFileAtomic(cellScript, script, error) ||
       !engine::writeFileAtomic(reportScript, report, error))
     return false;

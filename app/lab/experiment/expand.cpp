@@ -118,8 +118,9 @@ bool expandCells(const Spec& spec, int seeds, bool quick, std::vector<Cell>& cel
       if (other.name == g.from) srcGroup = &other;
     // Conditions: the Cartesian product of the axes, the last axis varying fastest.
     std::vector<size_t> pick(g.axes.size(), 0);
+    const int groupSeeds = g.seeds > 0 ? std::min(g.seeds, n) : n;
     for (bool more = true; more;) {
-      for (int seed = 1; seed <= n; ++seed) {
+      for (int seed = 1; seed <= groupSeeds; ++seed) {
         Cell c;
         c.experiment = spec.name;
         c.group = g.name;
@@ -139,12 +140,17 @@ bool expandCells(const Spec& spec, int seeds, bool quick, std::vector<Cell>& cel
           const Level& l = g.axes[a].levels[pick[a]];
           c.levels.emplace_back(g.axes[a].name, l.name);
           levelNames.push_back(l.name);
+          if (l.policy) c.policy = *l.policy;
           if (!apply(cfg, l.set, spec.source, where, error)) return false;
         }
         if (quick) {
           cfg.episodes = scaled(cfg.episodes, spec.quick.episodesScale);
           cfg.eval.every = scaled(cfg.eval.every, spec.quick.episodesScale);
-          if (!apply(cfg, spec.quick.set, spec.source, where, error)) return false;
+          if (!apply(cfg, spec.quick.set, spec.source, where, error) ||
+              !apply(cfg, g.quickSet, spec.source, where, error))
+            return false;
+          c.cell = g.quickCell.value_or(c.cell);
+          c.headings = g.quickHeadings.value_or(c.headings);
         }
         cfg.seed = c.seed;
         const std::string condition = spec.source + ": " + gpath + " (" + conditionName(c) + ")";
@@ -174,12 +180,25 @@ bool expandCells(const Spec& spec, int seeds, bool quick, std::vector<Cell>& cel
           mapsChecked[cfg.map] = true;
         }
         if (src) {
-          // The source: same seed, same level on every axis of the source group.
+          // The source: same seed, the from selector's levels, and the same level on every
+          // other axis of the source group.
           std::vector<std::string> srcLevels;
-          for (const Axis& sa : srcGroup->axes)
+          for (const Axis& sa : srcGroup->axes) {
+            auto fixed = g.fromLevels.find(sa.name);
+            if (fixed != g.fromLevels.end()) {
+              srcLevels.push_back(fixed->second);
+              continue;
+            }
             for (const auto& [axis, level] : c.levels)
               if (axis == sa.name) srcLevels.push_back(level);
-          const Cell& from = src->cells.at(src->index.at({srcLevels, c.seed}));
+          }
+          auto found = src->index.find({srcLevels, c.seed});
+          if (found == src->index.end()) {  // parseSpec's checks make this unreachable
+            error = condition + ": no source cell in group " + g.from + " for seed " +
+                    std::to_string(c.seed);
+            return false;
+          }
+          const Cell& from = src->cells.at(found->second);
           c.fromKey = from.key;
           c.stage = from.stage + 1;
           if (from.config.repr != cfg.repr) {

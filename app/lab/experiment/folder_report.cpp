@@ -74,9 +74,8 @@ bool writeFolderReport(const std::string& dir, const ReportOptions& options,
     reports.push_back(std::move(report));
     paths.push_back("reports/" + spec.name + "/report.md");
   }
-  if (suite &&
-      !engine::writeFileAtomic((fs::path(dir) / "report.md").string(),
-                               suiteIndex(reports, paths, info), error))
+  if (suite && !engine::writeFileAtomic((fs::path(dir) / "report.md").string(),
+                                        suiteIndex(reports, paths, info), error))
     return false;
   if (!options.docs.empty() &&
       !writeResultsPage(reports, options.docs,

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "app/lab/experiment/cell_index.h"
 #include "app/lab/experiment/report.h"
 
 namespace lab::experiment {

@@ -22,6 +22,7 @@ struct RunOptions {
   std::string backend = "local";   ///< local | slurm
   std::string slurmArgs;           ///< extra sbatch options, shell words
   bool quiet = false;              ///< no estimate, progress or summary
+  bool dryRun = false;             ///< local: print the cells and the estimate, run nothing
   std::string worker;              ///< the rlpr-lab executable workers run (`experiment cell`)
 };
 

@@ -126,6 +126,8 @@ class Object {
 };
 
 const std::regex kNamePattern("[a-z0-9][a-z0-9_-]*");
+// Level names may hold a decimal point too ("0.05": a noise level named by its value).
+const std::regex kLevelPattern("[a-z0-9][a-z0-9_.-]*");
 
 // "a train", "an eval": the kind with its article, for messages.
 std::string aKind(const std::string& kind) {
@@ -135,6 +137,12 @@ std::string aKind(const std::string& kind) {
 bool checkName(const std::string& name, const std::string& path, Errors& e) {
   if (std::regex_match(name, kNamePattern)) return true;
   return e.fail(path, "'" + name + "' is not a name (lower-case letters, digits, - and _)");
+}
+
+bool checkLevelName(const std::string& name, const std::string& path, Errors& e) {
+  if (std::regex_match(name, kLevelPattern)) return true;
+  return e.fail(path,
+                "'" + name + "' is not a level name (lower-case letters, digits, ., - and _)");
 }
 
 // "set": {"path": value, ...}; each assignment is tried on a default configuration so a wrong
@@ -174,10 +182,18 @@ const std::vector<std::string> kReuses = {"sitsa", "tstc", "apsst", "table"};
 const std::vector<std::string> kPolicies = {"greedy", "structure-apsst", "structure-tstc",
                                             "untrained"};
 
+EvalPolicy policyOf(const std::string& name) {
+  return name == "structure-apsst"  ? EvalPolicy::kStructureApsst
+         : name == "structure-tstc" ? EvalPolicy::kStructureTstc
+         : name == "untrained"      ? EvalPolicy::kUntrained
+                                    : EvalPolicy::kGreedy;
+}
+
 bool readLevel(const ordered_json& j, const std::string& path, Level& level, Errors& e) {
   Object o(j, path, e);
   if (!o.isObject()) return false;
-  if (!o.string("name", level.name, true) || !checkName(level.name, o.at("name"), e)) return false;
+  if (!o.string("name", level.name, true) || !checkLevelName(level.name, o.at("name"), e))
+    return false;
   if (!o.string("label", level.label, false)) return false;
   if (level.label.empty()) level.label = level.name;
   double value = 0.0;
@@ -187,6 +203,9 @@ bool readLevel(const ordered_json& j, const std::string& path, Level& level, Err
   } else {
     o.get("value");
   }
+  std::string policy;
+  if (!o.choice("policy", policy, kPolicies, false)) return false;
+  if (!policy.empty()) level.policy = policyOf(policy);
   return readAssignments(o, "set", level.set, e) && o.done();
 }
 
@@ -209,6 +228,85 @@ bool readAxis(const ordered_json& j, const std::string& path, Axis& axis, Errors
     axis.levels.push_back(std::move(l));
   }
   return o.done();
+}
+
+// "from": "G" or a selector {"group": G, AXIS: LEVEL, ...}; the levels are checked against the
+// source group once every group is read (checkFrom).
+bool readFrom(Object& o, Group& g, Errors& e) {
+  const ordered_json* v = o.get("from");
+  if (!v) return true;
+  const std::string path = o.at("from");
+  if (v->is_string()) {
+    g.from = v->get<std::string>();
+    return true;
+  }
+  if (!v->is_object())
+    return e.fail(path, "expected a group name or a selector {\"group\": G, AXIS: LEVEL, ...}");
+  auto it = v->find("group");
+  if (it == v->end()) return e.fail(keyPath(path, "group"), "missing (required)");
+  if (!it->is_string()) return e.fail(keyPath(path, "group"), "expected a string");
+  g.from = it->get<std::string>();
+  for (auto l = v->begin(); l != v->end(); ++l) {
+    if (l.key() == "group") continue;
+    if (!l.value().is_string())
+      return e.fail(keyPath(path, l.key()), "expected a level name (a string)");
+    g.fromLevels[l.key()] = l.value().get<std::string>();
+  }
+  return true;
+}
+
+// Level policies: eval groups only, on the levels of one axis; without from every policy must be
+// untrained (nothing else to evaluate).
+bool checkPolicies(const Group& g, const std::string& path, const std::string& kind, Errors& e) {
+  const Axis* chooser = nullptr;
+  for (size_t a = 0; a < g.axes.size(); ++a)
+    for (size_t l = 0; l < g.axes[a].levels.size(); ++l) {
+      const Level& level = g.axes[a].levels[l];
+      if (!level.policy) continue;
+      const std::string where =
+          path + ".axes[" + std::to_string(a) + "].levels[" + std::to_string(l) + "].policy";
+      if (g.kind != CellKind::kEval)
+        return e.fail(
+            where, "only an eval group's levels have a policy (this is " + aKind(kind) + " group)");
+      if (chooser && chooser != &g.axes[a])
+        return e.fail(where, "axis " + chooser->name +
+                                 " chooses the policy already (levels of one axis may set it)");
+      chooser = &g.axes[a];
+    }
+  if (g.kind != CellKind::kEval || !g.from.empty()) return true;
+  bool untrained = chooser == nullptr ? g.policy == EvalPolicy::kUntrained : true;
+  if (chooser)
+    for (const Level& l : chooser->levels)
+      if (l.policy.value_or(g.policy) != EvalPolicy::kUntrained) untrained = false;
+  if (untrained) return true;
+  return e.fail(path,
+                "an eval group needs from (the trained group it evaluates), unless "
+                "its policy is untrained");
+}
+
+// "cell" and "headings" of an agreement / census group (top level or in its quick block).
+bool readGrid(Object& o, bool measuring, const std::string& kind, std::optional<double>& cell,
+              std::optional<int>& headings, Errors& e) {
+  for (const char* key : {"cell", "headings"})
+    if (o.has(key) && !measuring)
+      return e.fail(o.at(key), std::string("only agreement and census groups have ") + key +
+                                   " (this is " + aKind(kind) + " group)");
+  double c = 0.0;
+  int h = 0;
+  if (o.has("cell")) {
+    if (!o.number("cell", c, true)) return false;
+    if (!(c > 0.0)) return e.fail(o.at("cell"), "the grid spacing must be > 0 m");
+    cell = c;
+  } else {
+    o.get("cell");
+  }
+  if (o.has("headings")) {
+    if (!o.integer("headings", h, 1, 3600, true)) return false;
+    headings = h;
+  } else {
+    o.get("headings");
+  }
+  return true;
 }
 
 bool readGroup(const ordered_json& j, const std::string& path, Group& g, Errors& e) {
@@ -235,7 +333,7 @@ bool readGroup(const ordered_json& j, const std::string& path, Group& g, Errors&
     return false;
   }
   if (!readAssignments(o, "set", g.set, e)) return false;
-  if (!o.string("from", g.from, false)) return false;
+  if (!readFrom(o, g, e)) return false;
   std::string reuse, policy;
   if (!o.choice("reuse", reuse, kReuses, false)) return false;
   if (!o.choice("policy", policy, kPolicies, false)) return false;
@@ -252,29 +350,24 @@ bool readGroup(const ordered_json& j, const std::string& path, Group& g, Errors&
                   "only an eval group has a policy (this is " + aKind(kind) + " group)");
   if (measuring && !g.from.empty())
     return e.fail(o.at("from"), aKind(kind) + " group reads no trained agent (no from)");
-  if (eval && g.from.empty() && policy != "untrained")
-    return e.fail(o.path(),
-                  "an eval group needs from (the trained group it evaluates), unless "
-                  "its policy is untrained");
   g.reuse = reuse == "sitsa"   ? Reuse::kSitsa
             : reuse == "tstc"  ? Reuse::kTstc
             : reuse == "apsst" ? Reuse::kApsst
             : reuse == "table" ? Reuse::kTable
                                : Reuse::kNone;
-  g.policy = policy == "structure-apsst"  ? EvalPolicy::kStructureApsst
-             : policy == "structure-tstc" ? EvalPolicy::kStructureTstc
-             : policy == "untrained"      ? EvalPolicy::kUntrained
-                                          : EvalPolicy::kGreedy;
-  if (const ordered_json* params = o.get("params")) {
-    if (!measuring)
-      return e.fail(o.at("params"), "only agreement and census groups have params (this is " +
-                                        aKind(kind) + " group)");
-    Object p(*params, o.at("params"), e);
-    if (!p.isObject() || !p.number("cell", g.cell, false) ||
-        !p.integer("headings", g.headings, 1, 3600, false))
+  g.policy = policyOf(policy);
+  if (!checkPolicies(g, path, kind, e)) return false;
+  std::optional<double> cell;
+  std::optional<int> headings;
+  if (!readGrid(o, measuring, kind, cell, headings, e)) return false;
+  g.cell = cell.value_or(g.cell);
+  g.headings = headings.value_or(g.headings);
+  if (!o.integer("seeds", g.seeds, 1, 100000, false)) return false;
+  if (const ordered_json* q = o.get("quick")) {
+    Object qo(*q, o.at("quick"), e);
+    if (!qo.isObject() || !readGrid(qo, measuring, kind, g.quickCell, g.quickHeadings, e) ||
+        !readAssignments(qo, "set", g.quickSet, e) || !qo.done())
       return false;
-    if (!(g.cell > 0.0)) return e.fail(p.at("cell"), "the grid spacing must be > 0 m");
-    if (!p.done()) return false;
   }
   return o.done();
 }
@@ -500,7 +593,7 @@ bool readFigure(const Spec& s, const ordered_json& j, const std::string& path, F
   // Which keys each kind takes; the others are unknown keys.
   const bool curve = f.kind == "curve", level = f.kind == "level";
   if (curve) {
-    if (!o.string("panels", f.panels, false) || !o.string("series", f.series, true) ||
+    if (!o.string("panels", f.panels, false) || !o.string("series", f.series, false) ||
         !o.choice("metric", f.metric, kCurveMetrics, true))
       return false;
     if (g.kind != CellKind::kTrain)
@@ -545,8 +638,29 @@ bool checkFrom(const Spec& s, size_t gi, Errors& e) {
                                         " -> ... -> " + cur->name + ")");
     seen.insert(cur->name);
   }
-  // The source cell must be unique: every axis of the source is an axis here, with its levels.
+  // Levels the from selector fixes name axes and levels of the source.
+  for (const auto& [axis, level] : g.fromLevels) {
+    const std::string where = path + ".from." + axis;
+    const Axis* sa = findAxis(src, axis);
+    if (!sa)
+      return e.fail(where, "no axis \"" + axis + "\" in group " + src.name + " (axes: " +
+                               (src.axes.empty() ? "none" : join(axisNames(src))) + ")");
+    std::vector<std::string> levels = levelNames(*sa);
+    if (std::find(levels.begin(), levels.end(), level) == levels.end())
+      return e.fail(where, "no level \"" + level + "\" on axis " + axis + " of group " + src.name +
+                               " (levels: " + join(levels) + ")");
+  }
+  // Every seed needs its source cell.
+  if (src.seeds > 0 && (g.seeds == 0 || g.seeds > src.seeds))
+    return e.fail(path + (g.seeds > 0 ? ".seeds" : ".from"),
+                  "group " + src.name + " has " + std::to_string(src.seeds) +
+                      " seeds, fewer than " + g.name +
+                      (g.seeds > 0 ? "'s " + std::to_string(g.seeds)
+                                   : " (the experiment's; give it seeds too)"));
+  // The source cell must be unique: every axis of the source the selector leaves open is an axis
+  // here, with its levels.
   for (const Axis& sa : src.axes) {
+    if (g.fromLevels.count(sa.name)) continue;
     const Axis* mine = findAxis(g, sa.name);
     if (!mine)
       return e.fail(path + ".from", "group " + src.name + " has axis " + sa.name + " that " +

@@ -22,12 +22,17 @@ struct Assignment {
       where;  ///< JSON path in the experiment file, for errors ("groups[0].set.agent.alpha")
 };
 
+enum class CellKind { kTrain, kEval, kAgreement, kCensus };
+enum class Reuse { kNone, kSitsa, kTstc, kApsst, kTable };
+enum class EvalPolicy { kGreedy, kStructureApsst, kStructureTstc, kUntrained };
+
 /// One level of an axis: a name, an optional label and x value, and its assignments.
 struct Level {
   std::string name;
   std::string label;            ///< for tables and legends (default: name)
   std::optional<double> value;  ///< x coordinate in `level` figures (e.g. a noise level)
   std::vector<Assignment> set;
+  std::optional<EvalPolicy> policy;  ///< eval groups: this level's policy (over the group's)
 };
 
 /// One axis of a group; the group's conditions are the Cartesian product of its axes.
@@ -36,10 +41,6 @@ struct Axis {
   std::vector<Level> levels;
 };
 
-enum class CellKind { kTrain, kEval, kAgreement, kCensus };
-enum class Reuse { kNone, kSitsa, kTstc, kApsst, kTable };
-enum class EvalPolicy { kGreedy, kStructureApsst, kStructureTstc, kUntrained };
-
 /// A group of cells of one kind.
 struct Group {
   std::string name;
@@ -47,10 +48,19 @@ struct Group {
   std::vector<Axis> axes;
   std::vector<Assignment> set;
   std::string from;  ///< group whose cell (same seed, same levels on shared axes) this one reads
+  /// Levels of the source's axes fixed by a from selector ({"group": G, AXIS: LEVEL}); the
+  /// source's other axes are matched on this group's levels.
+  std::map<std::string, std::string> fromLevels;
   Reuse reuse = Reuse::kNone;               ///< train with from
-  EvalPolicy policy = EvalPolicy::kGreedy;  ///< eval
+  EvalPolicy policy = EvalPolicy::kGreedy;  ///< eval (a level's policy overrides it)
   double cell = 0.25;                       ///< agreement / census: grid spacing, metres
   int headings = 12;                        ///< agreement / census: headings per cell
+  int seeds = 0;  ///< at most this many seeds (0: the experiment's); never more than its source
+  /// The group's part of --quick: grid spacing and headings (agreement / census), assignments
+  /// applied after the experiment's quick assignments.
+  std::optional<double> quickCell;
+  std::optional<int> quickHeadings;
+  std::vector<Assignment> quickSet;
 };
 
 /// The --quick block: fewer seeds, scaled budgets, last assignments.
