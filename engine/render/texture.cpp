@@ -5,6 +5,7 @@
 #include <GL/glext.h>
 
 #include <cassert>
+#include <cstddef>
 #include <utility>
 
 namespace engine {
@@ -28,7 +29,7 @@ Texture& Texture::operator=(Texture&& other) noexcept {
 
 void Texture::upload(int width, int height, const std::vector<uint8_t>& rgba) {
   assert(width > 0 && height > 0 &&
-         rgba.size() == static_cast<size_t>(width) * static_cast<size_t>(height) * 4);
+         rgba.size() == static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
   release();
   GLuint tex = 0;
   glGenTextures(1, &tex);
