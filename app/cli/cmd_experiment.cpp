@@ -32,6 +32,7 @@ struct RunFlags {
   std::string out;
   bool quiet = false;
   bool dryRun = false;
+  std::vector<std::string> calibrateFrom;
 };
 
 // This program, for the workers (an absolute path, so Slurm tasks find it too).
@@ -59,6 +60,7 @@ void runExperiment(const RunFlags& f) {
   o.quiet = f.quiet;
   o.worker = selfPath();
   o.dryRun = f.dryRun;
+  o.calibrateFrom = f.calibrateFrom;
   if (f.dryRun) {
     // The count and the estimate (calibrated on the folder's finished cells, if it exists).
     if (!ex::runLocal(o, index, error)) fail(error);
@@ -145,6 +147,9 @@ void addExperimentCommands(CLI::App& app) {
   run->add_option("--slurm-args", f->slurmArgs, "options passed to every sbatch");
   run->add_option("--out", f->out, "experiment folder (default runs/experiments/NAME)");
   run->add_flag("--quiet", f->quiet, "print nothing but errors");
+  run->add_option("--calibrate-from", f->calibrateFrom,
+                  "estimate with the CPU times of these folders' finished cells too (e.g. the "
+                  "--quick run)");
   run->add_flag("--dry-run", f->dryRun,
                 "print the number of cells and the estimated CPU and wall time, run nothing");
   run->callback([f] { runExperiment(*f); });

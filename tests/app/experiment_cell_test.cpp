@@ -343,7 +343,26 @@ TEST(ExperimentCost, CalibratesFromFinishedCells) {
   // Other maps and representations: their default scaled by what the measured cells showed.
   EXPECT_NEAR(model.estimate(index.cells[1]), 4.0 * 2.0, 1e-9);
   EXPECT_NEAR(model.estimate(metric), 4.0 * 2.0, 1e-9);  // metric's default is twice le-RLPR's
+  // Another folder (its own cells.json) calibrates too: k2's map at 3 ms per unit.
+  const std::string other = dir + "-other";
+  fs::remove_all(other);
+  ex::CellIndex otherIndex;
+  otherIndex.cells = {index.cells[1]};
+  ex::Cell& k2 = otherIndex.cells[0];
+  k2.key = ex::fnv1aHex(ex::cellDefinitionJson(k2));  // cells.json keys are checked on load
+  fs::create_directories(ex::cellDir(other, k2.key));
+  ASSERT_TRUE(ex::writeCellIndex(other, otherIndex, error)) << error;
+  ASSERT_TRUE(engine::writeFileAtomic(ex::cellDir(other, k2.key) + "/timing.json",
+                                      R"({"cpu_seconds": 6.0})", error));
+  ex::CostModel both;
+  ASSERT_TRUE(both.calibrate(dir, index, {other}, error)) << error;
+  EXPECT_EQ(both.calibratedFrom(), 2);
+  EXPECT_NEAR(both.estimate(index.cells[0]), 4.0, 1e-9);
+  EXPECT_NEAR(both.estimate(index.cells[1]), 6.0, 1e-9);
+  EXPECT_FALSE(both.calibrate(dir, index, {dir + "-nowhere"}, error));
+  EXPECT_NE(error.find("-nowhere/cells.json"), std::string::npos) << error;
   fs::remove_all(dir);
+  fs::remove_all(other);
 }
 
 }  // namespace

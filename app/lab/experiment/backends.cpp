@@ -118,29 +118,44 @@ bool capture(const std::string& command, std::string& out) {
 }  // namespace
 
 void CostModel::calibrate(const std::string& dir, const CellIndex& index) {
+  std::string error;
+  calibrate(dir, index, {}, error);
+}
+
+bool CostModel::calibrate(const std::string& dir, const CellIndex& index,
+                          const std::vector<std::string>& others, std::string& error) {
+  std::vector<std::pair<std::string, CellIndex>> folders = {{dir, index}};
+  for (const std::string& other : others) {
+    CellIndex i;
+    if (!loadCellIndex(other, i, error)) return false;
+    folders.emplace_back(other, std::move(i));
+  }
   std::map<std::string, std::pair<double, double>> sums;  // key -> (cpu, units)
   double measured = 0.0, predicted = 0.0;
-  std::set<std::string> seen;
   samples_ = 0;
-  for (const Cell& c : index.cells) {
-    if (!seen.insert(c.key).second) continue;
-    std::string error;
-    auto text = engine::readFile((fs::path(cellDir(dir, c.key)) / "timing.json").string(), error);
-    if (!text) continue;
-    auto j = nlohmann::json::parse(*text, nullptr, false);
-    if (j.is_discarded() || !j.contains("cpu_seconds") || !j["cpu_seconds"].is_number()) continue;
-    const double cpu = j["cpu_seconds"].get<double>();
-    auto& s = sums[factorKey(c)];
-    s.first += cpu;
-    s.second += workUnits(c);
-    measured += cpu;
-    predicted += defaultFactor(c) * workUnits(c);
-    ++samples_;
+  for (const auto& [folder, cells] : folders) {
+    std::set<std::string> seen;
+    for (const Cell& c : cells.cells) {
+      if (!seen.insert(c.key).second) continue;
+      std::string e;
+      auto text = engine::readFile((fs::path(cellDir(folder, c.key)) / "timing.json").string(), e);
+      if (!text) continue;
+      auto j = nlohmann::json::parse(*text, nullptr, false);
+      if (j.is_discarded() || !j.contains("cpu_seconds") || !j["cpu_seconds"].is_number()) continue;
+      const double cpu = j["cpu_seconds"].get<double>();
+      auto& s = sums[factorKey(c)];
+      s.first += cpu;
+      s.second += workUnits(c);
+      measured += cpu;
+      predicted += defaultFactor(c) * workUnits(c);
+      ++samples_;
+    }
   }
   factor_.clear();
   for (const auto& [key, s] : sums)
     if (s.second > 0) factor_[key] = s.first / s.second;
   scale_ = predicted > 0 && measured > 0 ? measured / predicted : 1.0;
+  return true;
 }
 
 double CostModel::estimate(const Cell& c) const {
@@ -182,7 +197,7 @@ double estimateWall(const std::vector<const Cell*>& cells, const CostModel& mode
 
 bool runLocal(const RunOptions& o, const CellIndex& index, std::string& error) {
   CostModel model;
-  model.calibrate(o.dir, index);
+  if (!model.calibrate(o.dir, index, o.calibrateFrom, error)) return false;
   std::vector<const Cell*> pending = pendingCells(o.dir, index);
   std::set<std::string> distinct;
   for (const Cell& c : index.cells) distinct.insert(c.key);

@@ -14,16 +14,17 @@ namespace lab::experiment {
 
 /// What `experiment run` was asked to do.
 struct RunOptions {
-  std::vector<std::string> files;  ///< experiment files (one, or every claim with `all`)
-  std::string dir;                 ///< the experiment folder
-  int seeds = 0;                   ///< seeds per condition (0: the file's)
-  bool quick = false;              ///< the files' quick blocks
-  int jobs = 1;                    ///< local: worker processes
-  std::string backend = "local";   ///< local | slurm
-  std::string slurmArgs;           ///< extra sbatch options, shell words
-  bool quiet = false;              ///< no estimate, progress or summary
-  bool dryRun = false;             ///< local: print the cells and the estimate, run nothing
-  std::string worker;              ///< the rlpr-lab executable workers run (`experiment cell`)
+  std::vector<std::string> files;          ///< experiment files (one, or every claim with `all`)
+  std::string dir;                         ///< the experiment folder
+  int seeds = 0;                           ///< seeds per condition (0: the file's)
+  bool quick = false;                      ///< the files' quick blocks
+  int jobs = 1;                            ///< local: worker processes
+  std::string backend = "local";           ///< local | slurm
+  std::string slurmArgs;                   ///< extra sbatch options, shell words
+  bool quiet = false;                      ///< no estimate, progress or summary
+  bool dryRun = false;                     ///< local: print the cells and the estimate, run nothing
+  std::vector<std::string> calibrateFrom;  ///< more folders whose finished cells calibrate
+  std::string worker;  ///< the rlpr-lab executable workers run (`experiment cell`)
 };
 
 /// The folder of shipped experiments: experiments/ of the working directory, else of the source
@@ -55,6 +56,11 @@ class CostModel {
  public:
   /// Calibrates from the finished cells of `index` in `dir`.
   void calibrate(const std::string& dir, const CellIndex& index);
+  /// Calibrates from the finished cells of `dir` and of the folders `others` (each with its own
+  /// cells.json, e.g. a --quick run of the same files). False with a message if one of `others`
+  /// is not an experiment folder.
+  bool calibrate(const std::string& dir, const CellIndex& index,
+                 const std::vector<std::string>& others, std::string& error);
   /// Estimated CPU seconds of `cell`.
   double estimate(const Cell& cell) const;
   /// Finished cells the factors come from.
