@@ -260,7 +260,8 @@ bool configFromJson(const std::string& text, const std::string& source, TrainCon
   ordered_json root;
   try {
     root = ordered_json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
+    // parse_error, and out_of_range for numbers beyond double (e.g. 1e400).
     error = source + ": not valid JSON (" + e.what() + ")";
     return false;
   }

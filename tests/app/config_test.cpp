@@ -83,6 +83,17 @@ TEST(Config, BadJsonSyntaxNamesTheFile) {
   EXPECT_EQ(error.rfind("cfg.json: not valid JSON", 0), 0u) << error;
 }
 
+// Found by fuzz/fuzz_config: a number beyond double made nlohmann throw out_of_range (not a
+// parse_error), which escaped configFromJson and ended the process.
+TEST(Config, NumberOverflowIsAnErrorNamingTheFile) {
+  lab::TrainConfig c;
+  std::string error;
+  EXPECT_FALSE(lab::configFromJson(R"({"agent": {"alpha": 1e400}})", "cfg.json", c, error));
+  EXPECT_EQ(error.rfind("cfg.json: not valid JSON", 0), 0u) << error;
+  EXPECT_FALSE(lab::configFromJson("777777777677777e77777777777", "cfg.json", c, error));
+  EXPECT_EQ(error.rfind("cfg.json: not valid JSON", 0), 0u) << error;
+}
+
 TEST(Config, FailedReadLeavesConfigUntouched) {
   lab::TrainConfig c;
   c.seed = 7;
