@@ -2,6 +2,7 @@
 set(LAB_SOURCES
   app/lab/agreement.cpp
   app/lab/version.cpp
+  app/lab/compare_video.cpp
   app/lab/config.cpp
   app/lab/config_io.cpp
   app/lab/experiment/backends.cpp
@@ -71,8 +72,8 @@ set_target_properties(rlpr-lab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BIN
 # gui: the ImGui editor and live view (the only code that includes ImGui or GLFW).
 set(GUI_SOURCES
   background_image.cpp document.cpp edit_history.cpp editor_app.cpp editor_live.cpp
-  editor_panes.cpp file_browser.cpp glfw_input.cpp gui_command.cpp gui_main.cpp headless_host.cpp
-  imgui_layer.cpp live_panel.cpp live_plots.cpp live_run.cpp live_trainer.cpp map_edit.cpp
+  editor_panes.cpp file_browser.cpp glfw_input.cpp grid_live.cpp gui_command.cpp gui_main.cpp headless_host.cpp
+  imgui_layer.cpp lecture.cpp live_panel.cpp live_plots.cpp live_run.cpp live_trainer.cpp map_edit.cpp
   map_files.cpp map_pane.cpp map_viewport.cpp menu_bar.cpp observation_panel.cpp
   panel_context.cpp presets.cpp problems_panel.cpp recent_files.cpp snapping.cpp tool.cpp
   tool_calibrate.cpp tool_common.cpp tool_door.cpp tool_inspect.cpp tool_paint.cpp

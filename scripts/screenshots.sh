@@ -42,5 +42,19 @@ shot problems "$TMP/broken.json" --panel problems --frames 30
 shot le-rlpr-explained --preset le-rlpr-explained --frames 60
 shot live-training --preset q-field --seconds 45
 shot tstc-vs-plain --preset tstc-vs-plain --seconds 45
+# Lecture mode at 1920x1080 (docs/lecture.md), one shot per step of the lecture plan; the
+# presets are the keys 1-5 of lecture mode.
+lecture() {  # lecture NAME ARGS...: lecture mode, 1920x1080, written to $OUT/NAME.png
+  local name=$1
+  shift
+  xvfb-run -a -s "-screen 0 1920x1080x24" "$BIN" gui --lecture --size 1920x1080 "$@" \
+    --captures "$TMP" --screenshot "$OUT/$name.png"
+}
+lecture lecture-1-grid-world --preset grid-world --train --seconds 3
+lecture lecture-2-step-by-step --preset robot-step-by-step --seconds 12
+lecture lecture-3-le-rlpr-explained --preset le-rlpr-explained --frames 60
+lecture lecture-4-le-rlpr-vs-metric --preset le-rlpr-vs-metric --seconds 45
+lecture lecture-5-tstc-vs-plain --preset tstc-vs-plain --seconds 45
+lecture lecture-6-q-field --preset q-field --seconds 45
 echo "screenshots written to $OUT/"
 ls -l "$OUT"

@@ -10,6 +10,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/common.h"
 #include "app/cli/grid_options.h"
+#include "app/lab/compare_video.h"
 #include "app/lab/grid_video.h"
 #include "app/lab/session.h"
 #include "app/lab/training.h"
@@ -259,7 +260,80 @@ struct VideoFlags {
   std::string framePer = "update";
   bool episodesGiven = false;
   bool framesGiven = false;
+  std::string versus;     // a second run folder: the two learning side by side
+  double seconds = 30.0;  // ... in this many seconds of video
 };
+
+// The run folder's episodes.csv (if there is one) as the episodes its replay must repeat.
+void readEpisodes(const std::string& dir, lab::CompareSide& side) {
+  const std::string path = (std::filesystem::path(dir) / "episodes.csv").string();
+  if (!std::filesystem::exists(path)) return;
+  views::CsvTable t;
+  std::string error;
+  if (!views::readCsvTable(path, t, error)) fail(error);
+  const int ep = t.column("episode"), steps = t.column("steps"), success = t.column("success"),
+            collision = t.column("collision");
+  if (ep < 0 || steps < 0 || success < 0 || collision < 0)
+    fail(path + ": expected the columns episode, steps, success and collision");
+  for (const std::vector<double>& row : t.rows) {
+    lab::EpisodeRecord r;
+    r.episode = static_cast<int>(row[static_cast<size_t>(ep)]);
+    r.steps = static_cast<int>(row[static_cast<size_t>(steps)]);
+    r.success = row[static_cast<size_t>(success)] != 0.0;
+    r.collision = row[static_cast<size_t>(collision)] != 0.0;
+    side.expected.push_back(r);
+  }
+  side.expectedSource = path;
+}
+
+// Two run folders learning again side by side, their success curves growing beneath.
+void runCompareVideo(const VideoFlags& f) {
+  if (f.run.empty()) fail("video --versus: --run is required (the left run folder)");
+  lab::CompareVideoConfig vc;
+  parseSize(f.picture.size, vc.width, vc.height);
+  if (vc.width % 4 || vc.height % 2)
+    fail("--size: the side-by-side video needs a width divisible by 4 and an even height");
+  vc.fps = f.fps;
+  vc.seconds = f.seconds;
+  vc.holdSeconds = 2.0 * f.titleSeconds;
+  vc.episodes = f.episodesGiven ? f.episodes : 0;
+  vc.style.scale = f.picture.scale;
+  std::array<lab::CompareSide, 2> sides;
+  const std::string dirs[2] = {f.run, f.versus};
+  for (size_t i = 0; i < 2; ++i) {
+    lab::LoadedRun run;
+    std::string error;
+    if (!lab::loadRunFolder(dirs[i], run, error)) fail(error);
+    sides[i].config = run.config;
+    sides[i].map = std::move(run.map);
+    readEpisodes(dirs[i], sides[i]);
+  }
+  // Equal representations and learners (two seeds, two maps) are told apart by their folder.
+  if (sides[0].config.repr == sides[1].config.repr &&
+      sides[0].config.method == sides[1].config.method)
+    for (size_t i = 0; i < 2; ++i)
+      sides[i].label = std::filesystem::path(dirs[i]).filename().string();
+  prepareOutput(f.picture.out);
+  lab::CompareVideoResult result;
+  std::string error;
+  int told = 0;
+  auto progress = [&](int done, const lab::CompareVideoResult& r) {
+    if (f.picture.quiet || done < told + r.episodes / 10) return;
+    told = done;
+    std::printf("episode %d of %d\n", done, r.episodes);
+    std::fflush(stdout);
+  };
+  if (!lab::exportCompareVideo(sides, vc, f.picture.out, result, error, progress)) fail(error);
+  if (!f.picture.quiet)
+    std::printf(
+        "wrote %s (%dx%d, %d frames, %.1f s at %d fps; %d learning episodes each, %.1f "
+        "per frame; success over the last %d: %s %.0f %%, %s %.0f %%; %.0f s)\n",
+        f.picture.out.c_str(), vc.width, vc.height, result.frames,
+        static_cast<double>(result.frames) / vc.fps, vc.fps, result.episodes,
+        result.episodesPerFrame, vc.window, result.labels[0].c_str(),
+        100.0 * result.finalSuccess[0], result.labels[1].c_str(), 100.0 * result.finalSuccess[1],
+        result.seconds);
+}
 
 // A grid world run learning: one picture per update or per episode (--frame-per).
 void runGridVideo(const VideoFlags& f, const views::ViewSet& set) {
@@ -311,6 +385,7 @@ void runVideo(const VideoFlags& f) {
   std::string error;
   if (!views::parseViewSet(f.views, vc.views, error)) fail("--views: " + error);
   if (hasGridViews(vc.views)) return runGridVideo(f, vc.views);
+  if (!f.versus.empty()) return runCompareVideo(f);
   if (f.run.empty())
     fail("video: --run is required (the run folder with the learned agent), unless --views "
          "shows grid views");
@@ -444,6 +519,15 @@ void addRenderCommands(CLI::App& app) {
   video->add_option("--heading", v->heading, "Q field heading in degrees, or 'best'");
   video->add_option("--seed", v->seed, "seed of the motion noise (default: the run's)")
       ->each([v](const std::string&) { v->seedGiven = true; });
+  video->add_option("--versus", v->versus,
+                    "a second run folder: both runs learn again from their config.json side by "
+                    "side (--run on the left), their success curves growing beneath; "
+                    "--episodes then counts learning episodes (default: the runs' own)");
+  video
+      ->add_option("--seconds", v->seconds,
+                   "with --versus: seconds of video the learning takes (default 30; the last "
+                   "frame is held twice --title-seconds more)")
+      ->check(CLI::Range(0.1, 3600.0));
   video->callback([v] { runVideo(*v); });
 }
 

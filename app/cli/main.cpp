@@ -17,6 +17,10 @@ int main(int argc, char** argv) {
   std::string mapPath;
   app.add_option("map", mapPath,
                  "Without a command: the map to open in the editor (default: the office)");
+  bool lecture = false;
+  app.add_flag("--lecture", lecture,
+               "Without a command: the editor in lecture mode (1920x1080, large text, high "
+               "contrast, keys only; see rlpr-lab gui --lecture)");
   cli::addCommands(app);
   try {
     app.parse(argc, argv);
@@ -28,6 +32,11 @@ int main(int argc, char** argv) {
     if (gui::displayAvailable(why)) {
       gui::GuiOptions options;
       options.mapPath = mapPath.empty() ? cli::defaultMapPath() : mapPath;
+      if (lecture) {
+        options.lecture = true;
+        options.width = 1920;  // a 1080p projector
+        options.height = 1080;
+      }
       return gui::runGui(options);
     }
     std::printf("rlpr-lab: no display (%s): running the headless demo instead.\n"

@@ -14,8 +14,7 @@ namespace gui {
 EditorApp::EditorApp(const EditorConfig& config)
     : config_(config),
       imgui_(config.imgui),
-      live_(config.training, {config.compareRepr, config.compareMethod}, config.speed,
-            config.live),
+      live_(config.training, {config.compareRepr, config.compareMethod}, config.speed, config.live),
       files_(doc_, selection_, background_,
              config.configDir.empty() ? defaultConfigDir() : config.configDir,
              {.notify = [this](const std::string& text) { notify(text); },
@@ -26,7 +25,14 @@ EditorApp::EditorApp(const EditorConfig& config)
                     if (!applyPreset(name, error)) alert(error);
                   }}),
       panes_{MapPane(config.viewport), MapPane(config.viewport)},
-      livePanel_(config.plots) {
+      livePanel_(config.plots),
+      lecturePanel_([&config] {
+        LivePlotsConfig c = config.plots;
+        c.curves = 1;  // the success curve alone, tall, its text as large as the width allows
+        c.aspect = 0.9f;
+        c.textScale = 1.0f;
+        return c;
+      }()) {
   for (int k = 0; k < kToolCount; ++k)
     tools_[static_cast<size_t>(k)] = makeTool(static_cast<ToolKind>(k));
 }
@@ -38,7 +44,8 @@ bool EditorApp::init(std::string& error) {
   if (!imgui_.init(error)) return false;
   for (MapPane& p : panes_)
     if (!p.init(error)) return false;
-  if (!livePanel_.init(error)) return false;
+  if (!livePanel_.init(error) || !lecturePanel_.init(error)) return false;
+  if (config_.lecture) setLecture(true);
   openConfigured();
   return true;
 }
@@ -53,7 +60,9 @@ void EditorApp::openConfigured() {
   const char* panels[] = {"live", "observation", "problems", "views"};
   for (int k = 0; k < 4; ++k)
     if (config_.panel == panels[k]) showPanel(static_cast<SidePanel>(k));
-  if (config_.train) {
+  if (config_.train && grid_.active()) {
+    grid_.setPlaying(true);  // a grid world preset: --train plays it
+  } else if (config_.train) {
     startLive();
     live_.setRunning(true);
   }
@@ -100,6 +109,21 @@ void EditorApp::setUiScale(float scale) {
   style_.scale = imgui_.scale();
 }
 
+void EditorApp::setLecture(bool on) {
+  if (on == lecture_) return;
+  lecture_ = on;
+  // Scale and theme live in the ImGui layer; lecture mode swaps them and gives them back.
+  if (on) {
+    scaleBeforeLecture_ = imgui_.scale();
+    setUiScale(config_.lectureMode.uiScale);
+    imgui_.setTheme(UiTheme::kLecture);
+  } else {
+    setUiScale(scaleBeforeLecture_);
+    imgui_.setTheme(config_.imgui.theme);
+  }
+  panes_[0].requestFit();
+}
+
 void EditorApp::requestScreenshot(const std::string& path) {
   screenshotPath_ = path;
   screenshotPending_ = true;
@@ -111,9 +135,9 @@ void EditorApp::showPanel(SidePanel panel) {
 }
 
 PanelContext EditorApp::panelContext() {
-  return PanelContext{doc_,         selection_, settings_, views_,       showProblems_,
-                      problems_,    live_,      files_,    background_,  style_,
-                      config_.live, *this,      items_,    pixelScale_,  time_};
+  return PanelContext{doc_,   selection_,  settings_,   views_, showProblems_, problems_,
+                      live_,  files_,      background_, style_, config_.live,  *this,
+                      items_, pixelScale_, time_,       &grid_};
 }
 
 void EditorApp::frame(const InputState& in) {
@@ -131,9 +155,14 @@ void EditorApp::frame(const InputState& in) {
     if (!e.failure.empty()) alert(e.failure);
   });
   live_.sync(doc_, views_.q || views_.decision);
+  live_.tick(time_);
+  syncGrid();
   problems_.update(doc_, selection_);
-  shortcuts();
-  layout();
+  shortcuts(in);
+  if (lecture_)
+    lectureLayout();
+  else
+    layout();
 
   // Into the framebuffer the caller had bound: the panels' background colour as a clear (the
   // fixed panels draw none: a clear costs almost nothing, blended quads cost fill rate on
@@ -141,9 +170,21 @@ void EditorApp::frame(const InputState& in) {
   const ImVec4 bg = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
   target_.clear(engine::Color{bg.x, bg.y, bg.z, 1.0f});
   for (size_t i = 0; i < (live_.sideBySide() ? 2u : 1u); ++i) panes_[i].blit(target_);
-  livePanel_.blit(target_);
+  (lecture_ ? lecturePanel_.blit(target_) : livePanel_.blit(target_));
   imgui_.render();
   if (screenshotPending_) takeScreenshot();
+}
+
+void EditorApp::syncGrid() {
+  // An edited map is read as a grid world again (it may no longer be one: then it says why).
+  if (!grid_.active()) return;
+  if (!doc_.previewing() && doc_.revision() != gridRevision_) {
+    gridRevision_ = doc_.revision();
+    std::string error;
+    if (!grid_.start(doc_.map(), doc_.displayName(), grid_.algo(), error))
+      alert("the grid world cannot start: " + error);
+  }
+  grid_.tick(time_);
 }
 
 void EditorApp::layout() {
@@ -161,6 +202,37 @@ void EditorApp::layout() {
   drawPanes(Vec2(left, top), Vec2(io.DisplaySize.x - left - right, h));
   drawAlerts(Vec2(left, top), Vec2(io.DisplaySize.x - left - right, h));
   drawStatusBar(Vec2(0, io.DisplaySize.y - status), Vec2(io.DisplaySize.x, status));
+  files_.draw(items_);
+}
+
+void EditorApp::lectureLayout() {
+  // The map and one panel, the keys along the bottom: no menus, no tools.
+  PanelContext ctx = panelContext();
+  const ImGuiIO& io = ImGui::GetIO();
+  const float bar = ImGui::GetFrameHeight() + 6.0f * imgui_.scale();
+  const float right = std::floor(io.DisplaySize.x * config_.lectureMode.panelShare);
+  const float h = std::max(1.0f, io.DisplaySize.y - bar);
+  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - right, 0.0f));
+  ImGui::SetNextWindowSize(ImVec2(right, h));
+  ImGui::Begin("##lecture", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
+                   ImGuiWindowFlags_NoBringToFrontOnFocus | kPanelFlags);
+  lecturePanel_.draw(ctx, presetTitle_, imgui_.bold());
+  ImGui::End();
+  drawPanes(Vec2(0, 0), Vec2(io.DisplaySize.x - right, h));
+  drawAlerts(Vec2(0, 0), Vec2(io.DisplaySize.x - right, h));
+  ImGui::SetNextWindowPos(ImVec2(0.0f, io.DisplaySize.y - bar));
+  ImGui::SetNextWindowSize(ImVec2(io.DisplaySize.x, bar));
+  ImGui::Begin("##keys", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
+                   ImGuiWindowFlags_NoBringToFrontOnFocus | kPanelFlags);
+  // The keys always; a notice after them while it is new.
+  ImGui::TextUnformatted(lectureKeyHelp());
+  if (time_ - noticeTime_ < config_.noticeSeconds && !notice_.empty()) {
+    ImGui::SameLine(0.0f, 2.0f * ImGui::GetFontSize());
+    ImGui::TextColored(ImVec4(0.6f, 0.0f, 0.0f, 1.0f), "%s", notice_.c_str());
+  }
+  ImGui::End();
   files_.draw(items_);
 }
 
@@ -194,8 +266,13 @@ void EditorApp::drawSidePanel(const Vec2& pos, const Vec2& size) {
   ImGui::End();
 }
 
-void EditorApp::shortcuts() {
+void EditorApp::shortcuts(const InputState& in) {
   const ImGuiIO& io = ImGui::GetIO();
+  if (lecture_) {
+    PanelContext ctx = panelContext();
+    lectureKeys(ctx, in.chars);
+    return;
+  }
   if (io.WantTextInput || files_.modal()) return;
   auto pressed = [](int key) { return ImGui::IsKeyPressed(key, false); };
   if (io.KeyCtrl) {
@@ -210,7 +287,7 @@ void EditorApp::shortcuts() {
   if (pressed(keys::kHome)) fitMap();
   if (pressed(keys::kF5)) {
     startLive();
-    live_.run(0).trainer()->setRunning(!live_.running());
+    live_.setRunning(!live_.running());
   }
   if (!tools_[static_cast<size_t>(toolKind_)]->busy() && !io.KeyAlt)
     for (int k = 0; k < kToolCount; ++k)

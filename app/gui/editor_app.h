@@ -13,8 +13,10 @@
 #include "app/gui/background_image.h"
 #include "app/gui/document.h"
 #include "app/gui/file_browser.h"
+#include "app/gui/grid_live.h"
 #include "app/gui/imgui_layer.h"
 #include "app/gui/input_state.h"
+#include "app/gui/lecture.h"
 #include "app/gui/live_plots.h"
 #include "app/gui/live_run.h"
 #include "app/gui/map_files.h"
@@ -39,6 +41,8 @@ struct EditorConfig {
   std::string preset;                  ///< a classroom preset to apply at start ("" = none)
   std::string panel;                   ///< side panel at start: live, observation, problems, views
   bool train = false;                  ///< start live training at once
+  bool lecture = false;                ///< start in lecture mode
+  LectureConfig lectureMode;
   int speed = 0;                       ///< actions per frame (0 = as fast as possible)
   lab::TrainConfig training;           ///< representation, method, seed … of the live view
   std::string compareRepr = "metric";  ///< the second representation of the side-by-side view
@@ -111,6 +115,12 @@ class EditorApp : public EditorCommands {
   LiveTrainer* trainer(int i = 0) { return live_.run(i).trainer(); }
   /// The last snapshot of run i.
   const LiveSnapshot& live(int i = 0) const { return live_.run(i).snapshot(); }
+  /// The grid world run (active while a grid preset is on).
+  GridLive& grid() { return grid_; }
+  /// The live runs (their speed, slow motion, running).
+  LiveRuns& liveRuns() { return live_; }
+  /// Run i of the live view.
+  const LiveRun& liveRun(int i) const { return live_.run(i); }
   /// Finished episodes of run i (the plots' data).
   const std::vector<lab::EpisodeRecord>& episodes(int i = 0) const {
     return live_.run(i).episodes();
@@ -122,6 +132,15 @@ class EditorApp : public EditorCommands {
   bool applyPreset(const std::string& name, std::string& error);
   /// Sets the UI scale (fonts, widgets, view lines).
   void setUiScale(float scale) override;
+  /// Lecture mode on or off: its UI scale and theme, the map with one panel, its keys; off
+  /// restores the scale and theme it replaced.
+  void setLecture(bool on) override;
+  /// True in lecture mode.
+  bool lecture() const override { return lecture_; }
+  /// Body text height in framebuffer pixels (the UI scale times the framebuffer scale).
+  float bodyTextPixels() const { return imgui_.fontPx() * pixelScale_; }
+  /// The UI's colour theme.
+  UiTheme theme() const { return imgui_.theme(); }
   /// Saves a screenshot of the whole window (after ImGui) at the end of the next frame.
   void requestScreenshot(const std::string& path) override;
   /// The last screenshot written ("" if none).
@@ -149,16 +168,18 @@ class EditorApp : public EditorCommands {
   // editor_app.cpp: the frame, the layout, keys, status bar and alerts.
   void openConfigured();
   void layout();
+  void lectureLayout();
   void drawSidePanel(const Vec2& pos, const Vec2& size);
   void drawStatusBar(const Vec2& pos, const Vec2& size);
   void drawAlerts(const Vec2& pos, const Vec2& size);
-  void shortcuts();
+  void shortcuts(const InputState& input);
   void driveKeys();
   void alert(const std::string& text);
   void showPanel(SidePanel panel);
   PanelContext panelContext();
   ToolContext toolContext();
   void takeScreenshot();
+  void syncGrid();
   // editor_panes.cpp: the map panes.
   void drawPanes(const Vec2& pos, const Vec2& size);
   void drawPane(int index, float width, float height);
@@ -178,6 +199,8 @@ class EditorApp : public EditorCommands {
   BackgroundImage background_;
   ProblemList problems_;
   LiveRuns live_;
+  GridLive grid_;
+  uint64_t gridRevision_ = 0;  // the document revision the grid world was read from
   MapFiles files_;
   std::array<std::unique_ptr<Tool>, kToolCount> tools_;
   ToolKind toolKind_ = ToolKind::kSelect;
@@ -191,6 +214,10 @@ class EditorApp : public EditorCommands {
   ObservationPanel observationPanel_;
   ProblemsPanel problemsPanel_;
   ViewsPanel viewsPanel_;
+  LecturePanel lecturePanel_;
+  bool lecture_ = false;
+  float scaleBeforeLecture_ = 1.0f;
+  std::string presetTitle_;  // of the preset applied last ("" = none)
   SidePanel panel_ = SidePanel::kLive;
   bool selectPanel_ = false;  // make panel_ the visible tab next frame
   Vec2 hoverWorld_ = Vec2::Zero();

@@ -48,10 +48,21 @@ bool EditorApp::applyPreset(const std::string& name, std::string& error) {
     error = "preset '" + name + "' cannot start: " + error;
     return false;
   }
-  live_.applyPreset(*p, doc_);
+  grid_.stop();
+  if (p->gridWorld) {
+    live_.stop();
+    if (!grid_.start(doc_.map(), path, p->gridAlgo, error)) {
+      error = "preset '" + name + "' cannot start: " + error;
+      return false;
+    }
+    gridRevision_ = doc_.revision();
+  } else {
+    live_.applyPreset(*p, doc_);
+  }
   views_ = p->views;
   showPanel(p->observationPanel ? SidePanel::kObservation : SidePanel::kLive);
   if (p->focus) panes_[0].focusOn(p->focusCenter, p->focusWidth);
+  presetTitle_ = p->title;
   notify("preset: " + p->title);
   return true;
 }

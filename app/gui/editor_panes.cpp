@@ -73,6 +73,11 @@ PaneScene EditorApp::paneScene(int index) const {
   // Training at full speed, the map follows the run at most fastRedrawHz times a second.
   s.throttled = run.active() && run.snapshot().running && live_.speed() == 0;
   s.redrawSlot = static_cast<uint64_t>(time_ * config_.fastRedrawHz);
+  // In lecture mode a stepped action is shown where it was chosen, with what was observed.
+  s.decision = lecture_ && showsDecision(run);
+  s.grid = grid_.active() ? &grid_.snapshot() : nullptr;
+  // ... and the map takes the room of the legends: the one panel explains what is drawn.
+  if (lecture_) s.views.legend = false;
   return s;
 }
 

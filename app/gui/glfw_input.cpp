@@ -12,7 +12,10 @@ static_assert(keys::kEscape == GLFW_KEY_ESCAPE && keys::kEnter == GLFW_KEY_ENTER
               keys::kHome == GLFW_KEY_HOME && keys::kF5 == GLFW_KEY_F5 &&
               keys::kF12 == GLFW_KEY_F12 && keys::kZ == GLFW_KEY_Z && keys::kA == GLFW_KEY_A &&
               keys::kKeypadEnter == GLFW_KEY_KP_ENTER && keys::kBackspace == GLFW_KEY_BACKSPACE &&
-              keys::kTab == GLFW_KEY_TAB && keys::kSpace == GLFW_KEY_SPACE);
+              keys::kTab == GLFW_KEY_TAB && keys::kSpace == GLFW_KEY_SPACE &&
+              keys::k1 == GLFW_KEY_1 && keys::kMinus == GLFW_KEY_MINUS &&
+              keys::kEqual == GLFW_KEY_EQUAL && keys::kKeypad1 == GLFW_KEY_KP_1 &&
+              keys::kKeypadAdd == GLFW_KEY_KP_ADD && keys::kKeypadSubtract == GLFW_KEY_KP_SUBTRACT);
 
 namespace {
 

@@ -32,9 +32,13 @@ void addGuiCommand(CLI::App& app) {
       cmd->add_option("--max-fps", o->maxFps, "Frames per second at most (0: no limit)")
           ->capture_default_str()
           ->check(CLI::NonNegativeNumber);
-  cmd->add_flag("--train", o->train, "Start live training at once");
+  cmd->add_flag("--train", o->train, "Start live training at once (a grid world preset: play it)");
   cmd->add_option("--preset", o->preset,
-                  "Classroom preset: le-rlpr-explained, tstc-vs-plain, q-field, le-rlpr-vs-metric");
+                  "Classroom preset: robot-step-by-step, le-rlpr-explained, le-rlpr-vs-metric, "
+                  "tstc-vs-plain, q-field");
+  cmd->add_flag("--lecture", o->lecture,
+                "Lecture mode: large text and high contrast for a projector, the map and one "
+                "panel, keys only (space, →, + −, 1-9, Esc)");
   cmd->add_option("--ui-scale", o->uiScale, "UI scale (fonts, widgets, view lines)")
       ->check(CLI::Range(0.5f, 4.0f));
   cmd->add_option("--size", *size, "Window size WIDTHxHEIGHT in screen coordinates");

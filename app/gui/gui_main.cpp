@@ -90,6 +90,7 @@ EditorConfig editorConfig(const GuiOptions& o) {
   ec.training.seed = o.seed;
   ec.train = o.train || o.benchmarkSeconds > 0.0;
   ec.panel = o.panel;
+  ec.lecture = o.lecture;
   return ec;
 }
 

@@ -17,6 +17,7 @@ struct GuiOptions {
   double benchmarkSeconds = 0.0;  ///< > 0: train at full speed this long, print frames/s, exit
   bool train = false;             ///< start training at once
   std::string preset;             ///< classroom preset to apply
+  bool lecture = false;           ///< start in lecture mode
   float uiScale = 1.0f;
   int width = 1280;               ///< window size, screen coordinates
   int height = 800;

@@ -60,6 +60,78 @@ bool ImGuiLayer::init(std::string& error) {
 
 void ImGuiLayer::setScale(float scale) { scale_ = std::clamp(scale, 0.5f, 4.0f); }
 
+void ImGuiLayer::setTheme(UiTheme theme) {
+  if (theme == config_.theme) return;
+  config_.theme = theme;
+  styleDue_ = true;
+}
+
+namespace {
+
+// The lecture theme: black text on white, black edges two pixels wide, buttons and headers in
+// a saturated blue light enough for black text; nothing translucent (projectors wash out
+// pale tints and thin lines).
+void lectureColors(ImGuiStyle& style) {
+  ImGui::StyleColorsLight(&style);
+  ImVec4* c = style.Colors;
+  const ImVec4 black(0.0f, 0.0f, 0.0f, 1.0f), white(1.0f, 1.0f, 1.0f, 1.0f);
+  c[ImGuiCol_Text] = black;
+  c[ImGuiCol_TextDisabled] = ImVec4(0.22f, 0.22f, 0.22f, 1.0f);
+  c[ImGuiCol_WindowBg] = white;
+  c[ImGuiCol_ChildBg] = white;
+  c[ImGuiCol_PopupBg] = white;
+  c[ImGuiCol_MenuBarBg] = ImVec4(0.9f, 0.9f, 0.9f, 1.0f);
+  c[ImGuiCol_Border] = black;
+  c[ImGuiCol_Separator] = black;
+  c[ImGuiCol_FrameBg] = white;
+  c[ImGuiCol_FrameBgHovered] = ImVec4(0.85f, 0.9f, 1.0f, 1.0f);
+  c[ImGuiCol_FrameBgActive] = ImVec4(0.75f, 0.84f, 1.0f, 1.0f);
+  c[ImGuiCol_Button] = ImVec4(0.72f, 0.82f, 1.0f, 1.0f);
+  c[ImGuiCol_ButtonHovered] = ImVec4(0.58f, 0.73f, 1.0f, 1.0f);
+  c[ImGuiCol_ButtonActive] = ImVec4(0.45f, 0.63f, 1.0f, 1.0f);
+  c[ImGuiCol_Header] = c[ImGuiCol_Button];
+  c[ImGuiCol_HeaderHovered] = c[ImGuiCol_ButtonHovered];
+  c[ImGuiCol_HeaderActive] = c[ImGuiCol_ButtonActive];
+  c[ImGuiCol_Tab] = ImVec4(0.85f, 0.85f, 0.85f, 1.0f);
+  c[ImGuiCol_TabActive] = c[ImGuiCol_Button];
+  c[ImGuiCol_TabHovered] = c[ImGuiCol_ButtonHovered];
+  c[ImGuiCol_CheckMark] = black;
+  c[ImGuiCol_SliderGrab] = black;
+  c[ImGuiCol_PlotHistogram] = ImVec4(0.0f, 0.3f, 0.8f, 1.0f);
+}
+
+}  // namespace
+
+void ImGuiLayer::applyStyle() {
+  // Sizes: start from the default style every time so scaling does not compound.
+  ImGuiStyle style;
+  switch (config_.theme) {
+    case UiTheme::kDark:
+      ImGui::StyleColorsDark(&style);
+      break;
+    case UiTheme::kLight:
+      ImGui::StyleColorsLight(&style);
+      break;
+    case UiTheme::kLecture:
+      lectureColors(style);
+      break;
+  }
+  style.WindowRounding = 3.0f;
+  style.FrameRounding = 3.0f;
+  style.WindowBorderSize = 1.0f;
+  // Text fields and check boxes need an edge: in the light theme their white frames vanish
+  // in the white dialogs. Dialogs are opaque (the map is copied under ImGui, not dimmed).
+  style.FrameBorderSize = 1.0f;
+  style.Colors[ImGuiCol_PopupBg].w = 1.0f;
+  if (config_.theme == UiTheme::kLecture) {
+    style.WindowBorderSize = 2.0f;
+    style.FrameBorderSize = 2.0f;
+  }
+  style.ScaleAllSizes(scale_);
+  ImGui::GetStyle() = style;
+  styleDue_ = false;
+}
+
 void ImGuiLayer::rebuildFonts() {
   ImGuiIO& io = ImGui::GetIO();
   io.Fonts->Clear();
@@ -81,27 +153,16 @@ void ImGuiLayer::rebuildFonts() {
     ImGui_ImplOpenGL3_DestroyFontsTexture();
     ImGui_ImplOpenGL3_CreateFontsTexture();
   }
-  // Sizes: start from the default style every time so scaling does not compound.
-  ImGuiStyle style;
-  if (config_.dark)
-    ImGui::StyleColorsDark(&style);
-  else
-    ImGui::StyleColorsLight(&style);
-  style.WindowRounding = 3.0f;
-  style.FrameRounding = 3.0f;
-  style.WindowBorderSize = 1.0f;
-  // Text fields and check boxes need an edge: in the light theme their white frames vanish
-  // in the white dialogs. Dialogs are opaque (the map is copied under ImGui, not dimmed).
-  style.FrameBorderSize = 1.0f;
-  style.Colors[ImGuiCol_PopupBg].w = 1.0f;
-  style.ScaleAllSizes(scale_);
-  ImGui::GetStyle() = style;
+  applyStyle();
   builtScale_ = scale_;
 }
 
 void ImGuiLayer::newFrame(const InputState& in) {
   ImGui::SetCurrentContext(context_);
-  if (builtScale_ != scale_) rebuildFonts();
+  if (builtScale_ != scale_)
+    rebuildFonts();
+  else if (styleDue_)
+    applyStyle();
   ImGuiIO& io = ImGui::GetIO();
   io.DisplaySize = ImVec2(static_cast<float>(std::max(1, in.width)),
                           static_cast<float>(std::max(1, in.height)));

@@ -11,6 +11,9 @@ namespace gui {
 /// Key indices (the GLFW 3.3 key codes; glfw_input.cpp checks them against GLFW's).
 namespace keys {
 inline constexpr int kSpace = 32;
+inline constexpr int kMinus = 45;
+inline constexpr int k1 = 49;  ///< k1 + i for the digit key i + 1 (i < 9)
+inline constexpr int kEqual = 61;
 inline constexpr int kA = 65;
 inline constexpr int kC = 67;
 inline constexpr int kD = 68;
@@ -44,6 +47,9 @@ inline constexpr int kHome = 268;
 inline constexpr int kEnd = 269;
 inline constexpr int kF5 = 294;
 inline constexpr int kF12 = 301;
+inline constexpr int kKeypad1 = 321;  ///< kKeypad1 + i for the keypad digit i + 1 (i < 9)
+inline constexpr int kKeypadSubtract = 333;
+inline constexpr int kKeypadAdd = 334;
 inline constexpr int kKeypadEnter = 335;
 inline constexpr int kCount = 512;  ///< size of the key table (ImGui's KeysDown)
 }  // namespace keys

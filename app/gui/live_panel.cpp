@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "app/gui/grid_live.h"
 #include "app/gui/panels.h"
 #include "app/lab/views/view_common.h"
 #include "imgui.h"
@@ -43,6 +44,10 @@ double recentSuccess(const std::vector<lab::EpisodeRecord>& h, size_t n) {
 LivePanel::LivePanel(const LivePlotsConfig& plots) : plots_(plots) {}
 
 void LivePanel::draw(PanelContext& ctx) {
+  if (ctx.grid != nullptr && ctx.grid->active()) {
+    gridControls(ctx);
+    return;
+  }
   if (!ctx.live.active()) {
     ImGui::TextWrapped("Train the map in the editor live: the robot learns with the chosen "
                        "representation while you watch, inspect and drive it.");
@@ -61,6 +66,34 @@ void LivePanel::draw(PanelContext& ctx) {
     if (r.active())
       runs.push_back({&r.episodes(), r.snapshot().repr + ", " + r.snapshot().method});
   plots_.show(runs, ImGui::GetContentRegionAvail().x, ctx.pixelScale, ctx.style, ctx.time);
+}
+
+void LivePanel::gridControls(PanelContext& ctx) {
+  // The grid world: the algorithm, one update or one episode at a time, or playing.
+  GridLive& grid = *ctx.grid;
+  ImGui::TextWrapped("Grid world (book Example 1.1): the map read as a grid, stepped here.");
+  std::string algo = lab::gridAlgoName(grid.algo());
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 10.0f);
+  if (comboOf("algorithm", algo, lab::gridAlgoNames())) {
+    lab::GridAlgo a = grid.algo();
+    if (lab::parseGridAlgo(algo, a)) grid.setAlgo(a);
+  }
+  const float w = ImGui::GetFontSize() * 5.2f;
+  if (ImGui::Button(grid.playing() ? "Pause" : "Play", ImVec2(w, 0)))
+    grid.setPlaying(!grid.playing());
+  ctx.items.remember("grid:Play");
+  ImGui::SameLine();
+  if (ImGui::Button("Update", ImVec2(w, 0))) grid.stepUpdate();
+  ctx.items.remember("grid:Update");
+  ImGui::SameLine();
+  if (ImGui::Button("Episode", ImVec2(w, 0))) grid.stepEpisode();
+  ctx.items.remember("grid:Episode");
+  ImGui::SameLine();
+  if (ImGui::Button("Reset", ImVec2(w, 0))) grid.reset();
+  int speed = grid.speed();
+  if (ImGui::SliderInt("updates / step", &speed, 1, 256, "%d", ImGuiSliderFlags_Logarithmic))
+    grid.setSpeed(speed);
+  ImGui::TextWrapped("%s", grid.title().c_str());
 }
 
 void LivePanel::controls(PanelContext& ctx) {

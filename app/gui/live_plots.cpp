@@ -10,9 +10,7 @@ namespace gui {
 
 namespace {
 
-// The panel is narrow: plot text smaller than the map's so that tick labels do not collide.
-constexpr float kPlotScale = 0.72f;
-// ... and never larger than fits the panel's width: at a large UI scale the panel is capped at
+// Plot text never larger than fits the panel's width: at a large UI scale the panel is capped at
 // a third of the window, so the text scale follows the width (about 440 px per unit of scale).
 constexpr float kPlotPixelsPerScale = 440.0f;
 
@@ -92,15 +90,18 @@ void LivePlots::show(const std::vector<PlotRun>& runs, float width, float pixelS
     return;
   }
   const int w = std::max(1, static_cast<int>(std::lround(width * pixelScale)));
-  const int plotH = static_cast<int>(std::lround(0.62 * w));
-  const int h = 4 * plotH;
+  const int plotH = static_cast<int>(std::lround(static_cast<double>(config_.aspect) * w));
+  const int shown = std::clamp(config_.curves, 1, 4);
+  const int h = shown * plotH;
   bool stale = total != drawnEpisodes_ || w != drawnWidth_;
   if (stale && (now - drawnAt_ >= config_.refreshSeconds || w != drawnWidth_)) {
     lab::views::ViewStyle s = style;
-    s.scale = std::min(style.scale * kPlotScale, static_cast<float>(w) / kPlotPixelsPerScale);
+    s.scale =
+        std::min(style.scale * config_.textScale, static_cast<float>(w) / kPlotPixelsPerScale);
     engine::DrawList list;
     list.setSpace(engine::Space::kScreen);
     std::vector<lab::views::Plot> plots = livePlots(runs, config_);
+    plots.resize(static_cast<size_t>(shown));
     for (size_t i = 0; i < plots.size(); ++i) {
       engine::Vec2 a(0.0, static_cast<double>(plotH) * static_cast<double>(i));
       lab::views::drawPlot(plots[i], a, a + engine::Vec2(w, plotH), s, list);

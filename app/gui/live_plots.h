@@ -20,6 +20,11 @@ struct LivePlotsConfig {
   int window = 100;          ///< moving-average window, episodes
   int maxPoints = 300;       ///< points per curve (longer histories are binned)
   double refreshSeconds = 0.25;  ///< redraw at most this often while data arrives
+  int curves = 4;        ///< plots shown, from the first: success, steps, return, observations
+  float aspect = 0.62f;  ///< height of one plot over its width
+  /// Plot text relative to the UI scale (the panel is narrow: smaller than the map's text, so
+  /// that tick labels do not collide).
+  float textScale = 0.72f;
 };
 
 /// One run's episodes and its label.

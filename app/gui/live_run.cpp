@@ -71,7 +71,7 @@ void LiveRuns::setCompare(bool on, const Document& doc) {
   runs_[1].start(doc.map(), config(1, doc), live_, speed_);
   // Two busy workers and the window share the machine: the window's frames come first.
   forEach([this](LiveTrainer& t) { t.setNice(live_.compareNice); });
-  if (running()) runs_[1].trainer()->setRunning(true);
+  if (!slow_ && running()) runs_[1].trainer()->setRunning(true);
 }
 
 void LiveRuns::poll(const std::function<void(const LiveEvent&)>& tell) {
@@ -98,15 +98,38 @@ void LiveRuns::applyPreset(const Preset& p, const Document& doc) {
   compared_.method = p.compareMethod;
   compare_ = p.compare;
   speed_ = p.speed;
+  slow_ = p.slowMotion;
+  slowPlaying_ = p.slowMotion && p.train;
+  nextSlowStep_ = -1e300;
   start(doc);
   forEach([&p](LiveTrainer& t) {
     if (p.inspect) t.inspect(p.pose);
-    if (p.train) t.setRunning(true);
+    if (p.train && !p.slowMotion) t.setRunning(true);
   });
 }
 
+void LiveRuns::tick(double now) {
+  if (!slow_ || !slowPlaying_ || !active() || now < nextSlowStep_) return;
+  step(1);
+  nextSlowStep_ = now + live_.slowMotionSeconds;
+}
+
 void LiveRuns::setRunning(bool on) {
+  if (slow_) {
+    slowPlaying_ = on;
+    nextSlowStep_ = -1e300;  // the first slow action at once
+    return;
+  }
   forEach([on](LiveTrainer& t) { t.setRunning(on); });
+}
+
+void LiveRuns::setSlowMotion(bool on) {
+  if (on == slow_) return;
+  const bool wasRunning = running();
+  slow_ = on;
+  slowPlaying_ = on && wasRunning;
+  nextSlowStep_ = -1e300;
+  forEach([&](LiveTrainer& t) { t.setRunning(!on && wasRunning); });
 }
 
 void LiveRuns::step(int n) {

@@ -83,8 +83,17 @@ class LiveRuns {
   /// inspected and training started as the preset asks.
   void applyPreset(const Preset& preset, const Document& doc);
 
-  /// Training on or off in every run.
+  /// Once per frame with the GUI's clock (seconds): in slow motion takes the next action when
+  /// it is due.
+  void tick(double now);
+
+  /// Training on or off in every run (in slow motion: the slow actions on or off).
   void setRunning(bool on);
+  /// Slow motion on or off: the trainers pause and one action is stepped every
+  /// LiveConfig::slowMotionSeconds while running, each explained (LiveSnapshot::decision).
+  void setSlowMotion(bool on);
+  /// True in slow motion.
+  bool slowMotion() const { return slow_; }
   /// Takes n actions now in every run.
   void step(int n);
   /// A new agent and statistics in every run.
@@ -102,8 +111,8 @@ class LiveRuns {
   const std::array<LiveRun, 2>& runs() const { return runs_; }
   /// True while the primary run exists.
   bool active() const { return runs_[0].active(); }
-  /// True while the primary run trains.
-  bool running() const { return runs_[0].snapshot().running; }
+  /// True while the primary run trains (in slow motion: while the slow actions go on).
+  bool running() const { return slow_ ? slowPlaying_ : runs_[0].snapshot().running; }
   /// True if the comparison is on.
   bool comparing() const { return compare_; }
   /// True if two runs are shown side by side.
@@ -123,6 +132,9 @@ class LiveRuns {
   RunChoice compared_;
   bool compare_ = false;
   int speed_ = 0;
+  bool slow_ = false;             // slow motion
+  bool slowPlaying_ = false;      // ... and its actions go on
+  double nextSlowStep_ = -1e300;  // GUI clock, seconds
   uint64_t revision_ = 0;  // the document revision the runs train on
   std::array<LiveRun, 2> runs_;
 };

@@ -49,6 +49,7 @@ struct LiveTrainer::Work {
   double episodeEpsilon = 0.0;
   int lastAction = -1;
   std::vector<lab::EpisodeRecord> finished;
+  LiveDecision decision;  // the last stepped action, explained
   Clock::time_point started = Clock::now();
   Clock::time_point lastPublish;
   Clock::time_point rateStart = Clock::now();
@@ -212,6 +213,7 @@ struct LiveTrainer::Commands {
   std::optional<engine::Pose> inspect;
   std::optional<std::pair<std::string, lab::VideoExportConfig>> video;
   long budget = 0;     // actions to take (-1: as many as fit before the next publication)
+  bool explain = false;  // the budget holds step() actions: explain the last one
   bool field = false;  // sample the Q field
   bool idle() const { return drives.empty() && !inspect && !video && budget == 0 && !field; }
 };
@@ -261,6 +263,7 @@ LiveTrainer::Commands LiveTrainer::takeCommands(Work& w) {
   c.inspect = std::exchange(inspect_, std::nullopt);
   c.video = std::exchange(video_, std::nullopt);
   c.budget = std::exchange(steps_, 0L);
+  c.explain = c.budget > 0;
   w.running = running_ && w.session;
   if (w.running) {
     if (speed_ == 0) {
@@ -288,7 +291,7 @@ void LiveTrainer::execute(Work& w, Commands& c) {
   }
   for (int a : c.drives) probeAction(w, a);
   if (c.video && w.session) exportVideo(w, c.video->first, c.video->second);
-  if (c.budget != 0 && w.session) trainSome(w, c.budget);
+  if (c.budget != 0 && w.session) trainSome(w, c.budget, c.explain);
   if (c.field) sampleField(w);
 }
 
@@ -334,6 +337,7 @@ void LiveTrainer::rebuild(Work& w) {
   w.episodeSteps = 0;
   w.episodeReturn = 0.0;
   w.lastAction = -1;
+  w.decision = LiveDecision();
   w.finished.clear();
   w.started = Clock::now();
   w.rateStart = w.started;
@@ -344,7 +348,19 @@ void LiveTrainer::rebuild(Work& w) {
   w.fieldEpisodes = -1;
 }
 
-void LiveTrainer::trainSome(Work& w, long budget) {
+void LiveTrainer::explainNext(Work& w) {
+  // The scene and Q-values where the next action is chosen (Session::pose() is that state).
+  const lab::Session& s = *w.session;
+  LiveDecision& d = w.decision;
+  lab::views::captureScene(s, s.pose(), d.scene);
+  s.agent().qValues(d.scene.observation, d.q.data());
+  d.known = s.agent().known(d.scene.observation);
+  d.greedy = 0;
+  for (int a = 1; a < engine::kNumActions; ++a)
+    if (d.q[static_cast<size_t>(a)] > d.q[static_cast<size_t>(d.greedy)]) d.greedy = a;
+}
+
+void LiveTrainer::trainSome(Work& w, long budget, bool explain) {
   lab::Session& s = *w.session;
   w.probe = false;
   const Clock::time_point deadline =
@@ -360,8 +376,21 @@ void LiveTrainer::trainSome(Work& w, long budget) {
       engine::Pose p = s.pose();
       w.trail.beginEpisode(engine::Vec2(p.x, p.y));
     }
+    // Of stepped actions the last one is explained (capturing a scene is not free).
+    const bool explained = explain && done == budget - 1;
+    if (explained) explainNext(w);
     lab::StepInfo info = s.stepEpisode();
     ++w.actions;
+    if (explained) {
+      LiveDecision& d = w.decision;
+      d.valid = true;
+      d.serial = w.actions;
+      d.action = info.action;
+      d.explored = d.q[static_cast<size_t>(info.action)] < d.q[static_cast<size_t>(d.greedy)];
+      d.reward = info.reward;
+      d.goal = info.goal;
+      d.collision = info.collision;
+    }
     ++w.episodeSteps;
     w.episodeReturn += info.reward;
     w.lastAction = info.action;
@@ -451,6 +480,7 @@ void LiveTrainer::publish(Work& w, bool force) {
   s.field = w.field;
   s.fieldSerial = w.fieldSerial;
   s.videoPath = w.videoPath;
+  s.decision = w.decision;
   s.repr = w.config.repr;
   s.generation = w.generation;
   if (w.session) describeSession(w, s);

@@ -32,11 +32,28 @@ struct LiveConfig {
   double qFieldSeconds = 2.0;          ///< the Q field is resampled at most this often, seconds
   double rateWindowSeconds = 0.5;      ///< actions/s is measured over windows this long
   int maxCreditFrames = 4;             ///< at N actions per frame, at most this many frames queue
+  double slowMotionSeconds = 1.5;      ///< slow motion: one action every this many seconds
   /// Niceness of the workers while two runs train side by side (Linux; see setNice): two
   /// busy workers and the window on two cores would otherwise starve the window.
   int compareNice = 5;
   lab::views::TrailConfig trail;
   lab::views::QFieldConfig field;
+};
+
+/// One learning action explained: what the robot observed where it decided, the Q-values it
+/// decided on and what it did (published for actions taken by step(), not at full speed).
+struct LiveDecision {
+  bool valid = false;         ///< a stepped action was explained since the last restart
+  long serial = 0;            ///< the `actions` count after it (which action this was)
+  lab::views::Scene scene;    ///< perception and observation where the action was chosen
+  std::array<double, 3> q{};  ///< Q(ω, a) there: forward, left, right
+  bool known = false;         ///< the observation was visited in learning before
+  int action = -1;            ///< the action taken (engine::kAction*)
+  int greedy = 0;             ///< argmax_a Q (the lowest on ties)
+  bool explored = false;      ///< the action was not greedy (an ε-exploration)
+  double reward = 0.0;        ///< reward received for it
+  bool goal = false;          ///< it reached the goal
+  bool collision = false;     ///< it hit a wall
 };
 
 /// What the worker last published. Copied whole by the GUI.
@@ -69,6 +86,7 @@ struct LiveSnapshot {
   std::shared_ptr<const lab::views::QField> field;  ///< latest sampled Q field (may be null)
   uint64_t fieldSerial = 0;    ///< increases with every new field
   std::string videoPath;       ///< the last video written ("" if none)
+  LiveDecision decision;       ///< the last action taken by step(), explained
 };
 
 /// One training run in the background.
@@ -87,7 +105,8 @@ class LiveTrainer {
   void setSpeed(int actionsPerFrame);
   /// Called once per GUI frame: grants the frame's actions at a limited speed.
   void frameTick();
-  /// Takes `n` actions now, running or paused.
+  /// Takes `n` actions now, running or paused; the last of them is explained in the
+  /// snapshot's `decision`.
   void step(int n = 1);
   /// A new agent and statistics on the same map and configuration.
   void reset();
@@ -127,7 +146,8 @@ class LiveTrainer {
   Commands takeCommands(Work& w);
   void execute(Work& w, Commands& c);
   void rebuild(Work& w);
-  void trainSome(Work& w, long budget);
+  void trainSome(Work& w, long budget, bool explain);
+  static void explainNext(Work& w);
   void probeAction(Work& w, int action);
   void exportVideo(Work& w, const std::string& path, const lab::VideoExportConfig& config);
   void sampleField(Work& w);

@@ -114,9 +114,11 @@ void MapPane::content(const PaneScene& s, lab::views::FrameContent& c,
                       lab::views::ViewSet& v) const {
   c.map = s.map;
   v = s.views;
-  if (s.run != nullptr && s.run->shown()) {
+  c.grid = s.grid;
+  if (s.grid == nullptr) v.gridValues = v.gridQ = v.gridPolicy = v.gridTraces = false;
+  if (s.grid == nullptr && s.run != nullptr && s.run->shown()) {
     const LiveSnapshot& snap = s.run->snapshot();
-    c.scene = &snap.scene;
+    c.scene = s.decision && snap.decision.valid ? &snap.decision.scene : &snap.scene;
     c.trail = &snap.trail;
     c.field = snap.field.get();
   } else {
@@ -160,6 +162,7 @@ void MapPane::composeRun(const PaneScene& s, engine::DrawList& list) const {
   // Only the views of the run's current pose (the perception view reads the map's walls).
   c.field = nullptr;
   v.map = v.q = v.decision = false;
+  v.gridValues = v.gridQ = v.gridPolicy = v.gridTraces = false;  // drawn in the base
   v.legend = false;  // drawn last, by composeLegend, over the tools' previews
   lab::views::composeFrame(c, v, *s.frame, s.style, camera_, list);
 }

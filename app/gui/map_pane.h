@@ -42,6 +42,11 @@ struct PaneScene {
   /// robot jumps between snapshots anyway); previews and legends follow at once.
   bool throttled = false;
   uint64_t redrawSlot = 0;
+  /// Show the scene of the run's last stepped action (LiveSnapshot::decision: the pose where
+  /// it was chosen and what was observed there) instead of its pose now.
+  bool decision = false;
+  /// The grid world's snapshot drawn by the grid views instead of a run (or null).
+  const lab::GridSnapshot* grid = nullptr;
 };
 
 /// A map viewport with its camera and layer caches.

@@ -129,6 +129,9 @@ void MenuBar::viewMenu(PanelContext& ctx) {
   if (ImGui::MenuItem("Compare side by side", nullptr, &compare)) ctx.editor.setCompare(compare);
   float s = ctx.editor.uiScale();
   if (ImGui::SliderFloat("UI scale", &s, 0.75f, 2.5f, "%.2f")) ctx.editor.setUiScale(s);
+  ImGui::Separator();
+  if (ImGui::MenuItem("Lecture mode (Esc leaves)")) ctx.editor.setLecture(true);
+  ctx.items.remember("menu:Lecture mode");
   ImGui::EndMenu();
 }
 

@@ -26,6 +26,8 @@ const char* regionName(const std::string& dim) {
   return k >= 1 && k <= 13 ? names[k - 1] : "";
 }
 
+}  // namespace
+
 const char* actionName(int a) {
   switch (a) {
     case engine::kActionForward: return "forward";
@@ -34,6 +36,8 @@ const char* actionName(int a) {
     default: return "—";
   }
 }
+
+namespace {
 
 ImVec4 toImVec4(const engine::Color& c) { return ImVec4(c.r, c.g, c.b, c.a); }
 
@@ -73,7 +77,7 @@ void colourViews(const LiveSnapshot& s, const engine::Map& map, const lab::views
   if (shown == 0) ImGui::TextDisabled("(this representation has no task space)");
 }
 
-void rlprBits(const LiveSnapshot& s) {
+void rlprBits(const LiveSnapshot& s, bool compact) {
   const rl::Schema& sc = s.schema;
   ImGui::TextUnformatted("ψ_S: RLPR bits (a wall piece in the region?)");
   if (sc.structureDims.empty()) {
@@ -81,6 +85,15 @@ void rlprBits(const LiveSnapshot& s) {
     return;
   }
   ImGui::Text("%s", lab::views::rlprBits(s.scene).c_str());
+  if (compact) {
+    // The regions with a wall piece in one wrapped line (a projector has no room for 13 rows).
+    std::string on;
+    for (int d : sc.structureDims)
+      if (d >= 0 && d < s.scene.observation.n && s.scene.observation.v[static_cast<size_t>(d)] > 0)
+        on += (on.empty() ? "" : ", ") + std::string(regionName(sc.names[static_cast<size_t>(d)]));
+    ImGui::TextWrapped("walls: %s", on.empty() ? "none near" : on.c_str());
+    return;
+  }
   // One row per region: far regions R1-R8 around the robot, then the near ones R9-R13.
   for (int d : sc.structureDims) {
     if (d < 0 || d >= s.scene.observation.n) continue;
@@ -129,9 +142,16 @@ void explain(const LiveSnapshot& s, const engine::Map& map, const lab::views::Vi
               s.probe ? "inspected pose" : "the learner", p.x, p.y, engine::radToDeg(p.theta));
   if (s.probeCollision) ImGui::TextColored(ImVec4(0.85f, 0.1f, 0.1f, 1.0f), "bumped into a wall");
   ImGui::Separator();
+  explainObservation(s, map, st, false);
+}
+
+}  // namespace
+
+void explainObservation(const LiveSnapshot& s, const engine::Map& map,
+                        const lab::views::ViewStyle& st, bool compact) {
   colourViews(s, map, st);
   ImGui::Spacing();
-  rlprBits(s);
+  rlprBits(s, compact);
   if (s.schema.taskDims.empty() && s.schema.structureDims.empty()) {
     for (size_t i = 0; i < s.schema.continuousNames.size(); ++i)
       if (static_cast<int>(i) < s.scene.observation.nc)
@@ -140,8 +160,6 @@ void explain(const LiveSnapshot& s, const engine::Map& map, const lab::views::Vi
   ImGui::Spacing();
   qBars(s);
 }
-
-}  // namespace
 
 void ObservationPanel::draw(PanelContext& ctx) {
   const LiveRuns& live = ctx.live;

@@ -17,6 +17,7 @@
 
 namespace gui {
 
+class GridLive;
 class MapFiles;
 
 /// The rectangles (window coordinates) of named widgets drawn this frame.
@@ -76,6 +77,10 @@ class EditorCommands {
   virtual void requestScreenshot(const std::string& path) = 0;
   /// A video of a greedy episode of the primary run into the captures.
   virtual void recordVideo() = 0;
+  /// Lecture mode on or off (its UI scale, theme and layout).
+  virtual void setLecture(bool on) = 0;
+  /// True in lecture mode.
+  virtual bool lecture() const = 0;
   /// Quits (asking about unsaved edits first).
   virtual void requestQuit() = 0;
   /// Shows a notice in the status bar.
@@ -99,6 +104,7 @@ struct PanelContext {
   ItemRects& items;
   float pixelScale = 1.0f;  ///< framebuffer pixels per screen coordinate
   double time = 0.0;        ///< the editor's clock, seconds
+  GridLive* grid = nullptr;  ///< the grid world run (active() while a grid preset is on)
 };
 
 /// Deletes the selected elements as one undoable edit and clears the selection.

@@ -60,6 +60,7 @@ class LivePanel {
   void speed(PanelContext& ctx);
   void choices(PanelContext& ctx);
   void statistics(PanelContext& ctx);
+  void gridControls(PanelContext& ctx);
 
   LivePlots plots_;
 };
@@ -71,6 +72,15 @@ class ObservationPanel {
   /// Draws the panel's contents.
   void draw(PanelContext& ctx);
 };
+
+/// The name of an action as the panels write it ("forward", "turn left", "turn right", "—").
+const char* actionName(int action);
+
+/// Explains a snapshot's observation ψ (its scene's colour views, RLPR bits, the Q-values and
+/// the greedy action) with ImGui widgets; `compact` lists the RLPR regions with a wall in one
+/// line instead of a row per region.
+void explainObservation(const LiveSnapshot& s, const engine::Map& map,
+                        const lab::views::ViewStyle& style, bool compact);
 
 /// The problems panel: the map's problems; a click shows one on the map.
 class ProblemsPanel {

@@ -5,6 +5,42 @@ namespace gui {
 const std::vector<Preset>& presets() {
   static const std::vector<Preset> list = [] {
     std::vector<Preset> v;
+    Preset vi;
+    vi.name = "grid-world";
+    vi.title = "Grid world: value iteration";
+    vi.description =
+        "The book's Example 1.1: a 6 x 6 grid world, value iteration sweep by sweep; the values "
+        "spread from the goal one cell per sweep, the arrows show the greedy policy.";
+    vi.map = "maps/grid6x6.json";
+    vi.views = {true, false, false, false, false, false, true};
+    vi.views.gridValues = vi.views.gridPolicy = true;
+    vi.gridWorld = true;
+    v.push_back(vi);
+
+    Preset ql = vi;
+    ql.name = "grid-q-lambda";
+    ql.title = "Grid world: Q(λ) move by move";
+    ql.description =
+        "Watkins's Q(λ) on the same grid world, one move at a time: the Q-values as four "
+        "triangles per cell and the eligibility traces of the last update (red: an "
+        "exploratory move, which cuts them).";
+    ql.views.gridValues = ql.views.gridPolicy = false;
+    ql.views.gridQ = ql.views.gridTraces = true;
+    ql.gridAlgo = lab::GridAlgo::kQLambda;
+    v.push_back(ql);
+
+    Preset slow;
+    slow.name = "robot-step-by-step";
+    slow.title = "The robot learns, step by step";
+    slow.description =
+        "le-RLPR with TSTC from its first action, in slow motion: each action with the "
+        "observation that caused it (colour views, RLPR regions), its Q-values and whether it "
+        "was greedy or exploring.";
+    slow.views = {true, true, true, true, false, false, true};
+    slow.train = true;
+    slow.slowMotion = true;
+    v.push_back(slow);
+
     Preset explained;
     explained.name = "le-rlpr-explained";
     explained.title = "le-RLPR explained";
@@ -20,6 +56,17 @@ const std::vector<Preset>& presets() {
     explained.focusWidth = 9.0;
     v.push_back(explained);
 
+    Preset metric;
+    metric.name = "le-rlpr-vs-metric";
+    metric.title = "le-RLPR vs metric (x, y, θ)";
+    metric.description =
+        "The book's first claim: le-RLPR (left) against the metric tile-coded baseline "
+        "(right), both learning at full speed.";
+    metric.compare = true;
+    metric.compareRepr = "metric";
+    metric.views = {true, true, false, false, false, false, false};
+    metric.train = true;
+    v.push_back(metric);
     Preset tstc;
     tstc.name = "tstc-vs-plain";
     tstc.title = "TSTC vs plain le-RLPR";
@@ -44,17 +91,6 @@ const std::vector<Preset>& presets() {
     field.train = true;
     v.push_back(field);
 
-    Preset metric;
-    metric.name = "le-rlpr-vs-metric";
-    metric.title = "le-RLPR vs metric (x, y, θ)";
-    metric.description =
-        "The book's first claim: le-RLPR (left) against the metric tile-coded baseline "
-        "(right), both learning at full speed.";
-    metric.compare = true;
-    metric.compareRepr = "metric";
-    metric.views = {true, true, false, false, false, false, false};
-    metric.train = true;
-    v.push_back(metric);
     return v;
   }();
   return list;

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "app/lab/grid_world.h"
 #include "app/lab/views/frame.h"
 #include "engine/geom/geometry.h"
 
@@ -23,6 +24,13 @@ struct Preset {
   lab::views::ViewSet views;
   bool train = false;                  ///< start training
   int speed = 0;                       ///< actions per frame (0 = as fast as possible)
+  /// Slow motion in lecture mode: one action every few seconds, each shown with the
+  /// observation that caused it (outside lecture mode: paused, → steps).
+  bool slowMotion = false;
+  /// The grid world of the book's Example 1.1 instead of the robot: the map read as a grid,
+  /// `gridAlgo` stepped by the editor (no live training runs).
+  bool gridWorld = false;
+  lab::GridAlgo gridAlgo = lab::GridAlgo::kValueIteration;
   bool inspect = false;                ///< place the robot at `pose` and explain its observation
   engine::Pose pose;                   ///< metres, radians
   bool observationPanel = false;       ///< show the observation panel (else the live panel)
@@ -31,7 +39,7 @@ struct Preset {
   double focusWidth = 10.0;            ///< metres across the view
 };
 
-/// The shipped presets, in menu order.
+/// The shipped presets, in menu order (the order of a lecture: keys 1-9 in lecture mode).
 const std::vector<Preset>& presets();
 
 /// The preset called `name`, or nullptr.

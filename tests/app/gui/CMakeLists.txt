@@ -5,7 +5,7 @@ rlpr_test(gui_unit_tests
     live_trainer_test.cpp
   DEPS gui)
 rlpr_test(gui_app_tests
-  SOURCES gui_driver.cpp editor_test.cpp live_test.cpp files_test.cpp
+  SOURCES gui_driver.cpp editor_test.cpp live_test.cpp files_test.cpp lecture_test.cpp
   DEPS gui)
 rlpr_test(gui_window_tests SOURCES window_test.cpp DEPS gui LABELS xvfb)
 add_dependencies(gui_window_tests rlpr-lab)

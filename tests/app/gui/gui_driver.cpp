@@ -29,8 +29,8 @@ EditorConfig testConfig(const std::string& dir) {
   return c;
 }
 
-GuiDriver::GuiDriver(const EditorConfig& config) {
-  if (!host_.init(kWidth, kHeight, config, error_)) return;
+GuiDriver::GuiDriver(const EditorConfig& config, int width, int height) {
+  if (!host_.init(width, height, config, error_)) return;
   in_.mouse(-1e9f, -1e9f);
   frames(2);  // the first frames lay out the windows and fit the map
 }

@@ -26,7 +26,8 @@ EditorConfig testConfig(const std::string& dir);
 /// One headless editor and the input state fed to it.
 class GuiDriver {
  public:
-  explicit GuiDriver(const EditorConfig& config);
+  /// The editor in a width x height framebuffer.
+  explicit GuiDriver(const EditorConfig& config, int width = kWidth, int height = kHeight);
   /// "" if the host started, else why not.
   const std::string& error() const { return error_; }
   EditorApp& app() { return host_.app(); }

@@ -2,16 +2,21 @@
 // frames + frames per action x actions + outcome frames per episode) and the duration.
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <sstream>
 
+#include "app/lab/compare_video.h"
 #include "app/lab/grid_video.h"
 #include "app/lab/training.h"
 #include "app/lab/video_export.h"
-#include "tests/app/views/view_test_util.h"
+#include "app/lab/views/view_common.h"
 #include "rlpr_paths.h"
+#include "tests/app/views/view_test_util.h"
 
 namespace fs = std::filesystem;
 
@@ -212,6 +217,158 @@ TEST(GridVideoExport, APicturePerStep) {
   EXPECT_EQ(result.pictures, 4);
   EXPECT_EQ(result.frames, 2 + 3 * 2 + 2);
   EXPECT_EQ(probe(qPath)["nb_read_frames"], std::to_string(result.frames));
+}
+
+// The last frame of a video as RGB bytes (ffmpeg), empty on failure.
+std::vector<uint8_t> lastFrame(const std::string& path, int width, int height) {
+  std::string cmd = "ffmpeg -v error -sseof -0.2 -i '" + path +
+                    "' -frames:v 1 -f rawvideo -pix_fmt rgb24 - 2>/dev/null";
+  std::vector<uint8_t> rgb(static_cast<size_t>(width) * static_cast<size_t>(height) * 3);
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return {};
+  size_t n = std::fread(rgb.data(), 1, rgb.size(), p);
+  pclose(p);
+  if (n != rgb.size()) return {};
+  return rgb;
+}
+
+// Pixels of [x0, x1) x [y0, y1) within `tolerance` (per channel) of colour c.
+int countNear(const std::vector<uint8_t>& rgb, int width, int x0, int x1, int y0, int y1,
+              const engine::Color& c, int tolerance) {
+  const int want[3] = {static_cast<int>(std::lround(c.r * 255.0f)),
+                       static_cast<int>(std::lround(c.g * 255.0f)),
+                       static_cast<int>(std::lround(c.b * 255.0f))};
+  int count = 0;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) {
+      const uint8_t* px =
+          rgb.data() +
+          (static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)) * 3;
+      bool near = true;
+      for (int k = 0; k < 3; ++k) near = near && std::abs(px[k] - want[k]) <= tolerance;
+      count += near ? 1 : 0;
+    }
+  return count;
+}
+
+// Two runs learning side by side: a frame per few learning episodes, the last one held; the
+// episodes are those a session trains by itself; both maps and both curves are in the frame.
+TEST(CompareVideo, TwoRunsLearnSideBySideWithTheirCurvesGrowing) {
+  std::array<CompareSide, 2> sides;
+  sides[0].config = views::test::testConfig();
+  sides[0].config.method = "tstc";
+  sides[1].config = views::test::testConfig();
+  sides[1].config.method = "plain";
+  for (CompareSide& s : sides) {
+    s.config.episode.maxSteps = 60;
+    s.map = views::test::smallOffice();
+  }
+  // Each side's episodes as a session trains them alone: the replay is checked against them.
+  for (CompareSide& s : sides) {
+    auto alone = views::test::makeSession(s.config);
+    for (int e = 0; e < 24; ++e) s.expected.push_back(alone->trainEpisode());
+    s.expectedSource = "alone";
+  }
+  CompareVideoConfig vc;
+  vc.episodes = 24;
+  vc.seconds = 1.0;
+  vc.fps = 10;
+  vc.holdSeconds = 0.5;
+  vc.width = 640;
+  vc.height = 360;
+  vc.window = 5;
+  vc.style.scale = 0.6f;
+  fs::path out = fs::path(RLPR_BINARY_DIR) / "test-output" / "views" / "compare.mp4";
+  fs::create_directories(out.parent_path());
+  fs::remove(out);
+  CompareVideoResult result;
+  std::string error;
+  int frames = 0;
+  ASSERT_TRUE(exportCompareVideo(sides, vc, out.string(), result, error,
+                                 [&](int done, const CompareVideoResult& r) {
+                                   ++frames;
+                                   EXPECT_EQ(done, 24 * frames / 10);
+                                   EXPECT_EQ(static_cast<int>(r.records[0].size()), done);
+                                 }))
+      << error;
+  // 24 episodes in 10 frames (2.4 per frame: frame k ends at episode 24 k / 10), 5 held.
+  EXPECT_DOUBLE_EQ(result.episodesPerFrame, 2.4);
+  EXPECT_EQ(result.learningFrames, 10);
+  EXPECT_EQ(frames, 10);
+  EXPECT_EQ(result.frames, 10 + 5);
+  EXPECT_EQ(result.labels[0], "le-rlpr · tstc");
+  EXPECT_EQ(result.labels[1], "le-rlpr · plain");
+  // The same learning episodes as a session trained alone (the step-wise last episode of
+  // each frame included).
+  for (size_t i = 0; i < 2; ++i) {
+    ASSERT_EQ(result.records[i].size(), 24u);
+    for (size_t e = 0; e < 24; ++e) {
+      const EpisodeRecord& r = sides[i].expected[e];
+      EXPECT_EQ(result.records[i][e].episode, r.episode) << i << " " << e;
+      EXPECT_EQ(result.records[i][e].steps, r.steps) << i << " " << e;
+      EXPECT_EQ(result.records[i][e].success, r.success) << i << " " << e;
+    }
+  }
+  auto info = probe(out.string());
+  EXPECT_EQ(info["codec_name"], "h264");
+  EXPECT_EQ(info["width"], "640");
+  EXPECT_EQ(info["height"], "360");
+  EXPECT_EQ(info["nb_read_frames"], "15");
+  ASSERT_FALSE(info["duration"].empty());
+  EXPECT_NEAR(std::stod(info["duration"]), 1.5, 0.1 + 1e-9);
+  // The last frame: each map half shows its run's colour swatch and the robot's trail; the
+  // curve strip below shows both runs' colours.
+  std::vector<uint8_t> rgb = lastFrame(out.string(), 640, 360);
+  ASSERT_FALSE(rgb.empty()) << "ffmpeg could not decode " << out;
+  const int mapH = 360 - static_cast<int>(std::lround(360 * vc.curveShare));
+  const views::ViewStyle st;
+  for (int i = 0; i < 2; ++i) {
+    const int x0 = i * 320, x1 = x0 + 320;
+    EXPECT_GT(countNear(rgb, 640, x0, x1, 0, mapH, views::seriesColor(i), 40), 30) << i;
+    EXPECT_GT(countNear(rgb, 640, x0, x1, 0, mapH, st.plainWall, 30), 100) << i;
+    // (the curves' lines and legend swatches are thin at this size)
+    EXPECT_GT(countNear(rgb, 640, 0, 640, mapH, 360, views::seriesColor(i), 40), 10) << i;
+  }
+}
+
+TEST(CompareVideo, RefusesBadSizesAndSidesThatCannotStart) {
+  std::array<CompareSide, 2> sides;
+  for (CompareSide& s : sides) {
+    s.config = views::test::testConfig();
+    s.map = views::test::smallOffice();
+  }
+  CompareVideoConfig vc;
+  vc.width = 642;
+  CompareVideoResult result;
+  std::string error;
+  EXPECT_FALSE(exportCompareVideo(sides, vc, "unused.mp4", result, error));
+  EXPECT_EQ(error,
+            "video size 642x1080: the width must be a multiple of 4 and the height even, "
+            "both at least 64");
+  vc.width = 640;
+  sides[1].config.repr = "no-such-repr";
+  sides[1].label = "right";
+  EXPECT_FALSE(exportCompareVideo(sides, vc, "unused.mp4", result, error));
+  EXPECT_EQ(error.rfind("right: ", 0), 0u) << error;
+  EXPECT_FALSE(fs::exists("unused.mp4"));
+  // A run whose own episodes the replay does not repeat (it began from a learned agent).
+  sides[1].config.repr = "le-rlpr";
+  vc.width = 128;
+  vc.height = 64;
+  vc.episodes = 2;
+  EpisodeRecord other;
+  other.episode = 1;
+  other.steps = 99999;
+  sides[0].expected = {other};
+  sides[0].expectedSource = "runs/x/episodes.csv";
+  const fs::path out = fs::path(RLPR_BINARY_DIR) / "test-output" / "views" / "refused.mp4";
+  EXPECT_FALSE(exportCompareVideo(sides, vc, out.string(), result, error));
+  EXPECT_EQ(error.rfind("runs/x/episodes.csv: episode 1 took 99999 steps (no goal) but replays "
+                        "with ",
+                        0),
+            0u)
+      << error;
+  EXPECT_FALSE(fs::exists(out));
 }
 
 }  // namespace
