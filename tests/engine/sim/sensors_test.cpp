@@ -372,8 +372,8 @@ TEST(SensorsTest, SensingIsDeterministicAndReusesBuffers) {
   SensorConfig c;
   c.sigma = 0.1;
   c.rho = 0.05;
-  for (engine::SensorSource src : {engine::SensorSource::kGroundTruth,
-                                   engine::SensorSource::kLaser}) {
+  for (engine::SensorSource src :
+       {engine::SensorSource::kGroundTruth, engine::SensorSource::kLaser}) {
     c.source = src;
     Percept a = senseAt(world, {3, 1.5, 0.2}, c, 9), b = senseAt(world, {3, 1.5, 0.2}, c, 9);
     ASSERT_EQ(a.segments.size(), b.segments.size());
@@ -406,6 +406,52 @@ TEST(SensorsTest, SenseUsesTheWorldPose) {
   engine::sense(world, SensorConfig{}, rng, p);
   EXPECT_EQ(p.colors, (std::vector<int>{1, 1, 2, 2, 2, 3, 3}));
   EXPECT_TRUE(p.laser.empty());
+}
+
+// FNV-1a over raw bytes.
+void hashBytes(uint64_t& h, const void* data, size_t n) {
+  const auto* p = static_cast<const unsigned char*>(data);
+  for (size_t i = 0; i < n; ++i) {
+    h ^= p[i];
+    h *= 0x100000001b3ull;
+  }
+}
+
+// Everything the noisy sensors report along a fixed walk: colour views, landmark colours and
+// segments with σ, ρ and laser range noise on, ground truth and laser.
+uint64_t noisySensingHash(uint64_t seed) {
+  World world = makeWorld(simtest::smallOffice());
+  SensorConfig c;
+  c.sigma = 0.2;
+  c.rho = 0.05;
+  c.laserRangeNoise = 0.01;
+  std::mt19937_64 rng(seed);
+  Percept p;
+  uint64_t h = 0xcbf29ce484222325ull;
+  for (engine::SensorSource src :
+       {engine::SensorSource::kGroundTruth, engine::SensorSource::kLaser}) {
+    c.source = src;
+    for (int i = 0; i < 40; ++i) {
+      engine::senseAt(world, {1.0 + 0.25 * i, 1.5, 0.15 * i}, c, rng, p);
+      hashBytes(h, p.colors.data(), p.colors.size() * sizeof(int));
+      for (const engine::LandmarkSighting& l : p.landmarks) hashBytes(h, &l.color, sizeof l.color);
+      for (const SeenSegment& s : p.segments) {
+        const double xy[4] = {s.a.x(), s.a.y(), s.b.x(), s.b.y()};
+        hashBytes(h, xy, sizeof xy);
+      }
+      hashBytes(h, p.laser.data(), p.laser.size() * sizeof(float));
+    }
+  }
+  return h;
+}
+
+// Pinned: noisy sensing gives the same bytes on every compiler and standard library. A change
+// here means the noise model or its random draws changed. Update deliberately.
+TEST(SensorsTest, NoisySensingIsPinned) {
+  const uint64_t h = noisySensingHash(21);
+  EXPECT_EQ(h, noisySensingHash(21));
+  EXPECT_NE(h, noisySensingHash(22));
+  EXPECT_EQ(h, 0xcde9a7cf37672f99u) << std::hex << h;
 }
 
 }  // namespace
