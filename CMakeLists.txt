@@ -39,6 +39,7 @@ pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavut
 # Version string recorded in every run folder.
 set(RLPR_VERSION "${PROJECT_VERSION}")
 
+add_subdirectory(base)
 add_subdirectory(rl)
 add_subdirectory(engine)
 add_subdirectory(app)

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <random>
 
+#include "base/random.h"
 #include "engine/render/egl_context.h"
 #include "engine/render/image.h"
 #include "engine/render/renderer.h"
@@ -31,11 +32,11 @@ struct Walls {
 // An office-like floor: an outer wall, room walls on a grid with doorway gaps.
 Walls makeWalls() {
   std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
+  auto u = [&rng] { return base::uniform01(rng); };
   Walls w;
   auto add = [&](Vec2 a, Vec2 b) {
     w.segments.emplace_back(a, b);
-    w.colors.push_back(u(rng) < 0.2 ? Color::hex(0xE6194B) : Color::rgb8(40, 40, 48));
+    w.colors.push_back(u() < 0.2 ? Color::hex(0xE6194B) : Color::rgb8(40, 40, 48));
   };
   for (int i = 0; i < 40; ++i) {
     add(Vec2(i * 0.5, 0), Vec2(i * 0.5 + 0.5, 0));
@@ -47,10 +48,10 @@ Walls makeWalls() {
   }
   for (int gx = 1; gx < 8; ++gx)
     for (int k = 0; k < 12; ++k)
-      if (u(rng) > 0.15) add(Vec2(gx * 2.5, k), Vec2(gx * 2.5, k + 0.9));
+      if (u() > 0.15) add(Vec2(gx * 2.5, k), Vec2(gx * 2.5, k + 0.9));
   for (int gy = 1; gy < 4; ++gy)
     for (int k = 0; k < 20; ++k)
-      if (u(rng) > 0.15) add(Vec2(k, gy * 3.0), Vec2(k + 0.9, gy * 3.0));
+      if (u() > 0.15) add(Vec2(k, gy * 3.0), Vec2(k + 0.9, gy * 3.0));
   return w;
 }
 

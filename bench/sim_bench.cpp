@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "base/random.h"
 #include "engine/map/map_io.h"
 #include "engine/sim/sensors.h"
 #include "engine/sim/world.h"
@@ -51,11 +52,10 @@ std::vector<Pose> freePoses(const engine::World& world, int n) {
     lo = lo.cwiseMin(w.a.cwiseMin(w.b));
     hi = hi.cwiseMax(w.a.cwiseMax(w.b));
   }
-  std::uniform_real_distribution<double> ux(lo.x(), hi.x()), uy(lo.y(), hi.y()),
-      ua(-engine::kPi, engine::kPi);
   std::vector<Pose> poses;
   while (static_cast<int>(poses.size()) < n) {
-    Pose p{ux(rng), uy(rng), ua(rng)};
+    Pose p{base::uniformReal(rng, lo.x(), hi.x()), base::uniformReal(rng, lo.y(), hi.y()),
+           base::uniformReal(rng, -engine::kPi, engine::kPi)};
     if (!world.poseCollides(p)) poses.push_back(p);
   }
   return poses;
@@ -85,13 +85,12 @@ void Box2dStep(benchmark::State& state) {
   engine::World world(map, engine::MotionConfig{});
   std::vector<Pose> starts = freePoses(world, 256);
   std::mt19937_64 rng(1);
-  std::uniform_real_distribution<float> turn(-0.5f, 0.5f);
   size_t k = 0;
   float angle = 0.0f;
   robot->SetTransform(b2Vec2(static_cast<float>(starts[0].x), static_cast<float>(starts[0].y)),
                       0.0f);
   for (auto _ : state) {
-    angle += turn(rng);
+    angle += static_cast<float>(base::uniformReal(rng, -0.5, 0.5));
     robot->SetLinearVelocity(b2Vec2(std::cos(angle), std::sin(angle)));
     physics.Step(0.25f, 8, 3);
     robot->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
@@ -111,11 +110,10 @@ void WorldStep(benchmark::State& state) {
   engine::World world(office(), engine::MotionConfig{});
   std::vector<Pose> starts = freePoses(world, 256);
   std::mt19937_64 rng(1);
-  std::uniform_int_distribution<int> action(0, engine::kNumActions - 1);
   size_t k = 0;
   world.setPose(starts[0]);
   for (auto _ : state) {
-    auto r = world.step(action(rng), rng);
+    auto r = world.step(base::uniformInt(rng, 0, engine::kNumActions - 1), rng);
     if (r.collision) world.setPose(starts[++k % starts.size()]);
   }
   state.SetItemsProcessed(state.iterations());
@@ -128,12 +126,11 @@ void SimStep(benchmark::State& state, const char* mapName) {
   sensing.segmentRange = 2.5;  // the RLPR range the training session uses
   std::vector<Pose> starts = freePoses(world, 256);
   std::mt19937_64 rng(1);
-  std::uniform_int_distribution<int> action(0, engine::kNumActions - 1);
   engine::Percept percept;
   size_t k = 0, segments = 0;
   world.setPose(starts[0]);
   for (auto _ : state) {
-    auto r = world.step(action(rng), rng);
+    auto r = world.step(base::uniformInt(rng, 0, engine::kNumActions - 1), rng);
     if (r.collision) world.setPose(starts[++k % starts.size()]);
     engine::sense(world, sensing, rng, percept);
     segments += percept.segments.size();

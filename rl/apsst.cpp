@@ -4,6 +4,7 @@
 #include <cassert>
 #include <cmath>
 
+#include "base/random.h"
 #include "rl/policy.h"
 
 namespace rl {
@@ -116,7 +117,8 @@ int StructurePolicy::act(const Observation& o, std::mt19937_64& rng) const {
   const Observation structure = projectDims(o, result_.structureDims);
   const StructureStats* s = result_.find(structure);
   if (!s && config_.fallback == "nearest") s = nearest(structure);
-  if (!s) return static_cast<int>(uniformIndex(rng, static_cast<uint64_t>(result_.numActions)));
+  if (!s)
+    return static_cast<int>(base::uniformIndex(rng, static_cast<uint64_t>(result_.numActions)));
   return greedyAction(s->qs.data(), result_.numActions, rng);
 }
 

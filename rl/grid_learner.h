@@ -15,8 +15,8 @@
 namespace rl {
 
 /// Learning parameters of a grid learner (our defaults, docs/grid-world.md: a large step and
-/// much exploration, so that a few hundred episodes find the optimal policy in every cell of a
-/// 6 x 6 grid); the discount is the MDP's.
+/// much exploration, so that a thousand episodes find the optimal policy in nearly every cell of
+/// a 6 x 6 grid); the discount is the MDP's.
 struct GridLearnerParams {
   double alpha = 0.5;         ///< step size, (0, 1]
   double lambda = 0.9;        ///< trace decay of Q(lambda), [0, 1]

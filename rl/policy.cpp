@@ -4,6 +4,8 @@
 #include <cassert>
 #include <cmath>
 
+#include "base/random.h"
+
 namespace rl {
 
 double scheduledEpsilon(const EpsilonSchedule& schedule, double start, int episode) {
@@ -45,15 +47,15 @@ int greedyAction(const double* q, int n, std::mt19937_64& rng) {
   }
   if (ties == 1) return best;
   // Pick the k-th of the tied maxima.
-  auto k = static_cast<int>(uniformIndex(rng, static_cast<uint64_t>(ties)));
+  auto k = static_cast<int>(base::uniformIndex(rng, static_cast<uint64_t>(ties)));
   for (int a = best;; ++a) {
     if (q[a] == q[best] && k-- == 0) return a;
   }
 }
 
 int epsilonGreedy(const double* q, int n, double epsilon, std::mt19937_64& rng) {
-  if (epsilon > 0.0 && uniform01(rng) < epsilon)
-    return static_cast<int>(uniformIndex(rng, static_cast<uint64_t>(n)));
+  if (epsilon > 0.0 && base::uniform01(rng) < epsilon)
+    return static_cast<int>(base::uniformIndex(rng, static_cast<uint64_t>(n)));
   return greedyAction(q, n, rng);
 }
 

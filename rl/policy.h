@@ -1,14 +1,19 @@
 // Action selection over Q-values: greedy with uniformly random tie-breaking and epsilon-greedy
 // (Sutton & Barto 1998 sec. 2.2), and epsilon schedules over episodes. All randomness comes
-// from the generator passed in; the mapping from generator output to numbers is our own (not
-// std::*_distribution), so runs repeat across standard libraries.
+// from the generator passed in, through the project's own mapping (base/random.h).
 #pragma once
 
 #include <cstdint>
 #include <random>
 #include <string>
 
+#include "base/random.h"
+
 namespace rl {
+
+// The project's draws (base/random.h), for rl/ code that names them unqualified.
+using base::uniform01;
+using base::uniformIndex;
 
 /// How epsilon changes over episodes (our choices, SPEC 5; docs/learning.md).
 struct EpsilonSchedule {
@@ -22,13 +27,6 @@ struct EpsilonSchedule {
 double scheduledEpsilon(const EpsilonSchedule& schedule, double start, int episode);
 /// Empty if the schedule is valid, else a message naming the offending field.
 std::string validateSchedule(const EpsilonSchedule& schedule);
-
-/// Uniform integer in [0, n), n >= 1 (modulo bias below n / 2^64, negligible).
-inline uint64_t uniformIndex(std::mt19937_64& rng, uint64_t n) { return rng() % n; }
-/// Uniform double in [0, 1) with 53 random bits.
-inline double uniform01(std::mt19937_64& rng) {
-  return static_cast<double>(rng() >> 11) * 0x1.0p-53;
-}
 
 /// True iff q[a] is a maximum of q[0..n).
 bool isGreedy(const double* q, int n, int a);

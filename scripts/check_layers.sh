@@ -1,10 +1,15 @@
 #!/usr/bin/env bash
-# Layer check: rl/ includes no simulator, GL, GUI or engine header; engine/ includes no
-# ImGui, rl/ or app/ header; Box2D stays out of engine headers; no GL call outside engine/render.
+# Layer check: base/ includes the standard library only; rl/ includes no simulator, GL, GUI or
+# engine header; engine/ includes no ImGui, rl/ or app/ header; Box2D stays out of engine headers;
+# no GL call outside engine/render.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 status=0
 report() { echo "layer check: $1"; echo "$2"; status=1; }
+hits=$(grep -rnE '#include *"' base 2>/dev/null | grep -v '#include *"base/')
+[ -n "$hits" ] && report "base/ must depend on the standard library only" "$hits"
+hits=$(grep -rnE '#include *<(box2d|GL/|EGL/|GLFW/|imgui|Eigen|nlohmann|CLI|png|libav)' base 2>/dev/null)
+[ -n "$hits" ] && report "base/ must depend on the standard library only" "$hits"
 hits=$(grep -rnE '#include *[<"](box2d|GL/|EGL/|GLFW/|imgui|backends/|engine/|app/)' rl 2>/dev/null)
 [ -n "$hits" ] && report "rl/ must depend on std and Eigen only" "$hits"
 hits=$(grep -rnE '#include *[<"](imgui|backends/imgui|rl/|app/)' engine 2>/dev/null)

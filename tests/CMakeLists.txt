@@ -1,3 +1,4 @@
+add_subdirectory(base)
 add_subdirectory(engine)
 add_subdirectory(rl)
 add_subdirectory(app)

@@ -11,6 +11,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/common.h"
+#include "base/random.h"
 #include "engine/map/map_io.h"
 #include "engine/sim/episode.h"
 #include "engine/sim/sensors.h"
@@ -111,7 +112,6 @@ void runSimulate(const SimulateFlags& f) {
   std::fprintf(out, ",segments\n");
 
   std::mt19937_64 rng(static_cast<uint64_t>(f.seed));
-  std::uniform_int_distribution<int> randomAction(0, engine::kNumActions - 1);
   engine::Episode episode(world, episodeConfig);
   engine::Percept percept;
   long long rows = 0;
@@ -119,7 +119,8 @@ void runSimulate(const SimulateFlags& f) {
     episode.begin(sampler ? sampler->sample(rng) : fixedStart);
     for (size_t k = 0; !episode.done(); ++k) {
       if (!script.empty() && k == script.size()) break;  // the script ran out
-      const int action = script.empty() ? randomAction(rng) : script[k];
+      const int action =
+          script.empty() ? base::uniformInt(rng, 0, engine::kNumActions - 1) : script[k];
       const engine::EpisodeStep s = episode.step(action, rng);
       engine::sense(world, sensing, rng, percept);
       const engine::Pose& p = s.move.after;

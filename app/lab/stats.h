@@ -114,8 +114,8 @@ struct Estimate {
 };
 
 /// One bootstrap resample: missing values dropped, then each stratum's used values drawn with
-/// replacement, as many as it has, stratum by stratum; value index = rng() % n
-/// (rl::uniformIndex), so the draw is the same with every standard library.
+/// replacement, as many as it has, stratum by stratum; value index = rl::uniformIndex
+/// (base/random.h), so the draw is the same with every standard library.
 Sample resample(const Sample& s, std::mt19937_64& rng);
 
 /// IQM of `a` with its stratified bootstrap interval.

@@ -6,5 +6,5 @@ set(SIM_SOURCES
   sensors.cpp
   line_extraction.cpp
 )
-rlpr_library(engine_sim SOURCES ${SIM_SOURCES} DEPS engine_map Eigen3::Eigen)
+rlpr_library(engine_sim SOURCES ${SIM_SOURCES} DEPS base engine_map Eigen3::Eigen)
 target_link_libraries(engine_sim PRIVATE box2d::box2d)

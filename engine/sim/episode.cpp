@@ -4,6 +4,7 @@
 #include <cassert>
 #include <cmath>
 
+#include "base/random.h"
 #include "engine/map/free_space.h"
 
 namespace engine {
@@ -131,24 +132,27 @@ double StartSampler::excludedShare() const {
   return static_cast<double>(held) / static_cast<double>(cells.size());
 }
 
-// A uniform point of the sampling domain (before the validity test).
+// A uniform point of the sampling domain (before the validity test). Each draw is a statement
+// of its own: the order of two draws in one expression would be up to the compiler.
 bool StartSampler::candidate(std::mt19937_64& rng, Vec2& p) const {
-  std::uniform_real_distribution<double> u(0.0, 1.0);
+  auto u = [&rng] { return base::uniform01(rng); };
   if (map_.starts.empty()) {
     // Uniform over the free cells: a cell, then a point in it.
-    std::uniform_int_distribution<size_t> pick(0, cells_.size() - 1);
-    Vec2 c = free_->cellCenter(cells_[pick(rng)]);
+    Vec2 c = free_->cellCenter(cells_[base::uniformIndex(rng, cells_.size())]);
     double h = free_->cellSize();
-    p = c + Vec2((u(rng) - 0.5) * h, (u(rng) - 0.5) * h);
+    const double dx = u() - 0.5;
+    const double dy = u() - 0.5;
+    p = c + Vec2(dx * h, dy * h);
     return true;
   }
   // A region by area, then a uniform point in it.
-  double a = u(rng) * regionCdf_.back();
+  double a = u() * regionCdf_.back();
   size_t k = static_cast<size_t>(std::upper_bound(regionCdf_.begin(), regionCdf_.end(), a) -
                                  regionCdf_.begin());
   const Region& r = map_.starts[std::min(k, map_.starts.size() - 1)];
   if (r.kind == Region::Kind::kDisc) {
-    double rad = r.radius * std::sqrt(u(rng)), ang = 2.0 * kPi * u(rng);
+    const double rad = r.radius * std::sqrt(u());
+    const double ang = 2.0 * kPi * u();
     p = r.center + rad * Vec2(std::cos(ang), std::sin(ang));
     return true;
   }
@@ -157,16 +161,17 @@ bool StartSampler::candidate(std::mt19937_64& rng, Vec2& p) const {
     lo = lo.cwiseMin(v);
     hi = hi.cwiseMax(v);
   }
-  p = lo + Vec2(u(rng) * (hi.x() - lo.x()), u(rng) * (hi.y() - lo.y()));
+  const double fx = u();
+  const double fy = u();
+  p = lo + Vec2(fx * (hi.x() - lo.x()), fy * (hi.y() - lo.y()));
   return r.contains(p);
 }
 
 Pose StartSampler::sample(std::mt19937_64& rng) const {
-  std::uniform_real_distribution<double> heading(-kPi, kPi);
   for (int t = 0; t < config_.maxTries; ++t) {
     Vec2 p;
     if (!candidate(rng, p)) continue;
-    Pose pose{p.x(), p.y(), wrapAngle(heading(rng))};
+    Pose pose{p.x(), p.y(), wrapAngle(base::uniformReal(rng, -kPi, kPi))};
     if (valid(pose) && !excluded(pose)) return pose;
   }
   return fallback_;

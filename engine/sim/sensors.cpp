@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 
+#include "base/random.h"
 #include "engine/sim/line_extraction.h"
 
 namespace engine {
@@ -130,7 +131,6 @@ void laserSegments(const World& world, const Pose& pose, const SensorConfig& con
   const int beams = config.laserBeams;
   const double step = 2.0 * kPi / beams;
   const Vec2 p(pose.x, pose.y);
-  std::normal_distribution<double> noise(0.0, std::max(config.laserRangeNoise, 0.0));
   out.laser.resize(static_cast<size_t>(beams));
   out.laserPoints.resize(static_cast<size_t>(beams));
   for (int k = 0; k < beams; ++k) {
@@ -143,7 +143,8 @@ void laserSegments(const World& world, const Pose& pose, const SensorConfig& con
       continue;
     }
     double range = hit.distance;
-    if (config.laserRangeNoise > 0.0) range = std::max(0.0, range + noise(rng));
+    if (config.laserRangeNoise > 0.0)
+      range = std::max(0.0, range + base::normal(rng, 0.0, config.laserRangeNoise));
     out.laser[kk] = static_cast<float>(range);
     out.laserPoints[kk] = range * Vec2(std::cos(phi), std::sin(phi));
   }
@@ -181,27 +182,26 @@ bool nearestSegment(const std::vector<SeenSegment>& segs, const Vec2& dir, doubl
 // Noise σ: with probability σ the value becomes a different one of lo..hi, uniformly.
 void perturb(int& value, int lo, int hi, double sigma, std::mt19937_64& rng) {
   if (hi <= lo) return;
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  if (u(rng) >= sigma) return;
-  std::uniform_int_distribution<int> other(lo, hi - 1);
-  int v = other(rng);
+  if (base::uniform01(rng) >= sigma) return;
+  const int v = base::uniformInt(rng, lo, hi - 1);
   value = v >= value ? v + 1 : v;
 }
 
 // Noise ρ: random splits, then each endpoint moved uniformly within a disc of radius ρ·length.
 void distort(std::vector<SeenSegment>& segs, const SensorConfig& config, std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> u(0.0, 1.0);
+  auto u = [&rng] { return base::uniform01(rng); };
   const double split = std::min(1.0, config.rhoSplit * config.rho);
   const size_t m = segs.size();
   for (size_t k = 0; k < m; ++k) {
-    if (u(rng) >= split) continue;
+    if (u() >= split) continue;
     SeenSegment rest = segs[k];
-    rest.a = segs[k].a + u(rng) * (segs[k].b - segs[k].a);
+    rest.a = segs[k].a + u() * (segs[k].b - segs[k].a);
     segs[k].b = rest.a;
     segs.push_back(rest);
   }
   auto jitter = [&](Vec2& v, double radius) {
-    double angle = 2.0 * kPi * u(rng), r = radius * std::sqrt(u(rng));
+    const double angle = 2.0 * kPi * u();
+    const double r = radius * std::sqrt(u());
     v += r * Vec2(std::cos(angle), std::sin(angle));
   };
   for (SeenSegment& s : segs) {

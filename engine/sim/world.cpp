@@ -14,6 +14,8 @@
 #include <cassert>
 #include <cmath>
 
+#include "base/random.h"
+
 namespace engine {
 
 namespace {
@@ -186,9 +188,8 @@ void executedMotion(const MotionConfig& motion, int action, std::mt19937_64& rng
     distance = motion.turnForward;
   }
   if (motion.zeta > 0.0) {
-    std::uniform_real_distribution<double> u(-motion.zeta, motion.zeta);
-    double ud = u(rng);
-    double ua = u(rng);
+    const double ud = base::uniformReal(rng, -motion.zeta, motion.zeta);
+    const double ua = base::uniformReal(rng, -motion.zeta, motion.zeta);
     distance *= 1.0 + ud;
     turn *= 1.0 + ua;
   }

@@ -69,8 +69,8 @@ TEST(Determinism, ThousandEpisodeEvalCsvIsPinned) {
     steps += line;
   }
 
-  EXPECT_EQ(fnv1a(eval), 0x6b7c1a5daf2d5b77u) << std::hex << fnv1a(eval) << "\n" << eval;
-  EXPECT_EQ(fnv1a(steps), 0x3154625e9ba56f0eu) << std::hex << fnv1a(steps);
+  EXPECT_EQ(fnv1a(eval), 0x9aa35888ff1df37au) << std::hex << fnv1a(eval) << "\n" << eval;
+  EXPECT_EQ(fnv1a(steps), 0x5c21b750d832fa9au) << std::hex << fnv1a(steps);
 }
 
 }  // namespace

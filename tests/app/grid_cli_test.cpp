@@ -58,13 +58,13 @@ TEST(GridCli, ValueIterationJsonShape) {
 
 TEST(GridCli, LearnersAgreeWithValueIterationAndRepeat) {
   for (const char* algo : {"q", "q-lambda"}) {
-    nlohmann::json j = gridJson(std::string("--algo ") + algo + " --episodes 1000 --seed 1");
+    nlohmann::json j = gridJson(std::string("--algo ") + algo + " --episodes 3000 --seed 1");
     EXPECT_EQ(j["algo"], algo);
-    EXPECT_EQ(j["episodes"], 1000);
+    EXPECT_EQ(j["episodes"], 3000);
     EXPECT_EQ(j["agrees_with_value_iteration"]["cells"], 35);
     EXPECT_EQ(j["agrees_with_value_iteration"]["agree"], 35) << algo;
     EXPECT_EQ(j["policy"][5][0], "goal");
-    EXPECT_EQ(gridJson(std::string("--algo ") + algo + " --episodes 1000 --seed 1"), j);
+    EXPECT_EQ(gridJson(std::string("--algo ") + algo + " --episodes 3000 --seed 1"), j);
   }
   nlohmann::json other = gridJson("--algo q --episodes 1000 --seed 2");
   EXPECT_NE(other["moves"], gridJson("--algo q --episodes 1000 --seed 1")["moves"]);

@@ -182,8 +182,8 @@ TEST(GridRun, SameSeedSameRun) {
   EXPECT_EQ(sa.updates, sb.updates);
 }
 
-// Q-learning and Q(lambda) with the default parameters (alpha 0.5, epsilon 0.3, 1000 episodes,
-// seed 1) learn a greedy policy that takes value iteration's move in every cell where that move
+// Q-learning and Q(lambda) with the default parameters (alpha 0.5, epsilon 0.3) and 3000 episodes
+// (seed 1) learn a greedy policy that takes value iteration's move in every cell where that move
 // is unique, and one of value iteration's moves where there are several.
 TEST(GridRun, LearnersFindTheValueIterationPolicyOnGrid6x6) {
   GridWorld w = gridWorld();
@@ -196,6 +196,9 @@ TEST(GridRun, LearnersFindTheValueIterationPolicyOnGrid6x6) {
     GridRunConfig c;
     c.algo = algo;
     c.seed = 1;
+    // 1000 episodes leave 1-3 rarely visited cells off value iteration's move for most seeds
+    // (32-35 of 35 for seeds 1-8); 3000 agree everywhere for seeds 1-6.
+    c.episodes = 3000;
     GridRun run(w, c);
     run.finish();
     GridSnapshot s;

@@ -8,6 +8,8 @@
 #include <cmath>
 #include <random>
 
+#include "base/random.h"
+
 namespace lab::stats {
 namespace {
 
@@ -149,15 +151,17 @@ TEST(Percentile, LinearInterpolationBetweenOrderStatistics) {
   EXPECT_DOUBLE_EQ(percentile({5}, 0.3), 5.0);
 }
 
-TEST(Bootstrap, ResampleDrawsIndicesAsRngModuloNPerStratum) {
+TEST(Bootstrap, ResampleDrawsIndicesWithTheProjectsMappingPerStratum) {
   Sample s = {numbers({10, 11, 12}), {Value::missing(), Value::number(20), Value::number(21)}};
   std::mt19937_64 rng(7), ref(7);
   Sample r = resample(s, rng);
   ASSERT_EQ(r.size(), 2u);
   ASSERT_EQ(r[0].size(), 3u);
   ASSERT_EQ(r[1].size(), 2u);  // the missing value is dropped before drawing
-  for (int i = 0; i < 3; ++i) EXPECT_EQ(r[0][static_cast<size_t>(i)].x, 10.0 + double(ref() % 3));
-  for (int i = 0; i < 2; ++i) EXPECT_EQ(r[1][static_cast<size_t>(i)].x, 20.0 + double(ref() % 2));
+  for (int i = 0; i < 3; ++i)
+    EXPECT_EQ(r[0][static_cast<size_t>(i)].x, 10.0 + double(base::uniformIndex(ref, 3)));
+  for (int i = 0; i < 2; ++i)
+    EXPECT_EQ(r[1][static_cast<size_t>(i)].x, 20.0 + double(base::uniformIndex(ref, 2)));
 }
 
 TEST(Bootstrap, ResamplingIsWithinEachStratum) {

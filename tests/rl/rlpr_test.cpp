@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "base/random.h"
+
 namespace rl {
 namespace {
 
@@ -164,10 +166,11 @@ TEST(Rlpr, OverlapAgreesWithDenseSampling) {
   // in R implies overlap; overlaps the samples miss must be rare slivers.
   const RlprConfig c;
   std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  auto u = [&rng] { return base::uniformReal(rng, -3.0, 3.0); };
   int missed = 0, checked = 0;
   for (int trial = 0; trial < 600; ++trial) {
-    const Segment s = seg(u(rng), u(rng), u(rng), u(rng));
+    const double ax = u(), ay = u(), bx = u(), by = u();  // in this order
+    const Segment s = seg(ax, ay, bx, by);
     Segment clipped;
     const bool inRange = clipToRlprRange(c, s, clipped);
     for (int r = 1; r <= kRlprRegions; ++r) {

@@ -7,6 +7,7 @@
 #include <random>
 #include <vector>
 
+#include "base/random.h"
 #include "engine/sim/sensors.h"
 #include "tests/engine/sim/test_maps.h"
 
@@ -94,9 +95,11 @@ TEST(LineExtractionTest, MissingReturnsBreakTheScan) {
 // Poses inside the 4 × 3 m room [0, 4] × [0, 3], at least 0.4 m from the walls.
 std::vector<Pose> roomPoses(int n, uint64_t seed) {
   std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> ux(0.4, 3.6), uy(0.4, 2.6), ua(-engine::kPi, engine::kPi);
+  auto ux = [&rng] { return base::uniformReal(rng, 0.4, 3.6); };
+  auto uy = [&rng] { return base::uniformReal(rng, 0.4, 2.6); };
+  auto ua = [&rng] { return base::uniformReal(rng, -engine::kPi, engine::kPi); };
   std::vector<Pose> poses{{1.3, 1.1, 0.35}, {2.9, 2.2, -2.0}, {0.5, 0.5, 0.0}};
-  while (static_cast<int>(poses.size()) < n) poses.push_back({ux(rng), uy(rng), ua(rng)});
+  while (static_cast<int>(poses.size()) < n) poses.push_back({ux(), uy(), ua()});
   return poses;
 }
 
@@ -143,10 +146,12 @@ TEST(LineExtractionTest, MatchesVisibleGroundTruthInAnOffice) {
   SensorConfig laserCfg = laserConfig(0.0);
   laserCfg.segmentRange = 5.0;
   std::mt19937_64 rng(2);
-  std::uniform_real_distribution<double> ux(0.3, 11.7), uy(0.3, 7.7), ua(-engine::kPi, engine::kPi);
+  auto ux = [&rng] { return base::uniformReal(rng, 0.3, 11.7); };
+  auto uy = [&rng] { return base::uniformReal(rng, 0.3, 7.7); };
+  auto ua = [&rng] { return base::uniformReal(rng, -engine::kPi, engine::kPi); };
   int pieces = 0, covered = 0, lines = 0, onWalls = 0, poses = 0;
   while (poses < 60) {
-    Pose pose{ux(rng), uy(rng), ua(rng)};
+    Pose pose{ux(), uy(), ua()};
     if (world.poseCollides(pose)) continue;
     ++poses;
     Percept truth, laser;

@@ -6,6 +6,7 @@
 #include <random>
 #include <vector>
 
+#include "base/random.h"
 #include "tests/engine/sim/test_maps.h"
 
 namespace {
@@ -166,10 +167,12 @@ TEST(SensorsTest, VisiblePiecesMatchBruteForceInAnOffice) {
   SensorConfig c;
   c.segmentRange = 4.0;
   std::mt19937_64 rng(5);
-  std::uniform_real_distribution<double> ux(0.3, 11.7), uy(0.3, 7.7), ua(-3.1, 3.1);
+  auto ux = [&rng] { return base::uniformReal(rng, 0.3, 11.7); };
+  auto uy = [&rng] { return base::uniformReal(rng, 0.3, 7.7); };
+  auto ua = [&rng] { return base::uniformReal(rng, -3.1, 3.1); };
   int checked = 0, visible = 0;
   for (int trial = 0; trial < 40; ++trial) {
-    Pose pose{ux(rng), uy(rng), ua(rng)};
+    Pose pose{ux(), uy(), ua()};
     if (world.poseCollides(pose)) continue;
     auto p = senseAt(world, pose, c);
     Vec2 eye(pose.x, pose.y);
@@ -203,7 +206,9 @@ TEST(SensorsTest, ColourViewsDoNotDependOnTheSegmentRange) {
   Map map = simtest::smallOffice();
   World world = makeWorld(map);
   std::mt19937_64 rng(8);
-  std::uniform_real_distribution<double> ux(0.3, 11.7), uy(0.3, 7.7), ua(-3.1, 3.1);
+  auto ux = [&rng] { return base::uniformReal(rng, 0.3, 11.7); };
+  auto uy = [&rng] { return base::uniformReal(rng, 0.3, 7.7); };
+  auto ua = [&rng] { return base::uniformReal(rng, -3.1, 3.1); };
   SensorConfig full, reuse;
   full.segmentRange = 0.0;
   full.colorAllRound = reuse.colorAllRound = true;
@@ -211,7 +216,7 @@ TEST(SensorsTest, ColourViewsDoNotDependOnTheSegmentRange) {
   reuse.segmentRange = 2.5;
   int poses = 0, nonzero = 0;
   while (poses < 200) {
-    Pose pose{ux(rng), uy(rng), ua(rng)};
+    Pose pose{ux(), uy(), ua()};
     if (world.poseCollides(pose)) continue;
     ++poses;
     for (Visibility v : {Visibility::kVisible, Visibility::kAll}) {
@@ -229,10 +234,12 @@ TEST(SensorsTest, LineOfSightAgreesWithRayCasts) {
   Map map = simtest::smallOffice();
   World world = makeWorld(map);
   std::mt19937_64 rng(4);
-  std::uniform_real_distribution<double> ux(-1, 13), uy(-1, 9);
+  auto ux = [&rng] { return base::uniformReal(rng, -1, 13); };
+  auto uy = [&rng] { return base::uniformReal(rng, -1, 9); };
   int blocked = 0;
   for (int i = 0; i < 3000; ++i) {
-    Vec2 a(ux(rng), uy(rng)), b(ux(rng), uy(rng));
+    const Vec2 a{ux(), uy()};  // braces: drawn left to right
+    const Vec2 b{ux(), uy()};
     double d = (b - a).norm();
     auto hit = world.castRay(a, std::atan2(b.y() - a.y(), b.x() - a.x()), d);
     bool rayBlocked = hit.hit && hit.distance < d - 1e-6;
@@ -451,7 +458,7 @@ TEST(SensorsTest, NoisySensingIsPinned) {
   const uint64_t h = noisySensingHash(21);
   EXPECT_EQ(h, noisySensingHash(21));
   EXPECT_NE(h, noisySensingHash(22));
-  EXPECT_EQ(h, 0xcde9a7cf37672f99u) << std::hex << h;
+  EXPECT_EQ(h, 0xf19454d282ad1aa6u) << std::hex << h;
 }
 
 }  // namespace

@@ -262,7 +262,7 @@ TEST(WorldTest, DeterministicAndPinned) {
   EXPECT_EQ(a, scriptedRunHash(map, 42, 3000));
   EXPECT_NE(a, scriptedRunHash(map, 43, 3000));
   // Pinned: a change here means the motion model or stepping changed. Update deliberately.
-  EXPECT_EQ(a, 0x8419b11cf6b0ad98u) << std::hex << a;
+  EXPECT_EQ(a, 0x2ae75169d5123fc0u) << std::hex << a;
 }
 
 }  // namespace
