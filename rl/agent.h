@@ -1,6 +1,6 @@
 // The learning agent the training session drives: an encoder (plain / TSTC / tiles), a linear Q
 // over its features, a TD learner (Q(lambda), Q, SARSA(lambda)) and an epsilon-greedy policy
-// with a schedule. SPEC 5-6; book ch. 2 and 5.3.
+// with a schedule. Book ch. 2 and §5.3; docs/method.md.
 #pragma once
 
 #include <cstddef>
@@ -18,7 +18,7 @@
 
 namespace rl {
 
-/// Everything that defines an agent (SPEC 5 defaults).
+/// Everything that defines an agent (defaults of docs/method.md).
 struct AgentConfig {
   std::string method = "tstc";       ///< tstc | plain | tiles
   std::string learner = "q-lambda";  ///< q-lambda | q | sarsa-lambda
@@ -44,7 +44,7 @@ class Agent {
   /// Clears traces and returns the first action (epsilon-greedy) in `first`.
   int beginEpisode(const Observation& first, std::mt19937_64& rng);
   /// Learns from (s, a, r, s') and returns the next action (0 and ignored if terminal).
-  /// duration k > 1: a's effect took k primitive steps (temporally extended action, SPEC 5),
+  /// duration k > 1: a's effect took k primitive steps (temporally extended action, book §4.5.3),
   /// reward = sum_i gamma^i r_i over them; the update bootstraps with gamma^k.
   int step(double reward, const Observation& next, bool terminal, std::mt19937_64& rng,
            int duration = 1);

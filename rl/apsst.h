@@ -1,6 +1,7 @@
-// APSST, a posteriori structure space transfer (book 5.4; SPEC 6): the structure-space policy
-// pi_S distilled from a learned Q, its decision confidence, and its uses: acting on ssd(omega)
-// in an unseen map, seeding a new agent, and the hierarchical Q = mu Q_T + (1 - mu) Q_S (5.5.2).
+// APSST, a posteriori structure space transfer (book §5.4; docs/method.md): the structure-space
+// policy pi_S distilled from a learned Q, its decision confidence, and its uses: acting on
+// ssd(omega) in an unseen map, seeding a new agent, and the hierarchical Q = mu Q_T + (1 - mu) Q_S
+// (5.5.2).
 #pragma once
 
 #include <array>

@@ -18,7 +18,7 @@ namespace rl {
 /// Which TD control algorithm a Learner runs.
 enum class LearnerKind { kQLambda, kQ, kSarsaLambda };
 
-/// Learning parameters (SPEC 5 defaults).
+/// Learning parameters (defaults of docs/method.md).
 struct LearnerParams {
   double alpha = 0.1;         ///< step size, (0, 1]
   double gamma = 0.98;        ///< discount, [0, 1]
@@ -65,7 +65,7 @@ class Learner {
   /// Learns from taking a in s (features) and receiving r. nextQ: Q(s', .) before this update,
   /// nullptr if s' is terminal; nextAction: the action chosen in s' (SARSA's target; for
   /// Q(lambda) a non-greedy nextAction cuts the traces). duration k >= 1: an SMDP step of k
-  /// primitive steps (SPEC 5, temporally extended actions) with r the discounted reward sum;
+  /// primitive steps (temporally extended actions, book §4.5.3) with r the discounted reward sum;
   /// it bootstraps with gamma^k and decays traces by gamma^k lambda. Returns the TD error.
   double update(LinearQ& q, const FeatureVec& s, int a, double r, const double* nextQ,
                 int nextAction, int duration = 1);

@@ -1,4 +1,4 @@
-// Observers ψ: percept -> observation (book 6.2-6.4, 7.2; SPEC.md §3, §4). le-RLPR, RLPR alone,
+// Observers ψ: percept -> observation (book §6.2-6.4, §7.2; docs/method.md). le-RLPR, RLPR alone,
 // task space (colour views) alone, point landmarks with RLPR, and the metric (x, y, θ) baseline.
 #pragma once
 
@@ -17,7 +17,7 @@ namespace rl {
 /// Most landmark colours C an observer accepts (rlpr-map palettes hold at most 15).
 inline constexpr int kMaxColors = 15;
 
-/// Settings of every observer (SPEC §2-§4 defaults).
+/// Settings of every observer (defaults of docs/method.md).
 struct ObserverConfig {
   RlprConfig rlpr;                             ///< structure space ψ_S
   int colors = 7;                              ///< C: landmark colours 1..C, 0 = none

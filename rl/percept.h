@@ -1,4 +1,4 @@
-// The plain percept the observers work on, free of any simulator type (DESIGN.md).
+// The plain percept the observers work on, free of any simulator type (docs/architecture.md).
 // Egocentric: x forward, y left, metres; bearings in radians CCW from the heading.
 #pragma once
 

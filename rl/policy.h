@@ -15,7 +15,7 @@ namespace rl {
 using base::uniform01;
 using base::uniformIndex;
 
-/// How epsilon changes over episodes (our choices, SPEC 5; docs/learning.md).
+/// How epsilon changes over episodes (our choices; docs/learning.md).
 struct EpsilonSchedule {
   std::string kind = "constant";  ///< constant | linear | exponential
   double floor = 0.01;            ///< linear / exponential never go below this

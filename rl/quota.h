@@ -1,4 +1,4 @@
-// The pi*-preservation quota q_pi* of an abstraction (book 4.4.2; SPEC 6).
+// The pi*-preservation quota q_pi* of an abstraction (book §4.4.2).
 #pragma once
 
 #include <cstddef>

@@ -1,4 +1,4 @@
-// RLPR ψ_S (book 6.3.1-6.3.3; SPEC.md §3).
+// RLPR ψ_S (book §6.3.1-6.3.3; docs/method.md).
 #include "rl/rlpr.h"
 
 #include <algorithm>
@@ -24,10 +24,10 @@ struct RegionBounds {
   int n = 0;
 };
 
-// The five interval kinds of the SPEC table along one axis.
+// The five interval kinds of the region table (docs/method.md) along one axis.
 enum class Band { kPos, kMid, kNeg, kNearPos, kNearNeg };
 
-// (x band, y band) of R1..R13, rows of the SPEC table.
+// (x band, y band) of R1..R13, rows of the region table.
 constexpr std::array<std::array<Band, 2>, kRlprRegions> kRegionBands = {{
     {Band::kPos, Band::kPos},          // R1 front-left
     {Band::kPos, Band::kMid},          // R2 front

@@ -1,4 +1,4 @@
-// RLPR, the Relative Line Position Representation ψ_S (book 6.3; SPEC.md §3): which of 13
+// RLPR, the Relative Line Position Representation ψ_S (book §6.3; docs/method.md): which of 13
 // regions around the robot's bounding box contain a part of a wall segment. Robot frame:
 // x forward, y left, metres.
 #pragma once
@@ -13,7 +13,7 @@
 
 namespace rl {
 
-/// RLPR grid and variant settings (SPEC §3 defaults; variants of book 6.3.3).
+/// RLPR grid and variant settings (defaults of docs/method.md; variants of book §6.3.3).
 struct RlprConfig {
   double b = 0.2;        ///< half-width of the robot's bounding box, metres (robot radius)
   double dNear = 0.5;    ///< depth of the near regions R9..R13, metres
@@ -31,7 +31,8 @@ inline constexpr int kRlprMaxCount = 2;
 /// τ̄ per region, index 0..12 for R1..R13 (uncapped segment counts).
 using RlprCounts = std::array<int, kRlprRegions>;
 
-/// True iff point p (robot frame) lies in region R`region` (1..13), exactly as the SPEC table.
+/// True iff point p (robot frame) lies in region R`region` (1..13), exactly as the region table of
+/// docs/method.md.
 bool rlprRegionContains(const RlprConfig& config, int region, const Vec2& p);
 
 /// Clips segment s to the closed disc of radius config.dRlpr around the origin; false if

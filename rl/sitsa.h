@@ -1,6 +1,6 @@
-// SITSA, structure-induced task space aspectualization (book 5.6; SPEC 6): structures where a
-// previous task's APSST policy is certain are non-decision structures O_NDesc; there the task
-// part of an observation is dropped, Theta(omega) = (bottom, ..., bottom, ssd(omega)), so a
+// SITSA, structure-induced task space aspectualization (book §5.6; docs/method.md): structures
+// where a previous task's APSST policy is certain are non-decision structures O_NDesc; there the
+// task part of an observation is dropped, Theta(omega) = (bottom, ..., bottom, ssd(omega)), so a
 // new task is learned on Theta(O) with fewer distinct states.
 #pragma once
 
@@ -13,7 +13,7 @@
 
 namespace rl {
 
-/// SITSA thresholds (SPEC 6 defaults).
+/// SITSA thresholds (defaults of docs/method.md).
 struct SitsaConfig {
   double certThreshold = 0.9;  ///< theta_cert: omega_bar is non-decision iff cert >= this
   int minSamples = 5;          ///< n_min: fewer samples give cert 0

@@ -10,7 +10,7 @@
 
 namespace rl {
 
-/// Tile coding of Observation::c (SPEC 4: metric (x, y, theta) baseline).
+/// Tile coding of Observation::c (the metric (x, y, theta) baseline, docs/method.md).
 struct TileConfig {
   int numTilings = 10;  ///< tilings (1..kMaxActiveFeatures)
   /// Tile width per continuous dimension, in that dimension's units (metres, radians).

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Layer check: base/ includes the standard library only; rl/ includes no simulator, GL, GUI or
-# engine header; engine/ includes no ImGui, rl/ or app/ header; Box2D stays out of engine headers;
-# no GL call outside engine/render.
+# Layer check (docs/architecture.md): base/ includes the standard library only; rl/ includes no
+# simulator, GL, GUI or engine header; engine/ includes no ImGui, rl/ or app/ header; Box2D stays
+# out of engine headers; no GL call outside engine/render.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 status=0

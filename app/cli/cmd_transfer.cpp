@@ -1,5 +1,5 @@
 // rlpr-lab analyze / transfer: APSST statistics of a learned run and knowledge reuse on a new map
-// (book ch. 5; SPEC 6).
+// (book ch. 5; docs/method.md).
 #include <algorithm>
 #include <cstdio>
 #include <memory>

@@ -15,7 +15,7 @@ namespace gui {
 
 namespace {
 
-// The region names of SPEC §3 for the dimension names "R1".."R13".
+// The region names of book §6.3 (docs/method.md) for the dimension names "R1".."R13".
 const char* regionName(const std::string& dim) {
   static const char* names[] = {"front-left",      "front",      "front-right", "right",
                                 "back-right",      "back",       "back-left",   "left",

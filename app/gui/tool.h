@@ -30,7 +30,7 @@ enum class RegionShape { kPolygon, kDisc };
 struct ToolSettings {
   int color = 1;                  ///< palette index for painting and landmarks (0 = plain wall)
   int wallColor = 0;              ///< colour of newly drawn walls
-  double doorWidth = 1.0;         ///< gap cut by the door tool, metres (SPEC: doorways ~1 m)
+  double doorWidth = 1.0;         ///< gap cut by the door tool, metres (the shipped maps use 1 m)
   double minPiece = 0.05;         ///< wall pieces shorter than this after a cut are dropped, m
   double pickPx = 8.0;            ///< how near the cursor an element must be to be picked, px
   double minRadius = 0.1;         ///< smallest disc region, metres

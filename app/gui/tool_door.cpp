@@ -1,4 +1,4 @@
-// The door tool: click on a wall to cut a doorway of the set width (SPEC: about 1 m) centred
+// The door tool: click on a wall to cut a doorway of the set width (1 m by default) centred
 // where clicked; the wall keeps its colour on both sides of the gap.
 #include "app/gui/tool_common.h"
 #include "imgui.h"

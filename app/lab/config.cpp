@@ -1,4 +1,4 @@
-// The one description of every configuration field: JSON name, range, and SPEC default (the
+// The one description of every configuration field: JSON name, range, and default (the
 // defaults live in the config structs themselves).
 #include <cmath>
 #include <numbers>

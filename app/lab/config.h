@@ -1,5 +1,6 @@
-// The configuration of one training run: every parameter of SPEC.md with its default, read from
-// and written to JSON (config.json of a run folder, or --config FILE) by one field description.
+// The configuration of one training run: every parameter of docs/method.md with its default, read
+// from and written to JSON (config.json of a run folder, or --config FILE) by one field
+// description.
 #pragma once
 
 #include <cstdint>
@@ -27,7 +28,7 @@ struct EvalConfig {
   double holdoutRadius = 0.2;
 };
 
-/// Temporally extended actions (book §4.5.3, SPEC §5 option): the chosen action is repeated
+/// Temporally extended actions (book §4.5.3, an option): the chosen action is repeated
 /// until the observation changes or maxRepeat actions were taken; learning sees one SMDP step.
 struct ExtendedActionConfig {
   bool enabled = false;  ///< off: every action is a decision

@@ -1,4 +1,4 @@
-// Knowledge reuse across maps (book ch. 5; SPEC 6): APSST statistics of a learned run, the
+// Knowledge reuse across maps (book ch. 5; docs/method.md): APSST statistics of a learned run, the
 // compatibility check between a source run and a new map, zero-shot evaluation of structure
 // policies and transfer-versus-scratch learning runs.
 #pragma once

@@ -1,5 +1,5 @@
-// Videos of greedy episodes (DESIGN.md: framed in simulation time): from the session's test
-// starts, each episode after a title card, a fixed number of frames per action with the motion
+// Videos of greedy episodes (framed in simulation time, docs/architecture.md): from the session's
+// test starts, each episode after a title card, a fixed number of frames per action with the motion
 // interpolated between the poses, and the outcome held at the end; H.264 via VideoEncoder.
 #pragma once
 

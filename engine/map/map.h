@@ -1,4 +1,4 @@
-// The map model: walls, landmarks, start and goal regions (MAP_FORMAT.md, rlpr-map v1).
+// The map model: walls, landmarks, start and goal regions (docs/map-format.md, rlpr-map v1).
 #pragma once
 
 #include <array>

@@ -9,7 +9,7 @@
 
 namespace engine {
 
-/// Largest palette a map may have (MAP_FORMAT.md).
+/// Largest palette a map may have (docs/map-format.md).
 inline constexpr int kMaxPaletteColors = 15;
 
 /// How bad a problem is: errors make a map unusable for training, warnings are worth a look.

@@ -1,10 +1,10 @@
-// The native map format rlpr-map v1 (JSON, MAP_FORMAT.md): parse, load, write, save.
+// The native map format rlpr-map v1 (JSON, docs/map-format.md): parse, load, write, save.
 //
-// Reader decisions beyond MAP_FORMAT.md: a v1 reader accepts exactly v1, so unknown keys at any
-// level are errors (a typo such as "colour" must not be dropped silently; later versions will
-// bump "version"). Duplicate keys are errors. "name", "units" (must be "m"), "palette",
-// "landmarks", "starts" and "robot" are optional; a wall's "color" defaults to 0. Integers
-// (version, colours, ids, RGB) must be written as integers. The file holds no angles.
+// Reader decisions (docs/map-format.md, "What a reader refuses"): a v1 reader accepts exactly v1,
+// so unknown keys at any level are errors (a typo such as "colour" must not be dropped silently;
+// later versions will bump "version"). Duplicate keys are errors. "name", "units" (must be "m"),
+// "palette", "landmarks", "starts" and "robot" are optional; a wall's "color" defaults to 0.
+// Integers (version, colours, ids, RGB) must be written as integers. The file holds no angles.
 #pragma once
 
 #include <optional>
@@ -29,8 +29,8 @@ std::optional<Map> parseMap(const std::string& text, const std::string& sourceNa
 std::optional<Map> loadMap(const std::string& path, std::string& error,
                            const MapReadOptions& options = {});
 
-/// The canonical text of a map: keys in MAP_FORMAT.md order, 2-space indentation, one wall,
-/// landmark or region per line, numbers in the shortest form that reads back exactly.
+/// The canonical text of a map: keys in the order of docs/map-format.md, 2-space indentation, one
+/// wall, landmark or region per line, numbers in the shortest form that reads back exactly.
 /// Non-finite numbers (not representable in JSON) are written as null.
 std::string mapToJson(const Map& map);
 

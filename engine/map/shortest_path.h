@@ -1,5 +1,5 @@
 // Shortest collision-free paths of the robot's disc centre into the goal regions, the yardstick
-// of solution quality (SPEC 5, book sec. 7.2.3). The centre must keep at least the robot
+// of solution quality (book §7.2.3, docs/method.md). The centre must keep at least the robot
 // radius from every wall, i.e. it moves outside the walls inflated into capsules. Shortest
 // paths among capsules are straight tangents and arcs around wall ends; we replace each end's
 // circle by a circumscribed polygon (aligned with the wall, so its sides run parallel to the

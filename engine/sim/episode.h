@@ -17,7 +17,7 @@ namespace engine {
 
 class FreeSpace;
 
-/// Rewards and termination of an episode (SPEC §1).
+/// Rewards and termination of an episode (docs/method.md, "The task").
 struct EpisodeConfig {
   int maxSteps = 1500;             ///< step cap (timeout)
   double rewardGoal = 100;         ///< reward of the step that reaches the goal

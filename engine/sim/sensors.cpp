@@ -1,8 +1,8 @@
-// Sensing (SPEC §2). Everything is computed in the robot frame with the robot centre at the
-// origin. Visibility: a point p of wall s is hidden by wall o iff p lies in o's angular wedge seen
-// from the origin and beyond o's line; all three conditions are linear along s, so the hidden
-// part of s behind o is one interval, and the visible parts are s minus those intervals. Only
-// walls within the segment range can hide anything within it (the disc is convex).
+// Sensing (book §6.2; docs/simulation.md). Everything is computed in the robot frame with the robot
+// centre at the origin. Visibility: a point p of wall s is hidden by wall o iff p lies in o's
+// angular wedge seen from the origin and beyond o's line; all three conditions are linear along s,
+// so the hidden part of s behind o is one interval, and the visible parts are s minus those
+// intervals. Only walls within the segment range can hide anything within it (the disc is convex).
 #include "engine/sim/sensors.h"
 
 #include <cassert>

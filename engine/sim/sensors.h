@@ -1,5 +1,6 @@
-// Perception (SPEC §2): egocentric wall segments (ground truth or extracted from a laser scan),
-// colour views c_1..c_n, point landmarks, and the noise σ (colours) and ρ (segments).
+// Perception (book §6.2; docs/method.md): egocentric wall segments (ground truth or extracted from
+// a laser scan), colour views c_1..c_n, point landmarks, and the noise σ (colours) and ρ
+// (segments).
 #pragma once
 
 #include <random>
@@ -35,7 +36,7 @@ struct LineExtractionConfig {
   double cornerMinAngleDeg = 20.0;  ///< ... if they differ in direction by at least this
 };
 
-/// All sensor parameters (SPEC §2 defaults).
+/// All sensor parameters (defaults of docs/method.md).
 struct SensorConfig {
   double range = 10.0;          ///< d_max: colour views, landmarks and laser, metres
   double segmentRange = 10.0;   ///< walls are reported clipped to this disc, metres

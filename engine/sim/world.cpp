@@ -1,6 +1,6 @@
-// One action (SPEC §1): turn to the new heading (a disc turning in place touches nothing new),
-// then move straight. The move is resolved by Box2D: the body gets the velocity distance / dt and
-// the world is stepped once per maxSubStep metres (Box2D caps a step's translation at 2 m);
+// One action (docs/simulation.md): turn to the new heading (a disc turning in place touches nothing
+// new), then move straight. The move is resolved by Box2D: the body gets the velocity distance / dt
+// and the world is stepped once per maxSubStep metres (Box2D caps a step's translation at 2 m);
 // continuous collision (TOI) stops the disc at the first wall, so no step tunnels.
 // "Collision" is decided exactly, in double precision: the disc swept along the straight path
 // touches a wall (centre distance < radius). Box2D reports contact only beyond its skin and TOI

@@ -1,5 +1,5 @@
 // The physical world: static walls and the disc robot in Box2D 2.4 (behind a pimpl), the motion
-// model of the three actions with motion noise ζ (SPEC §1), and ray casts for the sensors.
+// model of the three actions with motion noise ζ (docs/method.md), and ray casts for the sensors.
 #pragma once
 
 #include <cstdint>
@@ -18,7 +18,7 @@ inline constexpr int kActionForward = 0;
 inline constexpr int kActionLeft = 1;
 inline constexpr int kActionRight = 2;
 
-/// The motion model and the physics stepping of one action (SPEC §1).
+/// The motion model and the physics stepping of one action (docs/simulation.md).
 struct MotionConfig {
   double forward = 0.25;      ///< forward action: distance, metres
   double turnDeg = 30.0;      ///< turn actions: heading change, degrees (left +, right -)

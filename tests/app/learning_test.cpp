@@ -1,4 +1,4 @@
-// Learning tests with fixed seeds: the agent must actually learn (SPEC §7 claims 1-2).
+// Learning tests with fixed seeds: the agent must actually learn (book ch. 7, claims 1-2).
 #include <gtest/gtest.h>
 
 #include "app/lab/session.h"
@@ -18,7 +18,7 @@ lab::TrainResult trainOn(const std::string& mapPath, lab::TrainConfig c) {
 }
 
 // The default office with every default (le-RLPR, TSTC, 20 000 episodes, seed 1): the greedy
-// policy reaches the goal from at least 90 % of the fixed test starts (issue #3).
+// policy reaches the goal from at least 90 % of the fixed test starts.
 TEST(Learning, LeRlprTstcLearnsTheDefaultOffice) {
   lab::TrainConfig c;
   c.eval.every = 5000;

@@ -1,4 +1,4 @@
-// Knowledge reuse (SPEC 6, claim 6): APSST analysis of a learned run, refusal of incompatible
+// Knowledge reuse (book ch. 5, claim 6): APSST analysis of a learned run, refusal of incompatible
 // transfers, zero-shot structure policies in an unseen map, transfer runs and SITSA's Theta.
 #include "app/lab/transfer.h"
 

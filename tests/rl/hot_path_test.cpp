@@ -1,5 +1,5 @@
-// The per-step hot path does not allocate once every observation of the stream has been seen
-// (STYLE.md): agent steps, episode boundaries, greedy evaluation, structure policy and Theta.
+// The per-step hot path does not allocate once every observation of the stream has been seen:
+// agent steps, episode boundaries, greedy evaluation, structure policy and Theta.
 #include <gtest/gtest.h>
 
 #include <atomic>

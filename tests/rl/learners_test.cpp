@@ -1,4 +1,4 @@
-// Hand-computed TD updates (STYLE.md): one-step Q-learning, TD(0), Watkins Q(lambda) with
+// Hand-computed TD updates: one-step Q-learning, TD(0), Watkins Q(lambda) with
 // replacing traces on a 3-state chain (incl. the cut after an exploratory action), SARSA(lambda).
 #include "rl/learners.h"
 

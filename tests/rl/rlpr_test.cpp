@@ -1,4 +1,4 @@
-// RLPR ψ_S on hand-built scenes (SPEC §3): each scene with its expected bit vector written out,
+// RLPR ψ_S on hand-built scenes (book §6.3): each scene with its expected bit vector written out,
 // in the order (R1..R8, R9..R13). Defaults b = 0.2, dNear = 0.5 (near edge 0.7), dRlpr = 2.5.
 #include "rl/rlpr.h"
 

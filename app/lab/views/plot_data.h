@@ -1,4 +1,4 @@
-// Learning curves read from run folders (DESIGN.md): a run's eval.csv, an experiment's
+// Learning curves read from run folders (docs/training.md): a run's eval.csv, an experiment's
 // eval_summary.csv (mean ± spread over runs) or its run-*/eval.csv files; one series per folder.
 #pragma once
 

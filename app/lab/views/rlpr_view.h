@@ -1,4 +1,4 @@
-// The RLPR overlay (book 6.3, SPEC §3): the 13 regions around the robot, aligned with its
+// The RLPR overlay (book §6.3, docs/method.md): the 13 regions around the robot, aligned with its
 // heading and cut at the RLPR range, occupied ones filled; region labels R1..R13 when zoomed in
 // enough; and the caption with ψ_S (the 13 bits) and ψ_T (the colour sequence c_1..c_n).
 #pragma once

@@ -1,4 +1,4 @@
-// Shortest collision-free paths of the disc centre (solution quality, SPEC 5), checked against
+// Shortest collision-free paths of the disc centre (solution quality, book §7.2.3), checked against
 // lengths computed by hand: straight lines, one tangent-arc-tangent detour around a wall end,
 // gaps too narrow for the disc, enclosed goals and the shipped office.
 #include "engine/map/shortest_path.h"
