@@ -49,7 +49,7 @@ GridSnapshot valueIteration(const GridWorld& world) {
 GridSnapshot midEpisode(const GridWorld& world) {
   GridRunConfig c;
   c.algo = GridAlgo::kQLambda;
-  c.seed = 4;
+  c.seed = 7;  // five non-zero eligibility traces after the six updates below
   GridRun run(world, c);
   for (int e = 0; e < 20; ++e) run.stepEpisode();
   for (int k = 0; k < 6; ++k) run.stepUpdate();
