@@ -175,7 +175,7 @@ bool exportMesh(const Map& map, const std::string& path, MeshFormat format,
     error = path + ": the exporter reported success but wrote no file";
     return false;
   }
-  // OBJ export can fail silently (PLATFORM.md): read it back and count the faces.
+  // assimp 5.2's OBJ exporter can report success and write no faces: read it back and count them.
   if (format == MeshFormat::kObj) {
     long faces = countFaces(path, error);
     if (faces < 0) return false;
