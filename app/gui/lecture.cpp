@@ -110,15 +110,6 @@ LecturePanel::LecturePanel(const LivePlotsConfig& plots) : plots_(plots) {}
 
 namespace {
 
-// Share of successes over the last n records.
-double recentSuccess(const std::vector<lab::EpisodeRecord>& h, size_t n) {
-  if (h.empty()) return 0.0;
-  const size_t k = std::min(n, h.size());
-  size_t s = 0;
-  for (size_t i = h.size() - k; i < h.size(); ++i) s += h[i].success ? 1 : 0;
-  return static_cast<double>(s) / static_cast<double>(k);
-}
-
 void heading(const char* text, ImFont* bold) {
   if (bold) ImGui::PushFont(bold);
   ImGui::TextWrapped("%s", text);

@@ -30,15 +30,6 @@ bool comboOf(const char* label, std::string& value, const std::vector<std::strin
   return changed;
 }
 
-// Share of successes over the last n records.
-double recentSuccess(const std::vector<lab::EpisodeRecord>& h, size_t n) {
-  if (h.empty()) return 0.0;
-  const size_t k = std::min(n, h.size());
-  size_t s = 0;
-  for (size_t i = h.size() - k; i < h.size(); ++i) s += h[i].success ? 1 : 0;
-  return static_cast<double>(s) / static_cast<double>(k);
-}
-
 }  // namespace
 
 LivePanel::LivePanel(const LivePlotsConfig& plots) : plots_(plots) {}

@@ -37,6 +37,14 @@ lab::views::Series movingAverage(const std::vector<lab::EpisodeRecord>& eps, con
 
 }  // namespace
 
+double recentSuccess(const std::vector<lab::EpisodeRecord>& h, size_t n) {
+  if (h.empty()) return 0.0;
+  const size_t k = std::min(n, h.size());
+  size_t s = 0;
+  for (size_t i = h.size() - k; i < h.size(); ++i) s += h[i].success ? 1 : 0;
+  return static_cast<double>(s) / static_cast<double>(k);
+}
+
 std::vector<lab::views::Plot> livePlots(const std::vector<PlotRun>& runs,
                                         const LivePlotsConfig& config) {
   struct Metric {

@@ -33,6 +33,9 @@ struct PlotRun {
   std::string label;
 };
 
+/// Share of successful episodes among the last n of h, in [0, 1] (0 for no episodes).
+double recentSuccess(const std::vector<lab::EpisodeRecord>& h, size_t n);
+
 /// The four curves of some runs, as plot-view plots.
 std::vector<lab::views::Plot> livePlots(const std::vector<PlotRun>& runs,
                                         const LivePlotsConfig& config);
