@@ -306,20 +306,56 @@ ex::Cell costCell(const std::string& key, int episodes, const std::string& from 
   return c;
 }
 
-TEST(ExperimentCost, WallTimeSchedulesTheLongestFirstAfterTheirSources) {
+TEST(ExperimentCost, WallTimeTakesCellsInTheOrderGivenAfterTheirSources) {
   ex::CostModel model;  // uncalibrated: 1 ms per episode for le-RLPR
   const ex::Cell a = costCell("a", 9980), b = costCell("b", 4980), c = costCell("c", 4980);
   EXPECT_NEAR(model.estimate(a), 10.0, 1e-9);  // 9980 + 2 evaluations x 10 test episodes
   EXPECT_NEAR(model.estimate(b), 5.0, 1e-9);
-  // Two workers: a on one, b then c on the other.
-  EXPECT_NEAR(ex::estimateWall({&b, &c, &a}, model, 2), 10.0, 1e-9);
+  // Two workers, longest first: a on one, b then c on the other.
+  EXPECT_NEAR(ex::estimateWall({&a, &b, &c}, model, 2), 10.0, 1e-9);
+  // The order matters: b and c first, a after b.
+  EXPECT_NEAR(ex::estimateWall({&b, &c, &a}, model, 2), 15.0, 1e-9);
   EXPECT_NEAR(ex::estimateWall({&b, &c, &a}, model, 1), 20.0, 1e-9);
   // c reads a: it starts when a is done, whatever the workers.
   const ex::Cell after = costCell("c", 4980, "a");
-  EXPECT_NEAR(ex::estimateWall({&b, &after, &a}, model, 3), 15.0, 1e-9);
+  EXPECT_NEAR(ex::estimateWall({&after, &b, &a}, model, 3), 15.0, 1e-9);
   // A source that is not pending (finished already) does not wait.
   const ex::Cell done = costCell("d", 4980, "finished");
   EXPECT_NEAR(ex::estimateWall({&done}, model, 1), 5.0, 1e-9);
+}
+
+TEST(ExperimentCost, ScheduleFinishesTheExperimentWithLeastWorkFirst) {
+  ex::CostModel model;
+  ex::CellIndex index;
+  index.experiments = {{"big", "big.json", "0"}, {"small", "small.json", "0"}};
+  auto add = [&](const std::string& key, int episodes, const std::string& experiment) {
+    ex::Cell c = costCell(key, episodes);
+    c.experiment = experiment;
+    index.cells.push_back(c);
+  };
+  add("x", 9980, "big");    // 10 s
+  add("s", 2980, "big");    // 3 s, shared with small
+  add("y", 4980, "big");    // 5 s
+  add("z", 980, "small");   // 1 s
+  add("s", 2980, "small");  // the shared cell again
+  add("w", 1980, "small");  // 2 s
+  // One entry per key, as pendingCells gives them.
+  const std::vector<const ex::Cell*> pending = {&index.cells[0], &index.cells[1],
+                                                &index.cells[2], &index.cells[3],
+                                                &index.cells[5]};
+  // small (1 + 3 + 2 s) before big (10 + 3 + 5 s); the shared cell goes with small.
+  const auto by = ex::scheduleByExperiment(pending, index, model);
+  ASSERT_EQ(by.size(), 2u);
+  EXPECT_EQ(by[0].name, "small");
+  EXPECT_EQ(by[1].name, "big");
+  std::string keys;
+  for (const ex::Cell* c : ex::scheduleOrder(pending, index, model)) keys += c->key;
+  EXPECT_EQ(keys, "swzxy");
+  // Once small is done, only big is left, longest first.
+  const auto rest = ex::scheduleByExperiment({&index.cells[0], &index.cells[2]}, index, model);
+  ASSERT_EQ(rest.size(), 1u);
+  EXPECT_EQ(rest[0].name, "big");
+  EXPECT_EQ(rest[0].cells[0]->key, "x");
 }
 
 TEST(ExperimentCost, CalibratesFromFinishedCells) {

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 
@@ -164,6 +165,45 @@ double CostModel::estimate(const Cell& c) const {
   return f * workUnits(c);
 }
 
+std::vector<ScheduledExperiment> scheduleByExperiment(const std::vector<const Cell*>& cells,
+                                                      const CellIndex& index,
+                                                      const CostModel& model) {
+  // Which experiments each key belongs to (a shared cell is listed once per experiment).
+  std::map<std::string, std::set<std::string>> owners;
+  for (const Cell& c : index.cells) owners[c.key].insert(c.experiment);
+  std::map<std::string, double> work;
+  for (const Cell* c : cells)
+    for (const std::string& e : owners[c->key]) work[e] += model.estimate(*c);
+  // Least work left first, ties in the order the experiments were given.
+  std::vector<std::string> names;
+  for (const ExperimentFile& f : index.experiments) names.push_back(f.name);
+  for (const auto& [e, w] : work)
+    if (std::find(names.begin(), names.end(), e) == names.end()) names.push_back(e);
+  std::stable_sort(names.begin(), names.end(), [&](const std::string& a, const std::string& b) {
+    return work[a] < work[b];
+  });
+  std::vector<ScheduledExperiment> out;
+  std::set<std::string> taken;
+  for (const std::string& e : names) {
+    ScheduledExperiment s{e, {}};
+    for (const Cell* c : cells)
+      if (owners[c->key].count(e) && taken.insert(c->key).second) s.cells.push_back(c);
+    std::stable_sort(s.cells.begin(), s.cells.end(), [&](const Cell* a, const Cell* b) {
+      return model.estimate(*a) > model.estimate(*b);
+    });
+    if (!s.cells.empty()) out.push_back(std::move(s));
+  }
+  return out;
+}
+
+std::vector<const Cell*> scheduleOrder(const std::vector<const Cell*>& cells,
+                                       const CellIndex& index, const CostModel& model) {
+  std::vector<const Cell*> ordered;
+  for (const ScheduledExperiment& s : scheduleByExperiment(cells, index, model))
+    ordered.insert(ordered.end(), s.cells.begin(), s.cells.end());
+  return ordered;
+}
+
 double estimateWall(const std::vector<const Cell*>& cells, const CostModel& model, int jobs) {
   std::set<std::string> pending, finished;
   for (const Cell* c : cells) pending.insert(c->key);
@@ -171,10 +211,7 @@ double estimateWall(const std::vector<const Cell*>& cells, const CostModel& mode
   std::vector<std::pair<double, std::string>> running;  // end time, key
   double now = 0.0;
   while (!left.empty() || !running.empty()) {
-    // Start the longest ready cells on the free workers.
-    std::sort(left.begin(), left.end(), [&](const Cell* a, const Cell* b) {
-      return model.estimate(*a) > model.estimate(*b);
-    });
+    // Start the first ready cells, in the order given, on the free workers.
     for (auto it = left.begin(); it != left.end() && static_cast<int>(running.size()) < jobs;) {
       const Cell* c = *it;
       const bool ready =
@@ -198,7 +235,8 @@ double estimateWall(const std::vector<const Cell*>& cells, const CostModel& mode
 bool runLocal(const RunOptions& o, const CellIndex& index, std::string& error) {
   CostModel model;
   if (!model.calibrate(o.dir, index, o.calibrateFrom, error)) return false;
-  std::vector<const Cell*> pending = pendingCells(o.dir, index);
+  const std::vector<const Cell*> pending =
+      scheduleOrder(pendingCells(o.dir, index), index, model);
   std::set<std::string> distinct;
   for (const Cell& c : index.cells) distinct.insert(c.key);
   const size_t total = distinct.size(), already = total - pending.size();
@@ -213,6 +251,14 @@ bool runLocal(const RunOptions& o, const CellIndex& index, std::string& error) {
         model.calibratedFrom() > 0
             ? (" (calibrated on " + std::to_string(model.calibratedFrom()) + " cells)").c_str()
             : " (uncalibrated)");
+    // With several experiments: what each has left, in the order they are run.
+    if (index.experiments.size() > 1)
+      for (const ScheduledExperiment& s : scheduleByExperiment(pending, index, model)) {
+        double share = 0.0;
+        for (const Cell* c : s.cells) share += model.estimate(*c);
+        std::printf("  %s: %zu cells, %s CPU\n", s.name.c_str(), s.cells.size(),
+                    duration(share).c_str());
+      }
     std::fflush(stdout);
   }
   if (pending.empty() || o.dryRun) return true;
@@ -238,8 +284,6 @@ bool runLocal(const RunOptions& o, const CellIndex& index, std::string& error) {
   std::set<std::string> pendingKeys, finished, skipped;
   for (const Cell* c : pending) pendingKeys.insert(c->key);
   std::vector<const Cell*> left = pending;
-  std::sort(left.begin(), left.end(),
-            [&](const Cell* a, const Cell* b) { return model.estimate(*a) > model.estimate(*b); });
   std::vector<std::string> failures;
   const bool terminal = isatty(STDERR_FILENO) != 0;
   const auto t0 = std::chrono::steady_clock::now();
@@ -267,7 +311,7 @@ bool runLocal(const RunOptions& o, const CellIndex& index, std::string& error) {
     std::fflush(stderr);
   };
   while (!left.empty() || !running.empty()) {
-    // Start the longest ready cells on the free workers.
+    // Start the first ready cells, in schedule order, on the free workers.
     for (auto it = left.begin(); it != left.end() && static_cast<int>(running.size()) < jobs;) {
       const Cell* c = *it;
       if (skipped.count(c->key)) {

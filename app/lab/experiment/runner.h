@@ -75,8 +75,26 @@ class CostModel {
 /// The cells still to run: one per key, not finished in `dir`, in index order.
 std::vector<const Cell*> pendingCells(const std::string& dir, const CellIndex& index);
 
-/// Estimated wall time (s) of running `cells` on `jobs` workers, longest first, each after its
-/// source (list scheduling with the model's estimates).
+/// An experiment's share of the cells to run.
+struct ScheduledExperiment {
+  std::string name;                ///< Spec::name
+  std::vector<const Cell*> cells;  ///< longest first
+};
+
+/// The order the local workers take `cells` in, by experiment: the experiments of `index` with
+/// the least estimated work left first, so that whole experiments finish (and can be reported) as
+/// early as possible; within one, the longest cells first. A cell that several experiments share
+/// goes with the first of them to run; experiments with nothing left are left out.
+std::vector<ScheduledExperiment> scheduleByExperiment(const std::vector<const Cell*>& cells,
+                                                      const CellIndex& index,
+                                                      const CostModel& model);
+
+/// scheduleByExperiment's cells, one list.
+std::vector<const Cell*> scheduleOrder(const std::vector<const Cell*>& cells,
+                                       const CellIndex& index, const CostModel& model);
+
+/// Estimated wall time (s) of running `cells` on `jobs` workers: each free worker takes the first
+/// cell, in the order given, whose source is done (list scheduling with the model's estimates).
 double estimateWall(const std::vector<const Cell*>& cells, const CostModel& model, int jobs);
 
 /// Local backend: `options.jobs` worker processes. False if a cell failed (the others still run,
