@@ -340,9 +340,8 @@ TEST(ExperimentCost, ScheduleFinishesTheExperimentWithLeastWorkFirst) {
   add("s", 2980, "small");  // the shared cell again
   add("w", 1980, "small");  // 2 s
   // One entry per key, as pendingCells gives them.
-  const std::vector<const ex::Cell*> pending = {&index.cells[0], &index.cells[1],
-                                                &index.cells[2], &index.cells[3],
-                                                &index.cells[5]};
+  const std::vector<const ex::Cell*> pending = {&index.cells[0], &index.cells[1], &index.cells[2],
+                                                &index.cells[3], &index.cells[5]};
   // small (1 + 3 + 2 s) before big (10 + 3 + 5 s); the shared cell goes with small.
   const auto by = ex::scheduleByExperiment(pending, index, model);
   ASSERT_EQ(by.size(), 2u);

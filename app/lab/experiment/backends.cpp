@@ -179,9 +179,8 @@ std::vector<ScheduledExperiment> scheduleByExperiment(const std::vector<const Ce
   for (const ExperimentFile& f : index.experiments) names.push_back(f.name);
   for (const auto& [e, w] : work)
     if (std::find(names.begin(), names.end(), e) == names.end()) names.push_back(e);
-  std::stable_sort(names.begin(), names.end(), [&](const std::string& a, const std::string& b) {
-    return work[a] < work[b];
-  });
+  std::stable_sort(names.begin(), names.end(),
+                   [&](const std::string& a, const std::string& b) { return work[a] < work[b]; });
   std::vector<ScheduledExperiment> out;
   std::set<std::string> taken;
   for (const std::string& e : names) {
@@ -235,8 +234,7 @@ double estimateWall(const std::vector<const Cell*>& cells, const CostModel& mode
 bool runLocal(const RunOptions& o, const CellIndex& index, std::string& error) {
   CostModel model;
   if (!model.calibrate(o.dir, index, o.calibrateFrom, error)) return false;
-  const std::vector<const Cell*> pending =
-      scheduleOrder(pendingCells(o.dir, index), index, model);
+  const std::vector<const Cell*> pending = scheduleOrder(pendingCells(o.dir, index), index, model);
   std::set<std::string> distinct;
   for (const Cell& c : index.cells) distinct.insert(c.key);
   const size_t total = distinct.size(), already = total - pending.size();
