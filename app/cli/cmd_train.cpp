@@ -1,4 +1,6 @@
 // rlpr-lab train / eval: learning runs into run folders, greedy evaluation of learned tables.
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -10,6 +12,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/common.h"
 #include "app/cli/progress.h"
+#include "app/lab/checkpoint.h"
 #include "app/lab/eval_json.h"
 #include "app/lab/trace.h"
 #include "app/lab/training.h"
@@ -82,8 +85,87 @@ std::string defaultOut(const lab::TrainConfig& c) {
   return "runs/" + c.repr + "-" + std::to_string(c.seed);
 }
 
+// Checkpoints of single runs and their resumption (docs/training.md, "Interrupted runs"). A run
+// without --checkpoint-* flags writes no checkpoint.
+struct CheckpointFlags {
+  std::string resume;     // run folder to continue
+  int every = -1;         // episodes between checkpoints (0: by time only; -1: flag not given)
+  double minutes = -1.0;  // minutes between checkpoints (0: by episodes only; -1: not given)
+  bool given() const { return every >= 0 || minutes >= 0.0; }
+  // The options for run folder `dir` (a flag not given counts as 0).
+  lab::CheckpointOptions options(const std::string& dir) const {
+    return {dir, std::max(every, 0), 60.0 * std::max(minutes, 0.0)};
+  }
+};
+
+// The training loop of one run with its progress line; checkpoints when `ck` asks for them.
+lab::TrainResult trainWithProgress(lab::Session& session, lab::TrainResult from, bool bar,
+                                   const lab::CheckpointOptions& ck) {
+  const lab::TrainConfig& c = session.config();
+  Progress progress(bar, c.episodes);
+  long actions = 0;
+  double lastEval = from.evals.empty() ? 0.0 : from.evals.back().successRate;
+  auto t0 = std::chrono::steady_clock::now();
+  std::string error;
+  lab::EpisodeHook hook;
+  if (ck.enabled()) hook = lab::checkpointHook(ck, session, error);
+  lab::TrainResult result = lab::continueTraining(
+      session, std::move(from),
+      [&](int ep, const lab::EpisodeRecord& r, const lab::EvalRecord* e) {
+        actions += r.steps;
+        if (e) lastEval = e->successRate;
+        double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "greedy success %.0f %%  %.0f actions/s  %zu obs",
+                      100.0 * lastEval, s > 0 ? static_cast<double>(actions) / s : 0.0,
+                      r.statesSeen);
+        progress.update(ep, buf);
+      },
+      hook);
+  progress.finish();
+  if (!error.empty()) fail(error);
+  return result;
+}
+
+// train --resume DIR: continues a killed run from its checkpoint (or from the start if it was
+// killed before the first one) and completes the run folder.
+void runResume(const ConfigFlags& flags, const CheckpointFlags& ck, bool quiet) {
+  const std::string& dir = ck.resume;
+  if (!flags.configFile.empty() || !flags.map.empty() || !flags.repr.empty() ||
+      !flags.method.empty() || !flags.sets.empty() || flags.seed >= 0 || flags.episodes >= 0)
+    fail("--resume DIR continues the run as its config.json says: give no configuration flags");
+  if (lab::runFolderComplete(dir)) fail(dir + ": the run is complete (summary.json exists)");
+  lab::TrainConfig c;
+  engine::Map map;
+  std::string error;
+  if (!lab::loadRunStart(dir, c, map, error)) fail(error);
+  auto session = lab::Session::create(map, c, error);
+  if (!session) fail(error);
+  lab::TrainResult from;
+  if (lab::hasCheckpoint(dir) && !lab::restoreCheckpoint(dir, *session, from, error)) fail(error);
+  // Checkpoints continue as the run started them unless flags say otherwise.
+  lab::CheckpointOptions options = ck.options(dir);
+  if (!ck.given() && !lab::readCheckpointOptions(dir, options, error)) fail(error);
+  if (!quiet)
+    std::printf("resuming %s at episode %zu of %d\n", dir.c_str(), from.episodes.size(),
+                c.episodes);
+  const bool bar = !quiet && Progress::isTerminal();
+  lab::TrainResult result = trainWithProgress(*session, std::move(from), bar, options);
+  lab::removeInterruptedWrites(dir);
+  if (!lab::writeRunFolder(dir, *session, result, error)) fail(error);
+  lab::removeCheckpoint(dir);
+  if (!quiet) std::printf("%s\n", lab::summaryLine(result, session->config()).c_str());
+}
+
 void runTrain(const ConfigFlags& flags, std::string out, int runs, int threads, bool quiet,
-              bool force, const std::string& init, const std::string& from) {
+              bool force, const std::string& init, const std::string& from,
+              const CheckpointFlags& ck) {
+  if (!ck.resume.empty()) {
+    if (!out.empty() || runs > 1 || !init.empty() || !from.empty() || force)
+      fail("--resume DIR goes without --out, --runs, --init, --from and --force");
+    runResume(flags, ck, quiet);
+    return;
+  }
   // Reuse of an earlier run (book ch. 5): --init apsst and/or --method sitsa with --from DIR.
   lab::ReuseOptions reuse;
   reuse.from = from;
@@ -92,6 +174,9 @@ void runTrain(const ConfigFlags& flags, std::string out, int runs, int threads, 
   const bool reusing = reuse.initApsst || reuse.sitsa;
   if (reusing == from.empty()) fail("--from DIR goes with --init apsst or --method sitsa");
   if (reusing && runs > 1) fail("--from works with a single run (no --runs)");
+  if (ck.given() && (runs > 1 || reusing))
+    fail("--checkpoint-every and --checkpoint-minutes work with a single run that reuses none "
+         "(no --runs, no --from)");
   ConfigFlags own = flags;
   if (reuse.sitsa) own.method.clear();  // SITSA learns with the configured method on Theta(O)
   lab::TrainConfig c = own.build();
@@ -132,22 +217,16 @@ void runTrain(const ConfigFlags& flags, std::string out, int runs, int threads, 
   if (!session) fail(error);
   lab::ReuseReport reused;
   if (reusing && !lab::applyReuse(*session, reuse, reused, error)) fail(error);
-  Progress progress(bar, c.episodes);
-  long actions = 0;
-  double lastEval = 0.0;
-  auto t0 = std::chrono::steady_clock::now();
-  lab::TrainResult result = lab::train(*session, [&](int ep, const lab::EpisodeRecord& r,
-                                                     const lab::EvalRecord* e) {
-    actions += r.steps;
-    if (e) lastEval = e->successRate;
-    double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "greedy success %.0f %%  %.0f actions/s  %zu obs",
-                  100.0 * lastEval, s > 0 ? static_cast<double>(actions) / s : 0.0, r.statesSeen);
-    progress.update(ep, buf);
-  });
-  progress.finish();
+  // A checkpointed run writes config.json, map.json and its checkpoint options first, so that
+  // --resume finds them.
+  const lab::CheckpointOptions ckOptions = ck.options(out);
+  if (force || ckOptions.enabled()) lab::removeCheckpoint(out);  // never resume a replaced run
+  if (ckOptions.enabled() && (!lab::writeRunStart(out, *session, error) ||
+                              !lab::writeCheckpointOptions(ckOptions, error)))
+    fail(error);
+  lab::TrainResult result = trainWithProgress(*session, {}, bar, ckOptions);
   if (!lab::writeRunFolder(out, *session, result, error)) fail(error);
+  if (ckOptions.enabled()) lab::removeCheckpoint(out);
   if (reusing && !engine::writeFileAtomic((fs::path(out) / "reuse.json").string(),
                                           lab::reuseJson(reuse, reused), error))
     fail(error);
@@ -272,7 +351,17 @@ void addTrainCommands(CLI::App& app) {
   train->add_option("--init", *init, "apsst: seed the agent from --from's structure policy")
       ->check(CLI::IsMember({"apsst"}));
   train->add_option("--from", *from, "earlier run for --init apsst or --method sitsa");
-  train->callback([=] { runTrain(*flags, *out, *runs, *threads, *quiet, *force, *init, *from); });
+  auto ck = std::make_shared<CheckpointFlags>();
+  train->add_option("--resume", ck->resume,
+                    "continue a killed run in this folder from its checkpoint");
+  train->add_option("--checkpoint-every", ck->every,
+                    "write a checkpoint every N episodes (single runs; 0: by time only)")
+      ->check(CLI::Range(0, 1000000000));
+  train->add_option("--checkpoint-minutes", ck->minutes,
+                    "write a checkpoint every M minutes (single runs; 0: by episodes only)")
+      ->check(CLI::Range(0.0, 1e6));
+  train->callback(
+      [=] { runTrain(*flags, *out, *runs, *threads, *quiet, *force, *init, *from, *ck); });
 
   auto run = std::make_shared<std::string>();
   auto map = std::make_shared<std::string>();

@@ -6,6 +6,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "base/rng_state.h"
 #include "engine/map/free_space.h"
 #include "engine/sim/episode.h"
 #include "engine/sim/sensors.h"
@@ -218,6 +219,14 @@ EpisodeRecord Session::trainEpisode() {
   r.wallSeconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - m.started).count();
   return r;
+}
+
+std::string Session::trainingRngState() const { return base::saveState(impl_->rng); }
+
+bool Session::restoreTraining(const std::string& rngState, int episodesDone) {
+  if (episodesDone < 0 || !base::restoreState(impl_->rng, rngState)) return false;
+  episodesDone_ = episodesDone;
+  return true;
 }
 
 double Session::shortestPathToGoal(const engine::Pose& start) const {

@@ -152,6 +152,11 @@ class Session {
   int episodesDone() const { return episodesDone_; }
   /// Replaces the agent (e.g. loaded from a table file); schema must match the observer.
   void setAgent(std::unique_ptr<rl::Agent> agent);
+  /// The training generator's state (base::saveState), for checkpoints.
+  std::string trainingRngState() const;
+  /// Continues training from a checkpoint: the generator's state and the episodes done (the
+  /// table comes through setAgent). False if `rngState` is not a generator state.
+  bool restoreTraining(const std::string& rngState, int episodesDone);
   /// SITSA's Theta applied to every observation before the agent sees it (nullptr: none).
   void setObservationTransform(std::shared_ptr<const rl::SitsaTransform> transform);
 

@@ -24,26 +24,30 @@ namespace fs = std::filesystem;
 namespace lab {
 
 TrainResult train(Session& session, const ProgressFn& progress) {
-  TrainResult result;
+  return continueTraining(session, {}, progress, {});
+}
+
+TrainResult continueTraining(Session& session, TrainResult result, const ProgressFn& progress,
+                             const EpisodeHook& hook) {
   const TrainConfig& cfg = session.config();
   auto t0 = std::chrono::steady_clock::now();
-  result.episodes.reserve(static_cast<size_t>(cfg.episodes));
+  result.episodes.reserve(static_cast<size_t>(std::max(cfg.episodes, 0)));
   auto evalNow = [&](int episode) {
     EvalRecord e = session.evaluate(session.testStarts());
     e.episode = episode;
     result.evals.push_back(e);
   };
-  evalNow(0);
-  for (int ep = 1; ep <= cfg.episodes; ++ep) {
+  if (result.episodes.empty() && result.evals.empty()) evalNow(0);
+  for (int ep = static_cast<int>(result.episodes.size()) + 1; ep <= cfg.episodes; ++ep) {
     EpisodeRecord r = session.trainEpisode();
     result.actions += r.steps;
     result.episodes.push_back(r);
     bool evalDue = (cfg.eval.every > 0 && ep % cfg.eval.every == 0) || ep == cfg.episodes;
     if (evalDue) evalNow(ep);
     if (progress) progress(ep, r, evalDue ? &result.evals.back() : nullptr);
+    if (hook && !hook(result)) break;
   }
-  result.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  result.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   result.statesSeen = session.agent().distinctObservations();
   return result;
 }
@@ -92,6 +96,9 @@ bool prepareRunFolder(const std::string& dir, bool overwrite, std::string& error
   if (fs::exists(fs::path(dir) / "config.json", ec) && !overwrite) {
     error = dir + ": already holds a run (config.json exists); choose another --out or pass "
                   "--force to replace it";
+    if (!runFolderComplete(dir))
+      error = dir + ": holds an unfinished run (no summary.json): continue it with rlpr-lab " +
+              "train --resume " + dir + ", or pass --force to replace it";
     return false;
   }
   fs::create_directories(dir, ec);
@@ -185,8 +192,7 @@ bool readFile(const std::string& path, std::string& out, std::string& error) {
 
 }  // namespace
 
-bool writeRunFolder(const std::string& dir, const Session& session, const TrainResult& result,
-                    std::string& error) {
+bool writeRunStart(const std::string& dir, const Session& session, std::string& error) {
   fs::path d(dir);
   const TrainConfig& c = session.config();
   // The folder keeps its own copy of the map (canonical form) and names it by hash in
@@ -201,13 +207,30 @@ bool writeRunFolder(const std::string& dir, const Session& session, const TrainR
   for (auto it = j.begin(); it != j.end(); ++it) withVersion[it.key()] = it.value();
   return engine::writeFileAtomic((d / kRunMapFile).string(), mapText, error) &&
          engine::writeFileAtomic((d / "config.json").string(), withVersion.dump(2) + "\n",
-                                 error) &&
-         engine::writeFileAtomic((d / "episodes.csv").string(), episodesCsv(result), error) &&
-         engine::writeFileAtomic((d / "eval.csv").string(), evalCsv(result), error) &&
+                                 error);
+}
+
+bool writeRunRecords(const std::string& dir, const TrainResult& result, std::string& error) {
+  fs::path d(dir);
+  return engine::writeFileAtomic((d / "episodes.csv").string(), episodesCsv(result), error) &&
+         engine::writeFileAtomic((d / "eval.csv").string(), evalCsv(result), error);
+}
+
+bool runFolderComplete(const std::string& dir) {
+  std::error_code ec;
+  return fs::exists(fs::path(dir) / "summary.json", ec);
+}
+
+bool writeRunFolder(const std::string& dir, const Session& session, const TrainResult& result,
+                    std::string& error) {
+  fs::path d(dir);
+  // summary.json last: it marks the folder complete.
+  return writeRunStart(dir, session, error) && writeRunRecords(dir, result, error) &&
          rl::saveAgent(session.agent(), (d / "agent.bin").string(), version(), error) &&
          rl::exportAgentCsv(session.agent(), (d / "agent.csv").string(), error) &&
          engine::writeFileAtomic((d / "summary.json").string(),
-                                 summaryJson(result, c, session.heldOutShare()), error);
+                                 summaryJson(result, session.config(), session.heldOutShare()),
+                                 error);
 }
 
 bool loadConfigMap(const std::string& path, engine::Map& map, std::string& error) {
@@ -221,7 +244,8 @@ bool loadConfigMap(const std::string& path, engine::Map& map, std::string& error
   return true;
 }
 
-bool loadRunFolder(const std::string& dir, LoadedRun& run, std::string& error) {
+bool loadRunStart(const std::string& dir, TrainConfig& cfg, engine::Map& mapOut,
+                  std::string& error) {
   fs::path d(dir);
   std::string text;
   if (!fs::is_directory(d)) {
@@ -254,7 +278,6 @@ bool loadRunFolder(const std::string& dir, LoadedRun& run, std::string& error) {
   const std::string hash = h->get<std::string>();
   j.erase("rlpr_lab_version");
   j.erase(kMapHashKey);
-  TrainConfig cfg;
   if (!configFromJson(j.dump(), cfgPath, cfg, error)) return false;
   // The map is the folder's copy, checked against the hash recorded when the run was written.
   const std::string mapPath = (d / kRunMapFile).string();
@@ -267,13 +290,27 @@ bool loadRunFolder(const std::string& dir, LoadedRun& run, std::string& error) {
   }
   auto map = engine::parseMap(mapText, mapPath, error);
   if (!map) return false;
-  auto session = Session::create(*map, cfg, error);
+  mapOut = std::move(*map);
+  return true;
+}
+
+bool loadRunFolder(const std::string& dir, LoadedRun& run, std::string& error) {
+  TrainConfig cfg;
+  engine::Map map;
+  if (!loadRunStart(dir, cfg, map, error)) return false;
+  if (!runFolderComplete(dir)) {
+    error = dir + ": the run is not complete (no summary.json; killed?): continue it with "
+                  "rlpr-lab train --resume " + dir;
+    return false;
+  }
+  fs::path d(dir);
+  auto session = Session::create(map, cfg, error);
   if (!session) return false;
   auto agent = rl::loadAgent((d / "agent.bin").string(), session->observer().schema(),
                              version(), error);
   if (!agent) return false;
   run.config = cfg;
-  run.map = std::move(*map);
+  run.map = std::move(map);
   run.agent = std::move(agent);
   return true;
 }

@@ -28,6 +28,15 @@ using ProgressFn = std::function<void(int, const EpisodeRecord&, const EvalRecor
 /// Trains a session for config.episodes episodes with periodic greedy evaluation.
 TrainResult train(Session& session, const ProgressFn& progress = {});
 
+/// Called at the end of each episode (after its evaluation, if one was due) with the result so
+/// far; returning false stops training there (e.g. a checkpoint could not be written).
+using EpisodeHook = std::function<bool(const TrainResult&)>;
+
+/// Continues `result` (the episodes and evaluations so far, as restored from a checkpoint into
+/// `session`; empty: from the start, with the evaluation at episode 0) up to config.episodes.
+TrainResult continueTraining(Session& session, TrainResult result, const ProgressFn& progress,
+                             const EpisodeHook& hook);
+
 /// Consecutive evaluations whose mean success defines a *sustained* level (a single evaluation
 /// from 100 starts has a binomial spread of about 4 points at 80 %, so one lucky evaluation
 /// should not count as reaching it).
@@ -52,6 +61,21 @@ bool prepareRunFolder(const std::string& dir, bool overwrite, std::string& error
 bool writeRunFolder(const std::string& dir, const Session& session, const TrainResult& result,
                     std::string& error);
 
+/// Writes the start of a run folder: map.json and config.json (as writeRunFolder does), so that
+/// an interrupted run can be resumed from them.
+bool writeRunStart(const std::string& dir, const Session& session, std::string& error);
+
+/// Writes episodes.csv and eval.csv of `result` (so far) into `dir`.
+bool writeRunRecords(const std::string& dir, const TrainResult& result, std::string& error);
+
+/// Reads config.json and map.json of a run folder (checks as loadRunFolder), complete or not.
+bool loadRunStart(const std::string& dir, TrainConfig& config, engine::Map& map,
+                  std::string& error);
+
+/// True iff the run folder is complete: summary.json, the last file writeRunFolder writes,
+/// exists.
+bool runFolderComplete(const std::string& dir);
+
 /// A run folder read back: its configuration, map and learned agent.
 struct LoadedRun {
   TrainConfig config;              ///< config.map is the path the run was trained with
@@ -60,7 +84,8 @@ struct LoadedRun {
 };
 
 /// Reads config.json, map.json and agent.bin of a run folder; refuses other versions, a map copy
-/// that is missing or does not match its recorded hash, and broken files. Never reads the map at
+/// that is missing or does not match its recorded hash, incomplete folders (a run that was
+/// killed: resume it with `train --resume DIR`) and broken files. Never reads the map at
 /// config.map, so a moved folder still loads.
 bool loadRunFolder(const std::string& dir, LoadedRun& run, std::string& error);
 

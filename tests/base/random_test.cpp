@@ -2,12 +2,14 @@
 // pinned, so a run gives the same numbers with libstdc++ and libc++, and each draw has the
 // distribution it promises.
 #include "base/random.h"
+#include "base/rng_state.h"
 
 #include <gtest/gtest.h>
 
 #include <climits>
 #include <cmath>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace {
@@ -130,6 +132,28 @@ TEST(Random, NormalHasItsMeanSpreadAndShape) {
   EXPECT_NEAR(static_cast<double>(withinOneSd) / n, 0.6827, 0.01);
   // Standard deviation 0: the mean itself.
   EXPECT_EQ(base::normal(rng, 2.0, 0.0), 2.0);
+}
+
+
+// A saved state continues the same sequence (checkpoints of training runs rely on it); text
+// that is not a state leaves the generator as it was.
+TEST(Random, SavedStateContinuesTheSequence) {
+  base::Rng a(7);
+  for (int i = 0; i < 1000; ++i) a();
+  const std::string state = base::saveState(a);
+  std::vector<uint64_t> expected;
+  for (int i = 0; i < 500; ++i) expected.push_back(a());
+  base::Rng b(99);
+  ASSERT_TRUE(base::restoreState(b, state));
+  for (int i = 0; i < 500; ++i) ASSERT_EQ(b(), expected[static_cast<size_t>(i)]) << i;
+
+  base::Rng c(3);
+  const base::Rng before = c;
+  EXPECT_FALSE(base::restoreState(c, ""));
+  EXPECT_FALSE(base::restoreState(c, "1 2 3"));
+  EXPECT_FALSE(base::restoreState(c, state + " 5"));
+  EXPECT_FALSE(base::restoreState(c, "x" + state));
+  EXPECT_TRUE(c == before);
 }
 
 }  // namespace
