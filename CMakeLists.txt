@@ -16,6 +16,15 @@ option(RLPR_SANITIZE_THREAD "Build with ThreadSanitizer" OFF)
 option(RLPR_FUZZ "Build the libFuzzer targets (clang only; instruments everything)" OFF)
 
 include(cmake/rlpr.cmake)
+include(GNUInstallDirs)
+
+# The data folder (maps/, experiments/): installed as share/rlpr-lab, found by the program
+# relative to its own folder; in the build tree the file rlpr-lab-data next to the binary names
+# the source tree instead (app/lab/data_dir.h, README.md "Install").
+set(RLPR_INSTALL_DATA_DIR ${CMAKE_INSTALL_DATADIR}/rlpr-lab)
+file(RELATIVE_PATH RLPR_INSTALL_DATA_REL /prefix/${CMAKE_INSTALL_BINDIR}
+  /prefix/${RLPR_INSTALL_DATA_DIR})
+file(CONFIGURE OUTPUT ${PROJECT_BINARY_DIR}/rlpr-lab-data CONTENT "${PROJECT_SOURCE_DIR}\n")
 
 # rlpr_paths.h: the source and binary trees, for the few files that need them.
 configure_file(cmake/rlpr_paths.h.in ${PROJECT_BINARY_DIR}/generated/rlpr_paths.h @ONLY)
@@ -43,6 +52,7 @@ add_subdirectory(base)
 add_subdirectory(rl)
 add_subdirectory(engine)
 add_subdirectory(app)
+include(cmake/install.cmake)
 
 if(RLPR_BUILD_TESTS)
   enable_testing()

@@ -6,6 +6,7 @@ set(LAB_SOURCES
   app/lab/compare_video.cpp
   app/lab/config.cpp
   app/lab/config_io.cpp
+  app/lab/data_dir.cpp
   app/lab/experiment/backends.cpp
   app/lab/experiment/cell_index.cpp
   app/lab/experiment/compare.cpp
@@ -48,6 +49,8 @@ list(TRANSFORM LAB_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/)
 rlpr_library(lab SOURCES ${LAB_SOURCES} DEPS rl engine nlohmann_json::nlohmann_json OpenSSL::Crypto
   Threads::Threads)
 target_compile_definitions(lab PRIVATE RLPR_VERSION="${RLPR_VERSION}")
+set_source_files_properties(${PROJECT_SOURCE_DIR}/app/lab/data_dir.cpp PROPERTIES
+  COMPILE_DEFINITIONS RLPR_INSTALL_DATA_REL="${RLPR_INSTALL_DATA_REL}")
 
 set(CLI_SOURCES
   app/cli/main.cpp

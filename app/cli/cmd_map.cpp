@@ -9,6 +9,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/common.h"
+#include "app/lab/data_dir.h"
 #include "engine/map/map_check.h"
 #include "engine/map/map_info.h"
 #include "engine/map/map_io.h"
@@ -36,8 +37,9 @@ engine::Map loadOrFail(const std::string& path, bool requireGoal) {
   std::string error;
   engine::MapReadOptions options;
   options.requireGoal = requireGoal;
-  std::optional<engine::Map> map = engine::loadMap(path, error, options);
-  if (!map) fail(error);
+  const std::string resolved = lab::resolveDataPath(path);
+  std::optional<engine::Map> map = engine::loadMap(resolved, error, options);
+  if (!map) fail(error + lab::dataPathNote(resolved));
   return *map;
 }
 
@@ -67,9 +69,10 @@ void runValidate(const MapArgs& args) {
   int invalid = 0;
   for (const std::string& path : args.files) {
     std::string error;
-    std::optional<engine::Map> map = engine::loadMap(path, error);
+    const std::string resolved = lab::resolveDataPath(path);
+    std::optional<engine::Map> map = engine::loadMap(resolved, error);
     if (!map) {
-      std::printf("%s\n", error.c_str());
+      std::printf("%s%s\n", error.c_str(), lab::dataPathNote(resolved).c_str());
       ++invalid;
       continue;
     }

@@ -11,6 +11,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/common.h"
+#include "app/lab/data_dir.h"
 #include "base/random.h"
 #include "engine/map/map_io.h"
 #include "engine/sim/episode.h"
@@ -80,10 +81,10 @@ void runSimulate(const SimulateFlags& f) {
   else if (f.policy != "random")
     fail("--policy: expected random or script:FILE, got '" + f.policy + "'");
 
-  const std::string mapPath = f.map.empty() ? defaultMapPath() : f.map;
+  const std::string mapPath = f.map.empty() ? defaultMapPath() : lab::resolveDataPath(f.map);
   std::string error;
   auto map = engine::loadMap(mapPath, error);
-  if (!map) fail(error);
+  if (!map) fail(error + lab::dataPathNote(mapPath));
   engine::World world(*map, engine::MotionConfig{});
   engine::EpisodeConfig episodeConfig;
   episodeConfig.maxSteps = f.maxSteps;

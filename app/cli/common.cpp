@@ -3,7 +3,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
-#include "rlpr_paths.h"
+
+#include "app/lab/data_dir.h"
 
 namespace cli {
 
@@ -35,10 +36,6 @@ void parsePose(const std::string& text, const std::string& flag, double& x, doub
   thetaDeg = v[2];
 }
 
-std::string defaultMapPath() {
-  std::filesystem::path p = std::filesystem::path(RLPR_SOURCE_DIR) / "maps" / "office.json";
-  if (std::filesystem::exists(p)) return p.string();
-  return "maps/office.json";
-}
+std::string defaultMapPath() { return lab::resolveDataPath("maps/office.json"); }
 
 }  // namespace cli

@@ -8,9 +8,15 @@
 #include "app/cli/commands.h"
 #include "app/cli/common.h"
 #include "app/gui/gui_main.h"
+#include "app/lab/data_dir.h"
 #include "app/lab/version.h"
 
 int main(int argc, char** argv) {
+  // A data folder asked for but missing is an error at once, not a fallback to another one.
+  if (std::getenv("RLPR_DATA_DIR") != nullptr && lab::dataDir().path.empty()) {
+    std::fprintf(stderr, "rlpr-lab: %s\n", lab::dataDir().error.c_str());
+    return 2;
+  }
   CLI::App app{"rlpr-lab: reinforcement learning with qualitative spatial abstraction (le-RLPR)"};
   app.set_version_flag("--version", lab::version());
   app.require_subcommand(0, 1);

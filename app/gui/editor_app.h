@@ -121,6 +121,8 @@ class EditorApp : public EditorCommands {
   LiveRuns& liveRuns() { return live_; }
   /// Run i of the live view.
   const LiveRun& liveRun(int i) const { return live_.run(i); }
+  /// Live runs asked for: 2 while comparing side by side, else 1.
+  int liveRunCount() const { return live_.comparing() ? 2 : 1; }
   /// Finished episodes of run i (the plots' data).
   const std::vector<lab::EpisodeRecord>& episodes(int i = 0) const {
     return live_.run(i).episodes();

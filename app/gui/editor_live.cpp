@@ -4,8 +4,8 @@
 
 #include "app/gui/editor_app.h"
 #include "app/gui/presets.h"
+#include "app/lab/data_dir.h"
 #include "engine/render/image.h"
-#include "rlpr_paths.h"
 
 namespace gui {
 
@@ -40,11 +40,10 @@ bool EditorApp::applyPreset(const std::string& name, std::string& error) {
     error += ")";
     return false;
   }
-  // The map: relative to the working folder, else to the source tree.
-  std::string path = p->map;
-  if (!fs::exists(path) && fs::exists(fs::path(RLPR_SOURCE_DIR) / path))
-    path = (fs::path(RLPR_SOURCE_DIR) / path).string();
+  // The map: relative to the working folder, else a shipped map in the data folder.
+  const std::string path = lab::resolveDataPath(p->map);
   if (!files_.open(path, error)) {
+    error += lab::dataPathNote(path);
     error = "preset '" + name + "' cannot start: " + error;
     return false;
   }

@@ -14,6 +14,7 @@
 
 #include "app/gui/editor_app.h"
 #include "app/gui/glfw_input.h"
+#include "app/lab/data_dir.h"
 #include "engine/render/glfw_window.h"
 #include "engine/render/render_target.h"
 
@@ -81,7 +82,7 @@ namespace {
 // The editor's start-up settings from the command line.
 EditorConfig editorConfig(const GuiOptions& o) {
   EditorConfig ec;
-  ec.mapPath = o.mapPath;
+  ec.mapPath = lab::resolveDataPath(o.mapPath);
   ec.preset = o.preset;
   ec.uiScale = o.uiScale;
   ec.captureDir = o.captureDir;
@@ -173,6 +174,28 @@ class FramePacer {
   Clock::time_point next_ = Clock::now();
 };
 
+// After an automated run (--frames, --seconds, --screenshot), for scripts: the alerts the window
+// shows and whether the grid world or each live run started (scripts/ci/install.sh opens every
+// preset so).
+void printLiveStatus(EditorApp& app) {
+  for (const std::string& a : app.alerts()) std::printf("alert: %s\n", a.c_str());
+  if (app.grid().active()) {
+    std::printf("grid world: %s\n", app.grid().title().c_str());
+    return;
+  }
+  for (int i = 0; i < app.liveRunCount(); ++i) {
+    const LiveSnapshot& s = app.live(i);
+    if (!s.ready) {
+      std::printf("live run %d: not started%s%s\n", i, s.error.empty() ? "" : ": ",
+                  s.error.c_str());
+      continue;
+    }
+    std::printf("live run %d: ready, %s, %s/%s, %d episodes, %ld actions\n", i,
+                s.running ? "training" : "paused", s.repr.c_str(), s.method.c_str(), s.episodes,
+                s.actions);
+  }
+}
+
 }  // namespace
 
 int runGui(const GuiOptions& o) {
@@ -232,6 +255,7 @@ int runGui(const GuiOptions& o) {
     if (o.screenshot.empty() && (o.frames > 0 || o.seconds > 0.0) && automationDone(frame)) break;
     if (benchmark.frame(*app)) break;
   }
+  if (o.frames > 0 || o.seconds > 0.0 || !o.screenshot.empty()) printLiveStatus(*app);
   app.reset();
   return 0;
 }

@@ -11,13 +11,13 @@
 #include <sstream>
 #include <thread>
 
+#include "app/lab/data_dir.h"
 #include "app/lab/eval_json.h"
 #include "app/lab/sha256.h"
 #include "app/lab/version.h"
 #include "engine/map/atomic_file.h"
 #include "engine/map/map_io.h"
 #include "rl/table_io.h"
-#include "rlpr_paths.h"
 
 namespace fs = std::filesystem;
 
@@ -234,12 +234,12 @@ bool writeRunFolder(const std::string& dir, const Session& session, const TrainR
 }
 
 bool loadConfigMap(const std::string& path, engine::Map& map, std::string& error) {
-  std::string p = path;
-  if (!fs::exists(p) && fs::path(p).is_relative() &&
-      fs::exists(fs::path(RLPR_SOURCE_DIR) / p))
-    p = (fs::path(RLPR_SOURCE_DIR) / p).string();
+  const std::string p = resolveDataPath(path);
   auto m = engine::loadMap(p, error);
-  if (!m) return false;
+  if (!m) {
+    error += dataPathNote(p);
+    return false;
+  }
   map = std::move(*m);
   return true;
 }

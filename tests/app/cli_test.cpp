@@ -275,4 +275,42 @@ TEST_F(Cli, SeveralRunsWriteMeanAndSpread) {
   EXPECT_EQ(std::count(s.begin(), s.end(), '\n'), 4);
 }
 
+// The build tree's binary finds the shipped data through the file rlpr-lab-data next to it, from
+// any working folder (README.md "Install"); a file of the working folder wins over a shipped one.
+TEST_F(Cli, ShippedNamesResolveFromAnyFolder) {
+  CmdResult r = run("map validate maps/office.json", "", dir_.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("maps/office.json: ok"), std::string::npos) << r.out;
+  r = run("experiment run claim2 --quick --dry-run --out " + (dir_ / "claim2").string(), "",
+          dir_.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find(" cells (0 done"), std::string::npos) << r.out;
+  fs::create_directories(dir_ / "maps");
+  std::ofstream(dir_ / "maps" / "office.json") << "{\"format\": \"rlpr-map\", \"version\": 1}\n";
+  r = run("map validate maps/office.json", "", dir_.string());
+  EXPECT_NE(r.code, 0) << r.out;
+  r = run("map validate maps/no-such-map.json", "", dir_.string());
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.out.find("not in the working folder, nor in the data folder"), std::string::npos)
+      << r.out;
+}
+
+// RLPR_DATA_DIR wins over the build tree; one that is no folder is an error naming it.
+TEST_F(Cli, RlprDataDirIsUsedAndAMissingOneIsAnError) {
+  fs::create_directories(dir_ / "data" / "maps");
+  fs::copy_file(fs::path(RLPR_SOURCE_DIR) / "maps" / "grid6x6.json",
+                dir_ / "data" / "maps" / "mine.json");
+  CmdResult r = run("map validate maps/mine.json", "RLPR_DATA_DIR=" + (dir_ / "data").string(),
+                    dir_.string());
+  EXPECT_EQ(r.code, 0) << r.out;
+  r = run("map validate maps/office.json", "RLPR_DATA_DIR=" + (dir_ / "data").string(),
+          dir_.string());
+  EXPECT_NE(r.code, 0) << r.out;
+  const std::string missing = (dir_ / "nowhere").string();
+  r = run("map validate maps/office.json", "RLPR_DATA_DIR=" + missing, dir_.string());
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("RLPR_DATA_DIR='" + missing + "': no such folder"), std::string::npos)
+      << r.out;
+}
+
 }  // namespace

@@ -13,10 +13,10 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "app/lab/data_dir.h"
 #include "app/lab/experiment/run_cell.h"
 #include "app/lab/version.h"
 #include "engine/map/atomic_file.h"
-#include "rlpr_paths.h"
 
 namespace fs = std::filesystem;
 
@@ -117,10 +117,7 @@ std::set<std::pair<std::string, std::string>> identity(const ordered_json& exper
 
 }  // namespace
 
-std::string experimentsFolder() {
-  if (fs::is_directory("experiments")) return "experiments";
-  return (fs::path(RLPR_SOURCE_DIR) / "experiments").string();
-}
+std::string experimentsFolder() { return resolveDataPath("experiments"); }
 
 bool resolveExperimentFiles(const std::string& nameOrFile, std::vector<std::string>& files,
                             std::string& error) {

@@ -27,8 +27,8 @@ struct RunOptions {
   std::string worker;  ///< the rlpr-lab executable workers run (`experiment cell`)
 };
 
-/// The folder of shipped experiments: experiments/ of the working directory, else of the source
-/// tree.
+/// The folder of shipped experiments: experiments/ of the working directory, else of the data
+/// folder (app/lab/data_dir.h).
 std::string experimentsFolder();
 
 /// NAME (a file of experimentsFolder() without .json), `all` (every file there, sorted) or a path
