@@ -6,6 +6,7 @@
 
 #include "app/cli/commands.h"
 #include "app/gui/gui_main.h"
+#include "app/gui/presets.h"
 
 namespace cli {
 
@@ -33,9 +34,10 @@ void addGuiCommand(CLI::App& app) {
           ->capture_default_str()
           ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--train", o->train, "Start live training at once (a grid world preset: play it)");
-  cmd->add_option("--preset", o->preset,
-                  "Classroom preset: robot-step-by-step, le-rlpr-explained, le-rlpr-vs-metric, "
-                  "tstc-vs-plain, q-field");
+  std::string presetNames;
+  for (const gui::Preset& p : gui::presets())
+    presetNames += (presetNames.empty() ? "" : ", ") + p.name;
+  cmd->add_option("--preset", o->preset, "Classroom preset: " + presetNames);
   cmd->add_flag("--lecture", o->lecture,
                 "Lecture mode: large text and high contrast for a projector, the map and one "
                 "panel, keys only (space, →, + −, 1-9, Esc)");
