@@ -4,8 +4,10 @@
 # and its build, then runs the installed program from another folder: `map validate` of the
 # shipped maps and of a map in the working folder, a bad RLPR_DATA_DIR, a short `demo`, the
 # .deb's dependencies and contents, and every GUI preset under Xvfb (each must start its grid
-# world or its live runs, and raise no alert). Budget: 4 minutes wall on 2 cores without ccache
-# (it uses ccache when installed; CCACHE_DISABLE=1 measures a fresh machine).
+# world or its live runs, and raise no alert). Uses ccache when installed (CCACHE_DISABLE=1
+# measures a fresh machine). Cost on 2 cores: with a warm ccache 83 s wall, 31 s CPU; without
+# ccache the build alone is about 1 100 s CPU (some 9 minutes on 2 idle cores), the checks after
+# it about 25 s CPU and 70 s wall (demo, 7 GUI presets of 2 s each under Xvfb).
 # Usage: bash scripts/ci/install.sh
 set -euo pipefail
 start=$SECONDS
