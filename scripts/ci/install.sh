@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
-# Install check: builds the rlpr-lab target alone (Release, warnings as errors, no tests) from a
-# copy of the source tree, installs it to a temporary prefix and packs the .deb, deletes the copy
-# and its build, then runs the installed program from another folder: `map validate` of the
-# shipped maps and of a map in the working folder, a bad RLPR_DATA_DIR, a short `demo`, the
-# .deb's dependencies and contents, and every GUI preset under Xvfb (each must start its grid
-# world or its live runs, and raise no alert). Uses ccache when installed (CCACHE_DISABLE=1
-# measures a fresh machine). Cost on 2 cores: with a warm ccache 83 s wall, 31 s CPU; without
-# ccache the build alone is about 1 100 s CPU (some 9 minutes on 2 idle cores), the checks after
-# it about 25 s CPU and 70 s wall (demo, 7 GUI presets of 2 s each under Xvfb).
+# Install check: installs the rlpr-lab target to a temporary prefix and packs the .deb, then runs
+# the installed program from another folder: `map validate` of the shipped maps and of a map in
+# the working folder, a bad RLPR_DATA_DIR, a short `demo`, the .deb's dependencies and contents,
+# and every GUI preset under Xvfb (each must start its grid world or its live runs, and raise no
+# alert). The installed program must name no path of the tree it was built from.
+# By default it installs from build/ci (the ci preset's tree, which scripts/test.sh has built:
+# Release, warnings as errors), so CI pays only for the checks: about 25 s CPU and 70 s wall
+# (demo, 7 GUI presets of 2 s each under Xvfb) on 2 cores.
+# RLPR_INSTALL_FROM_COPY=1 builds the rlpr-lab target alone from a copy of the source tree
+# instead and deletes the copy and its build before running anything (ccache when installed:
+# with a warm one 83 s wall; without, the build alone is about 1 100 s CPU).
 # Usage: bash scripts/ci/install.sh
 set -euo pipefail
 start=$SECONDS
@@ -17,41 +19,52 @@ trap 'rm -rf "$tmp"' EXIT
 src="$tmp/src"
 prefix="$tmp/prefix"
 elsewhere="$tmp/elsewhere"
+mkdir -p "$elsewhere"
 fail() {
   echo "install check: FAIL: $*" >&2
   exit 1
 }
 say() { echo "install check: $* ($((SECONDS - start)) s)"; }
 
-# The copy: tracked and untracked-but-not-ignored files (what a checkout holds, no build trees).
-mkdir -p "$src" "$elsewhere"
-git -C "$repo" ls-files -z --cached --others --exclude-standard |
-  (cd "$repo" && xargs -0 stat --printf '%n\0' 2>/dev/null) |
-  tar -C "$repo" --null -T - -cf - | tar -C "$src" -xf -
-[ -f "$src/CMakeLists.txt" ] || fail "the source copy has no CMakeLists.txt"
-
-# The build: the ci preset's flags, so ccache (when there) shares objects with build/ci.
-launcher=()
-if command -v ccache >/dev/null; then
-  export CCACHE_BASEDIR="$src"
-  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+if [ "${RLPR_INSTALL_FROM_COPY:-0}" = 1 ]; then
+  # The copy: tracked and untracked-but-not-ignored files (what a checkout holds, no build trees).
+  mkdir -p "$src"
+  git -C "$repo" ls-files -z --cached --others --exclude-standard |
+    (cd "$repo" && xargs -0 stat --printf '%n\0' 2>/dev/null) |
+    tar -C "$repo" --null -T - -cf - | tar -C "$src" -xf -
+  [ -f "$src/CMakeLists.txt" ] || fail "the source copy has no CMakeLists.txt"
+  # The build: the ci preset's flags, so ccache (when there) shares objects with build/ci.
+  launcher=()
+  if command -v ccache >/dev/null; then
+    export CCACHE_BASEDIR="$src"
+    launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+  fi
+  (cd "$src" && cmake --preset ci -DRLPR_BUILD_TESTS=OFF -DRLPR_BUILD_BENCH=OFF \
+    "${launcher[@]}" >"$tmp/configure.txt") || fail "configure: $(tail -20 "$tmp/configure.txt")"
+  build="$src/build/ci"
+  tree="$src"
+else
+  build="$repo/build/ci"
+  tree="$repo"
+  [ -f "$build/CMakeCache.txt" ] || fail "$build is not configured: run scripts/test.sh (or cmake --preset ci) first"
 fi
-(cd "$src" && cmake --preset ci -DRLPR_BUILD_TESTS=OFF -DRLPR_BUILD_BENCH=OFF \
-  "${launcher[@]}" >"$tmp/configure.txt") || fail "configure: $(tail -20 "$tmp/configure.txt")"
 build_start=$SECONDS
-cmake --build "$src/build/ci" --target rlpr-lab -j "$(nproc)" >"$tmp/build.txt" 2>&1 ||
+cmake --build "$build" --target rlpr-lab -j "$(nproc)" >"$tmp/build.txt" 2>&1 ||
   fail "build: $(tail -40 "$tmp/build.txt")"
 say "built rlpr-lab in $((SECONDS - build_start)) s"
-cmake --install "$src/build/ci" --prefix "$prefix" >/dev/null
-(cd "$src/build/ci" && cpack -G DEB >"$tmp/cpack.txt" 2>&1) || fail "cpack: $(cat "$tmp/cpack.txt")"
-deb="$(ls "$src"/build/ci/rlpr-lab_*.deb)"
+cmake --install "$build" --prefix "$prefix" >/dev/null
+(cd "$build" && cpack -G DEB -B "$tmp/cpack" >"$tmp/cpack.txt" 2>&1) || fail "cpack: $(cat "$tmp/cpack.txt")"
+deb="$(ls "$tmp"/cpack/rlpr-lab_*.deb)"
 mv "$deb" "$tmp/"
 deb="$tmp/$(basename "$deb")"
-rm -rf "$src"
-say "installed to $prefix, packed $(basename "$deb"); source copy and build deleted"
+rm -rf "$tmp/cpack"
+[ "$tree" = "$src" ] && rm -rf "$src"
+say "installed to $prefix, packed $(basename "$deb")"
 
 bin="$prefix/bin/rlpr-lab"
 [ -x "$bin" ] || fail "$bin missing"
+# Its data come from the prefix, never from the tree it was built from.
+if grep -qF "$tree" "$bin"; then fail "$bin names the build's source tree $tree"; fi
 for f in maps/office.json maps/grid6x6.json experiments/claim1.json; do
   [ -f "$prefix/share/rlpr-lab/$f" ] || fail "share/rlpr-lab/$f not installed"
 done
