@@ -36,6 +36,10 @@ bool parseMethod(const std::string& name, Method& out) {
     out = Method::kPlain;
   else if (name == "tiles")
     out = Method::kTiles;
+  else if (name == "acmac")
+    out = Method::kAcmac;
+  else if (name == "grid")
+    out = Method::kGrid;
   else
     return false;
   return true;
@@ -57,7 +61,8 @@ std::string validateAgentConfig(const AgentConfig& c, const Schema& schema, int 
   Method m{};
   LearnerKind k{};
   if (!parseMethod(c.method, m))
-    return "agent.method: unknown method '" + c.method + "' (expected tstc, plain or tiles)";
+    return "agent.method: unknown method '" + c.method +
+           "' (expected tstc, plain, tiles, acmac or grid)";
   if (!parseLearner(c.learner, k))
     return "agent.learner: unknown learner '" + c.learner +
            "' (expected q-lambda, q or sarsa-lambda)";
@@ -78,10 +83,10 @@ std::string validateAgentConfig(const AgentConfig& c, const Schema& schema, int 
     return e;
   if (m == Method::kTstc && schema.structureDims.empty())
     return "agent.method: tstc needs a schema with structure dimensions";
-  if (m == Method::kTiles) {
+  if (metricMethod(m)) {
     const TileConfig& t = c.tiles;
     if (schema.continuousNames.empty() || schema.continuousNames.size() > kMaxContinuous)
-      return "agent.method: tiles needs 1.." + std::to_string(kMaxContinuous) +
+      return "agent.method: " + c.method + " needs 1.." + std::to_string(kMaxContinuous) +
              " continuous dimensions in the schema";
     if (t.numTilings < 1 || t.numTilings > kMaxActiveFeatures)
       return "agent.tiles.numTilings: not in 1.." + std::to_string(kMaxActiveFeatures);
@@ -105,7 +110,8 @@ Agent::Agent(const Schema& schema, int numActions, const AgentConfig& config)
          {methodOf(config) == Method::kTiles ? config.q0 / config.tiles.numTilings : config.q0,
           0.0}),
       learner_(learnerOf(config),
-               LearnerParams{config.alpha, config.gamma, config.lambda, config.traceCutoff}),
+               LearnerParams{config.alpha, config.gamma, config.lambda, config.traceCutoff,
+                             methodOf(config) == Method::kAcmac}),
       encoder_(methodOf(config), schema, config.tiles),
       epsilon_(config.epsilon) {
   assert(validateAgentConfig(config, schema, numActions).empty());
@@ -169,15 +175,15 @@ void Agent::resetTaskPart() {
 }
 
 bool Agent::seedStructure(const Observation& structure, const double* values) {
-  if (method() == Method::kTiles) return false;
+  if (metricMethod(method())) return false;
   double* w = q_.row(encoder_.structureRow(structure, q_));
   for (int a = 0; a < numActions_; ++a) w[a] = values[a];
   return true;
 }
 
 bool Agent::setQValues(const Observation& o, const double* values, uint64_t visits) {
-  if (method() == Method::kTiles) return false;
-  const uint32_t f = encoder_.restoreExact(o, visits, q_);
+  if (hashedTiles(method())) return false;
+  const uint32_t f = encoder_.restoreExact(encoder_.keyOf(o), visits, q_);
   FeatureVec features;
   encoder_.lookup(o, q_, features);
   double current[kMaxActions];

@@ -1,4 +1,5 @@
-// The learning agent the training session drives: an encoder (plain / TSTC / tiles), a linear Q
+// The learning agent the training session drives: an encoder (plain / TSTC / tiles / A-CMAC /
+// grid), a linear Q
 // over its features, a TD learner (Q(lambda), Q, SARSA(lambda)) and an epsilon-greedy policy
 // with a schedule. Book ch. 2 and §5.3; docs/method.md.
 #pragma once
@@ -20,7 +21,7 @@ namespace rl {
 
 /// Everything that defines an agent (defaults of docs/method.md).
 struct AgentConfig {
-  std::string method = "tstc";       ///< tstc | plain | tiles
+  std::string method = "tstc";       ///< tstc | plain | tiles | acmac | grid
   std::string learner = "q-lambda";  ///< q-lambda | q | sarsa-lambda
   double alpha = 0.1;                ///< step size, (0, 1]
   double gamma = 0.98;               ///< discount, [0, 1]
@@ -29,7 +30,7 @@ struct AgentConfig {
   double q0 = 0.0;                   ///< initial Q value of unseen observations
   double traceCutoff = 0.01;         ///< eligibility traces below this are dropped
   EpsilonSchedule epsilonSchedule;   ///< how epsilon changes over episodes
-  TileConfig tiles;                  ///< tile coding (method tiles)
+  TileConfig tiles;                  ///< tile coding (tiles, acmac); cell sizes (grid)
 };
 
 /// Empty if config is usable with schema and numActions, else a message naming the field.
@@ -66,21 +67,23 @@ class Agent {
   /// Finished episodes (drives the epsilon schedule).
   int episodes() const { return episodes_; }
   /// TSTC ad hoc transfer (book 5.3.4): keep theta_S, reset theta_F and forget the exact
-  /// observations. plain and tiles have no structure part: their whole table is reset (plain
-  /// keeps seeded structure values). Call between episodes.
+  /// observations. plain and the metric methods have no structure part: their whole table is
+  /// reset (plain keeps seeded structure values). Call between episodes.
   void resetTaskPart();
   /// Seeds structure knowledge for descriptor `structure` (ssd-projected, n = |ssd|):
   /// tstc sets theta_S[structure] = values; plain makes every later new exact observation with
-  /// that descriptor start at q0 + values. Returns false for tiles (no structure).
+  /// that descriptor start at q0 + values. Returns false for tiles, acmac, grid (no structure).
   bool seedStructure(const Observation& structure, const double* values);
 
   /// Sets Q(o, .) = values for exact observation o, inserting it if new, and its visit count,
-  /// by adjusting theta_F (tstc keeps theta_S). False for tiles. For tests, editors, imports.
+  /// by adjusting theta_F (tstc keeps theta_S); grid: o's cell. False for tiles and acmac.
+  /// For tests, editors, imports.
   bool setQValues(const Observation& o, const double* values, uint64_t visits);
 
-  /// Number of stored exact observations (0 for tiles); ids 0..learnedCount()-1.
+  /// Number of stored exact observations (grid: cells; 0 for tiles, acmac); ids
+  /// 0..learnedCount()-1.
   size_t learnedCount() const { return encoder_.exact().size(); }
-  /// The exact observation with id i.
+  /// The exact observation with id i (grid: the cell, gridCell).
   const Observation& learnedObservation(size_t i) const { return encoder_.exact().at(i); }
   /// Q values of exact observation i into out[0..numActions).
   void learnedQValues(size_t i, double* out) const;
@@ -116,7 +119,7 @@ class Agent {
   double epsilon_ = 0.0;
 };
 
-/// Parses a method name (tstc | plain | tiles); false if unknown.
+/// Parses a method name (tstc | plain | tiles | acmac | grid); false if unknown.
 bool parseMethod(const std::string& name, Method& out);
 /// Parses a learner name (q-lambda | q | sarsa-lambda); false if unknown.
 bool parseLearner(const std::string& name, LearnerKind& out);

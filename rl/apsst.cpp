@@ -81,7 +81,7 @@ ApsstResult computeApsst(const Agent& agent, uint64_t minVisits) {
 }
 
 bool initFromStructure(Agent& agent, const ApsstResult& result, const ApsstConfig& config) {
-  if (agent.method() == Method::kTiles || agent.schema().structureDims != result.structureDims ||
+  if (metricMethod(agent.method()) || agent.schema().structureDims != result.structureDims ||
       agent.numActions() != result.numActions)
     return false;
   double v[kMaxActions];

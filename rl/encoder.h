@@ -2,7 +2,9 @@
 // observations. plain = one feature, the exact observation's dense id (block 0); tstc (book
 // 5.3) = that plus the id of its structure descriptor ssd(omega) (block 1), so
 // Q(omega, a) = theta_F[omega, a] + theta_S[ssd(omega), a]; tiles = hashed tile coding of the
-// continuous part (block 0, fixed size). plain and tstc ignore the continuous part.
+// continuous part (block 0, fixed size); acmac = the same tiles, Q their mean (averager CMAC);
+// grid = one dense row per cell of an (x, y, theta) grid, no generalisation. plain and tstc
+// ignore the continuous part.
 #pragma once
 
 #include <cstddef>
@@ -18,7 +20,17 @@
 namespace rl {
 
 /// The value-function representation of an agent.
-enum class Method { kPlain, kTstc, kTiles };
+enum class Method { kPlain, kTstc, kTiles, kAcmac, kGrid };
+
+/// True for the hashed tile codings of the continuous part (tiles, acmac).
+inline bool hashedTiles(Method m) { return m == Method::kTiles || m == Method::kAcmac; }
+/// True for the methods on the continuous (x, y, theta) part (tiles, acmac, grid): they have
+/// no structure space and store no observations of the discrete observers.
+inline bool metricMethod(Method m) { return hashedTiles(m) || m == Method::kGrid; }
+
+/// The grid cell of a continuous point as a discrete observation: v[i] = floor(c[i] / width_i)
+/// (wrapped dims reduced to [0, period) first), clamped to the int16 range; n = nc, nc = 0.
+Observation gridCell(const TileConfig& cells, const Observation& o);
 
 /// Maps observations to features and keeps the observations seen and their visit counts.
 /// Block 1 holds structure rows: learned theta_S for tstc; for plain, seeded structure values
@@ -31,6 +43,8 @@ class Encoder {
   Method method() const { return method_; }
   /// Sizes q's blocks for this method (tiles: the whole hashed table).
   void initTable(LinearQ& q) const;
+  /// The key o is stored under: its grid cell (grid), else o itself.
+  Observation keyOf(const Observation& o) const;
   /// Features of o for learning: a new exact observation (or tstc structure) gets a new row.
   void encode(const Observation& o, LinearQ& q, FeatureVec& out);
   /// Features of o without changing anything. Rows not yet in the table are left out and
@@ -39,13 +53,13 @@ class Encoder {
   /// Counts a visit of the observation whose learning features are f.
   void countVisit(const FeatureVec& f);
 
-  /// True iff o's exact observation (tiles: every tile of o) has been visited.
+  /// True iff o's exact observation (grid: cell; tiles: every tile of o) has been visited.
   bool known(const Observation& o) const;
   /// Visits of o's exact observation (tiles: the fewest visits among o's tiles).
   uint64_t visits(const Observation& o) const;
   /// Distinct exact observations seen (tiles: distinct tiles touched).
   size_t distinct() const;
-  /// The exact observations (plain, tstc; empty for tiles).
+  /// The exact observations (plain, tstc; grid: the cells; empty for tiles, acmac).
   const ObsIndex& exact() const { return exact_; }
   /// Visits of exact observation i (tiles: of tile row i).
   uint64_t visitsAt(size_t i) const { return visits_[i]; }
@@ -58,12 +72,16 @@ class Encoder {
   uint32_t structureRow(const Observation& s, LinearQ& q);
   /// Forgets every exact observation and resets block 0 (TSTC ad hoc transfer).
   void resetExact(LinearQ& q);
-  /// Restores an exact observation with its visits (table files); returns its feature id.
-  uint32_t restoreExact(const Observation& o, uint64_t visits, LinearQ& q);
+  /// Restores an exact observation, given as its key (keyOf), with its visits (table files);
+  /// returns its feature id.
+  uint32_t restoreExact(const Observation& key, uint64_t visits, LinearQ& q);
   /// Restores the visit count of tile row i (table files).
   void restoreTileVisits(size_t i, uint64_t visits);
 
  private:
+  // Features of the exact observation `key` (plain, tstc, grid), adding its rows if new.
+  void encodeExact(const Observation& key, LinearQ& q, FeatureVec& out);
+
   Method method_;
   std::vector<int> ssd_;
   TileConfig tiles_;

@@ -1,5 +1,6 @@
 // Sparse binary features: every value function in rl/ is linear over a few active features,
-// Q(s, a) = bias + sum_i theta[f_i(s)][a] (Sutton & Barto 1998, sec. 8.3).
+// Q(s, a) = bias + scale * sum_i theta[f_i(s)][a] (Sutton & Barto 1998, sec. 8.3); scale is 1
+// except for the averager CMAC (A-CMAC), whose value is the mean of its active tiles.
 #pragma once
 
 #include <array>
@@ -31,6 +32,8 @@ struct FeatureVec {
   int count = 0;                                  ///< number of valid entries in id
   /// Added to every Q value: initial weights of features not (yet) in the table (lookups only).
   double bias = 0.0;
+  /// Factor on the sum of the weights: 1, or 1 / count for the averager CMAC (mean of tiles).
+  double scale = 1.0;
 
   /// Appends a feature id (count must stay below kMaxActiveFeatures).
   void push(uint32_t f) { id[static_cast<size_t>(count++)] = f; }

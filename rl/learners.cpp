@@ -69,7 +69,8 @@ double Learner::update(LinearQ& q, const FeatureVec& s, int a, double r, const d
                        int nextAction, int duration) {
   assert(duration >= 1);
   const double gamma = duration == 1 ? params_.gamma : std::pow(params_.gamma, duration);
-  if (kind_ == LearnerKind::kQ) return qLearningUpdate(q, s, a, r, nextQ, params_.alpha, gamma);
+  if (kind_ == LearnerKind::kQ)
+    return qLearningUpdate(q, s, a, r, nextQ, params_.alpha, gamma, params_.averager);
   assert(s.count > 0);
   const int n = q.numActions();
   // Target: r + gamma max_b Q(s', b) (Watkins) or r + gamma Q(s', a') (SARSA); r if terminal.
@@ -84,10 +85,21 @@ double Learner::update(LinearQ& q, const FeatureVec& s, int a, double r, const d
       keepTraces = nextQ[nextAction] == best;  // Watkins: cut after an exploratory action
     }
   }
-  const double delta = target - q.value(s, a);
+  const double value = q.value(s, a);
+  const double delta = target - value;
+  // A-CMAC: target - w_i = delta + (Q - w_i); the traces carry alpha * e * delta (e = 1 on s),
+  // and s's own tiles also get alpha (Q - w_i), read before any weight changes.
+  std::array<double, kMaxActiveFeatures> pull{};
+  if (params_.averager)
+    for (int k = 0; k < s.count; ++k)
+      pull[static_cast<size_t>(k)] =
+          params_.alpha * (value - q.row(s.id[static_cast<size_t>(k)])[a]);
   traces_.replace(s, a);
-  const double step = params_.alpha / s.count * delta;
+  const double step = (params_.averager ? params_.alpha : params_.alpha / s.count) * delta;
   for (const TraceList::Entry& en : traces_.entries()) q.row(en.feature)[en.action] += step * en.e;
+  if (params_.averager)
+    for (int k = 0; k < s.count; ++k)
+      q.row(s.id[static_cast<size_t>(k)])[a] += pull[static_cast<size_t>(k)];
   if (keepTraces) {
     traces_.decay(gamma * params_.lambda, params_.traceCutoff);
   } else {
@@ -97,11 +109,18 @@ double Learner::update(LinearQ& q, const FeatureVec& s, int a, double r, const d
 }
 
 double qLearningUpdate(LinearQ& q, const FeatureVec& s, int a, double r, const double* nextQ,
-                       double alpha, double gamma) {
+                       double alpha, double gamma, bool averager) {
   assert(s.count > 0);
   double target = r;
   if (nextQ) target += gamma * *std::max_element(nextQ, nextQ + q.numActions());
   const double delta = target - q.value(s, a);
+  if (averager) {
+    for (int k = 0; k < s.count; ++k) {
+      double& w = q.row(s.id[static_cast<size_t>(k)])[a];
+      w += alpha * (target - w);
+    }
+    return delta;
+  }
   const double step = alpha / s.count * delta;
   for (int k = 0; k < s.count; ++k) q.row(s.id[static_cast<size_t>(k)])[a] += step;
   return delta;

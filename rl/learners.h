@@ -2,7 +2,10 @@
 // replacing traces (sec. 7.6, 7.8, 8.4), one-step Q-learning (sec. 6.5), SARSA(lambda)
 // (sec. 7.5) and TD(0) state values (sec. 6.1). Step size per feature is alpha divided by the
 // number of active features of the updated state (the tile-coding convention), so one update
-// moves Q(s, a) by alpha * delta whatever the number of features.
+// moves Q(s, a) by alpha * delta whatever the number of features. The averager CMAC (A-CMAC;
+// Timmer & Riedmiller 2007) instead moves each active tile of s towards the target,
+// w_i += alpha (target - w_i), and Q is the mean of the tiles (FeatureVec::scale = 1 / count);
+// see LearnerParams::averager.
 #pragma once
 
 #include <array>
@@ -24,6 +27,9 @@ struct LearnerParams {
   double gamma = 0.98;        ///< discount, [0, 1]
   double lambda = 0.9;        ///< trace decay, [0, 1]
   double traceCutoff = 0.01;  ///< traces below this are dropped
+  /// A-CMAC: each active tile of s moves towards the target by alpha (Q is their mean), and
+  /// traced earlier features by alpha * e * delta; false: the shared step alpha / count.
+  bool averager = false;
 };
 
 /// Sparse replacing eligibility traces over (feature, action). Replacing clears the other
@@ -83,9 +89,9 @@ class Learner {
 };
 
 /// One-step Q-learning: Q(s,a) += alpha (r + gamma max_b Q(s',b) - Q(s,a)); nextQ nullptr if
-/// terminal. Returns delta.
+/// terminal. averager: each active weight moves by alpha (target - w) instead. Returns delta.
 double qLearningUpdate(LinearQ& q, const FeatureVec& s, int a, double r, const double* nextQ,
-                       double alpha, double gamma);
+                       double alpha, double gamma, bool averager = false);
 
 /// TD(0) state values in column 0 of v: V(s) += alpha (r + gamma V(s') - V(s)); next nullptr if
 /// terminal. Returns delta.

@@ -20,11 +20,12 @@ void LinearQ::resetBlock(int block, size_t rows) {
 }
 
 void LinearQ::values(const FeatureVec& s, double* out) const {
-  for (int a = 0; a < numActions_; ++a) out[a] = s.bias;
+  for (int a = 0; a < numActions_; ++a) out[a] = 0.0;
   for (int i = 0; i < s.count; ++i) {
     const double* r = row(s.id[static_cast<size_t>(i)]);
     for (int a = 0; a < numActions_; ++a) out[a] += r[a];
   }
+  for (int a = 0; a < numActions_; ++a) out[a] = s.bias + s.scale * out[a];
 }
 
 }  // namespace rl

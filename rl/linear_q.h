@@ -12,7 +12,7 @@
 
 namespace rl {
 
-/// Q(s, a) = bias + sum over active features f of theta[f][a]; rows grow on demand.
+/// Q(s, a) = bias + scale * sum over active features f of theta[f][a]; rows grow on demand.
 class LinearQ {
  public:
   /// numActions in 1..kMaxActions; init[b] is the initial weight of new rows in block b.
@@ -39,9 +39,9 @@ class LinearQ {
   }
   /// Q(s, a) for the features of s.
   double value(const FeatureVec& s, int a) const {
-    double q = s.bias;
+    double q = 0.0;
     for (int i = 0; i < s.count; ++i) q += row(s.id[static_cast<size_t>(i)])[a];
-    return q;
+    return s.bias + s.scale * q;
   }
   /// Q(s, .) into out[0..numActions).
   void values(const FeatureVec& s, double* out) const;

@@ -179,12 +179,15 @@ bool readTables(ByteReader& r, Agent& agent) {
   for (uint64_t i = 0; i < structures && r.error.empty(); ++i)
     r.row(q.row(featureId(1, static_cast<uint32_t>(i))), na, "structure weights");
   const uint64_t exact = r.count("exact observations", 12 + rowBytes);
-  const auto dims = static_cast<int>(agent.schema().names.size());
+  // Grid keys are cells: one dimension per continuous one.
+  const bool grid = agent.method() == Method::kGrid;
+  const auto dims = static_cast<int>(grid ? agent.schema().continuousNames.size()
+                                          : agent.schema().names.size());
   for (uint64_t i = 0; i < exact && r.error.empty(); ++i) {
     const Observation o = r.obs("observation");
     const uint64_t visits = r.u64("visit count");
     if (!r.error.empty()) break;
-    if (o.n != dims || agent.method() == Method::kTiles)
+    if (o.n != dims || hashedTiles(agent.method()))
       return r.fail("observation of wrong length");
     if (featureRow(enc.restoreExact(o, visits, q)) != i) return r.fail("duplicate observation");
   }
@@ -195,7 +198,7 @@ bool readTables(ByteReader& r, Agent& agent) {
     const uint32_t row = r.u32("tile row");
     const uint64_t visits = r.u64("tile visits");
     if (!r.error.empty()) break;
-    if (agent.method() != Method::kTiles || row >= q.rows(0))
+    if (!hashedTiles(agent.method()) || row >= q.rows(0))
       return r.fail("tile row out of range");
     enc.restoreTileVisits(row, visits);
     r.row(q.row(featureId(0, row)), na, "tile weights");
@@ -232,8 +235,8 @@ std::string serializeAgent(const Agent& agent, const std::string& version) {
   for (size_t i = 0; i < enc.exact().size(); ++i)
     w.row(q.row(featureId(0, static_cast<uint32_t>(i))), na);
   // Tiles: only touched rows (untouched rows still hold the initial weight).
-  const size_t tileRows = agent.method() == Method::kTiles ? q.rows(0) : 0;
-  w.u64(agent.method() == Method::kTiles ? enc.distinct() : 0);
+  const size_t tileRows = hashedTiles(agent.method()) ? q.rows(0) : 0;
+  w.u64(hashedTiles(agent.method()) ? enc.distinct() : 0);
   for (size_t i = 0; i < tileRows; ++i) {
     if (enc.visitsAt(i) == 0) continue;
     w.u32(static_cast<uint32_t>(i));
@@ -365,9 +368,12 @@ void appendValues(std::string& s, const double* q, int n, uint64_t visits) {
 bool exportAgentCsv(const Agent& agent, const std::string& path, std::string& error) {
   const int na = agent.numActions();
   std::string s;
-  const bool tiles = agent.method() == Method::kTiles;
+  const bool tiles = hashedTiles(agent.method());
   if (tiles) {
     s = "tile";
+  } else if (agent.method() == Method::kGrid) {
+    for (size_t i = 0; i < agent.schema().continuousNames.size(); ++i)
+      s += (i ? "," : "") + agent.schema().continuousNames[i] + "_cell";
   } else {
     for (size_t i = 0; i < agent.schema().names.size(); ++i) {
       if (i) s += ',';

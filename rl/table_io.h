@@ -42,8 +42,10 @@ std::unique_ptr<Agent> parseAgent(const std::string& bytes, const std::string& s
 std::string schemaDifference(const Schema& a, const Schema& expected);
 
 /// Writes a readable CSV atomically: one row per exact observation (its dimension values,
-/// q_<a> per action, visits, greedy = lowest maximising action); tiles: one row per touched
-/// tile ("tile", q_<a>, visits, greedy). False with `error` on failure.
+/// q_<a> per action, visits, greedy = lowest maximising action); tiles, acmac: one row per
+/// touched tile ("tile", q_<a>, visits, greedy); grid: one row per visited cell (x_cell,
+/// y_cell, theta_cell = floor of value / cell size, then q_<a>, visits, greedy). False with
+/// `error` on failure.
 bool exportAgentCsv(const Agent& agent, const std::string& path, std::string& error);
 
 /// Writes `bytes` to `path` via a temp file in the same folder and a rename.

@@ -22,8 +22,9 @@ void runAnalyze(const std::string& runDir, bool json, int top, const rl::SitsaCo
   lab::LoadedRun run;
   std::string error;
   if (!lab::loadRunFolder(runDir, run, error)) fail(error);
-  if (run.agent->method() == rl::Method::kTiles)
-    fail(runDir + ": method tiles stores no observations; APSST needs plain or tstc");
+  if (rl::metricMethod(run.agent->method()))
+    fail(runDir + ": method " + run.config.agent.method +
+         " learns on (x, y, θ), which has no structure space; APSST needs plain or tstc");
   lab::RunAnalysis a = lab::analyzeAgent(*run.agent, sitsa);
   if (json) {
     std::printf("%s", lab::analysisJson(a, run.agent->schema(), sitsa).c_str());

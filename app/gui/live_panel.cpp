@@ -14,7 +14,7 @@ namespace gui {
 
 namespace {
 
-const char* kMethods[] = {"auto", "tstc", "plain", "tiles"};
+const char* kMethods[] = {"auto", "tstc", "plain", "tiles", "acmac", "grid"};
 
 // A combo over `items`; true if the choice changed.
 bool comboOf(const char* label, std::string& value, const std::vector<std::string>& items) {

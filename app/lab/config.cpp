@@ -36,7 +36,7 @@ void enumChoice(ConfigVisitor& v, const char* name, E& value,
 void visitConfig(TrainConfig& c, ConfigVisitor& v) {
   v.choice("map", c.map, {});  // any path: checked when loaded
   v.choice("repr", c.repr, rl::observerNames());
-  v.choice("method", c.method, {"auto", "tstc", "plain", "tiles"});
+  v.choice("method", c.method, {"auto", "tstc", "plain", "tiles", "acmac", "grid"});
   v.seed("seed", c.seed);
   v.integer("episodes", c.episodes, 0, 100000000);
   v.section("eval", [&] {
@@ -142,12 +142,14 @@ bool resolveConfig(TrainConfig& c, std::string& error) {
   bool hasStructure = c.repr == "le-rlpr" || c.repr == "point-landmarks";
   std::string method = c.method;
   if (method == "auto") method = metric ? "tiles" : (hasStructure ? "tstc" : "plain");
-  if (metric && method != "tiles") {
-    error = "method " + method + " does not fit repr metric (continuous x, y, θ): use tiles";
+  const bool metricMethod = method == "tiles" || method == "acmac" || method == "grid";
+  if (metric && !metricMethod) {
+    error = "method " + method +
+            " does not fit repr metric (continuous x, y, θ): use tiles, acmac or grid";
     return false;
   }
-  if (!metric && method == "tiles") {
-    error = "method tiles needs the continuous repr metric, not " + c.repr;
+  if (!metric && metricMethod) {
+    error = "method " + method + " needs the continuous repr metric, not " + c.repr;
     return false;
   }
   if (method == "tstc" && !hasStructure) {

@@ -39,7 +39,8 @@ struct ExtendedActionConfig {
 struct TrainConfig {
   std::string map = "maps/office.json";  ///< map file (recorded as given)
   std::string repr = "le-rlpr";          ///< observer: le-rlpr, rlpr, task-space, point-landmarks, metric
-  std::string method = "auto";           ///< auto (tstc for le-RLPR, tiles for metric), tstc, plain, tiles
+  /// auto (tstc for le-RLPR, tiles for metric), tstc, plain; on metric: tiles, acmac, grid
+  std::string method = "auto";
   uint64_t seed = 1;                     ///< seed of the run's generator
   int episodes = 20000;                  ///< training episodes
   EvalConfig eval;

@@ -113,6 +113,14 @@ std::string transferIncompatibility(const TrainConfig& source, const engine::Map
 
 namespace {
 
+// config.json records the method as asked for ("auto" too): the one it resolved to.
+std::string resolvedMethod(const TrainConfig& config) {
+  TrainConfig resolved = config;
+  std::string ignored;
+  resolveConfig(resolved, ignored);
+  return resolved.agent.method;
+}
+
 // The success level whose first crossing transfer.json reports.
 constexpr double kReportLevel = 0.8;
 
@@ -130,8 +138,9 @@ bool runTransfer(LoadedRun& source, const engine::Map& sourceMap, const TrainCon
     error = "transfer method " + options.method + " is unknown (apsst or tstc)";
     return false;
   }
-  if (options.method == "apsst" && source.agent->method() == rl::Method::kTiles) {
-    error = "cannot transfer with apsst: the source run learned with tiles (no observations)";
+  if (options.method == "apsst" && rl::metricMethod(source.agent->method())) {
+    error = "cannot transfer with apsst: the source run learned on (x, y, θ) with " +
+            resolvedMethod(source.config) + " (no structure space)";
     return false;
   }
   auto transfer = Session::create(targetMap, target, error);
@@ -196,12 +205,8 @@ PolicyFn structurePolicy(rl::ApsstResult apsst, const rl::ApsstConfig& config) {
 
 bool adoptStructureKnowledge(Session& target, LoadedRun& source, std::string& error) {
   if (source.agent->method() != rl::Method::kTstc) {
-    // config.json records the method as asked for ("auto" too): name the one it resolved to.
-    TrainConfig resolved = source.config;
-    std::string ignored;
-    resolveConfig(resolved, ignored);
     error = "cannot transfer with tstc: the source run learned with method " +
-            resolved.agent.method + ", which has no structure part";
+            resolvedMethod(source.config) + ", which has no structure part";
     return false;
   }
   source.agent->resetTaskPart();
@@ -218,8 +223,9 @@ bool loadReuseSource(const std::string& dir, const Session& target, LoadedRun& s
     error = "cannot reuse " + dir + ": " + diff;
     return false;
   }
-  if (source.agent->method() == rl::Method::kTiles) {
-    error = "cannot reuse " + dir + ": it learned with tiles (no observations)";
+  if (rl::metricMethod(source.agent->method())) {
+    error = "cannot reuse " + dir + ": it learned on (x, y, θ) with " +
+            resolvedMethod(source.config) + " (no structure space)";
     return false;
   }
   return true;

@@ -48,7 +48,8 @@ PolicyFn structurePolicy(rl::ApsstResult apsst, const rl::ApsstConfig& config = 
 bool adoptStructureKnowledge(Session& target, LoadedRun& source, std::string& error);
 
 /// Loads the run folder `dir` for reuse in `target`: false with a message if it does not load,
-/// cannot act in the target (transferIncompatibility) or learned with tiles (no observations).
+/// cannot act in the target (transferIncompatibility) or learned on (x, y, θ) (tiles, acmac or
+/// grid: no observations).
 bool loadReuseSource(const std::string& dir, const Session& target, LoadedRun& source,
                      std::string& error);
 

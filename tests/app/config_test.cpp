@@ -132,6 +132,20 @@ TEST(Config, ResolveChoosesMethodAndRejectsMismatches) {
   EXPECT_NE(error.find("use --method plain"), std::string::npos);
   c.method = "plain";
   EXPECT_TRUE(lab::resolveConfig(c, error));
+  // The metric baselines: tiles, acmac and grid on metric only.
+  c.method = "grid";
+  EXPECT_FALSE(lab::resolveConfig(c, error));
+  EXPECT_EQ(error, "method grid needs the continuous repr metric, not task-space");
+  c.repr = "metric";
+  for (const char* m : {"tiles", "acmac", "grid"}) {
+    c.method = m;
+    ASSERT_TRUE(lab::resolveConfig(c, error)) << error;
+    EXPECT_EQ(c.agent.method, m);
+  }
+  c.method = "plain";
+  EXPECT_FALSE(lab::resolveConfig(c, error));
+  EXPECT_EQ(error,
+            "method plain does not fit repr metric (continuous x, y, θ): use tiles, acmac or grid");
 }
 
 TEST(Config, DescribeListsEveryPath) {

@@ -1,6 +1,8 @@
 // Learning tests with fixed seeds: the agent must actually learn (book ch. 7, claims 1-2).
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include "app/lab/session.h"
 #include "app/lab/training.h"
 
@@ -41,6 +43,24 @@ TEST(Learning, SmallRoomIsLearnedQuickly) {
   ASSERT_EQ(r.evals.size(), 4u);
   EXPECT_GE(r.evals.back().successRate, 0.8);
   EXPECT_GT(r.evals.back().successRate, r.evals.front().successRate + 0.3);
+}
+
+// The metric baselines on the small room (same budget as above): hashed tiles, the averager
+// CMAC and the tabular grid all learn it.
+TEST(Learning, MetricBaselinesLearnTheSmallRoom) {
+  for (const std::string method : {"tiles", "acmac", "grid"}) {
+    lab::TrainConfig c;
+    c.repr = "metric";
+    c.method = method;
+    c.episodes = 1500;
+    c.eval.every = 500;
+    c.eval.starts = 50;
+    c.seed = 11;
+    lab::TrainResult r = trainOn("tests/app/data/small_room.json", c);
+    ASSERT_EQ(r.evals.size(), 4u) << method;
+    EXPECT_GE(r.evals.back().successRate, 0.8) << method;
+    EXPECT_GT(r.evals.back().successRate, r.evals.front().successRate + 0.3) << method;
+  }
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <numbers>
 #include <string>
 #include <vector>
 #include "tests/rl/rl_test_util.h"
@@ -22,7 +24,7 @@ TEST(AgentConfig, ValidationNamesTheField) {
   AgentConfig c;
   c.method = "table";
   EXPECT_EQ(validateAgentConfig(c, s, 3),
-            "agent.method: unknown method 'table' (expected tstc, plain or tiles)");
+            "agent.method: unknown method 'table' (expected tstc, plain, tiles, acmac or grid)");
   c = {};
   c.learner = "td";
   EXPECT_EQ(validateAgentConfig(c, s, 3),
@@ -46,6 +48,11 @@ TEST(AgentConfig, ValidationNamesTheField) {
             "agent.method: tiles needs 1..4 continuous dimensions in the schema");
   Schema metric;
   metric.continuousNames = {"x", "y", "theta"};
+  EXPECT_EQ(validateAgentConfig(c, metric, 3), "");
+  c.method = "grid";
+  EXPECT_EQ(validateAgentConfig(c, s, 3),
+            "agent.method: grid needs 1..4 continuous dimensions in the schema");
+  c.method = "acmac";
   EXPECT_EQ(validateAgentConfig(c, metric, 3), "");
   c.tiles.widths[2] = 0.7;
   EXPECT_EQ(validateAgentConfig(c, metric, 3),
@@ -251,12 +258,13 @@ struct Corridor {
 };
 
 TEST(Learning, QLambdaLearnsTheCorridorFromAFixedSeed) {
-  for (const std::string method : {"plain", "tstc", "tiles"}) {
+  for (const std::string method : {"plain", "tstc", "tiles", "acmac", "grid"}) {
     for (const std::string learner : {"q-lambda", "q", "sarsa-lambda"}) {
       AgentConfig c;
       c.method = method;
       c.learner = learner;
-      c.tiles.widths[0] = 1.5;  // neighbouring cells share a third of the tilings
+      // Tilings: neighbouring cells share a third of them; grid: one grid cell per cell.
+      c.tiles.widths[0] = method == "grid" ? 1.0 : 1.5;
       c.tiles.log2Size = 12;
       Agent agent(Corridor::schema(), 2, c);
       std::mt19937_64 rng(2024);
@@ -303,6 +311,94 @@ TEST(Learning, TilesCountTouchedTiles) {
   EXPECT_FALSE(agent.known(Corridor::at(7)));
   EXPECT_EQ(agent.learnedCount(), 0u);
   EXPECT_FALSE(agent.seedStructure(obs({1}), nullptr));
+}
+
+// A metric observation (x, y, theta) for the grid and A-CMAC tests.
+Observation pose(double x, double y, double theta) {
+  Observation o;
+  o.nc = 3;
+  o.c = {x, y, theta, 0.0};
+  return o;
+}
+
+Schema metricSchema() {
+  Schema s;
+  s.continuousNames = {"x", "y", "theta"};
+  return s;
+}
+
+TEST(Grid, CellsOfTheDefaultTileSize) {
+  const TileConfig cells;  // 0.5 m x 0.5 m x 30 degrees, theta wraps at 2 pi
+  const double deg = std::numbers::pi / 180.0;
+  Observation c = gridCell(cells, pose(1.26, 0.49, 31.0 * deg));
+  EXPECT_EQ(c.n, 3);
+  EXPECT_EQ(c.nc, 0);
+  EXPECT_EQ(c.v[0], 2);
+  EXPECT_EQ(c.v[1], 0);
+  EXPECT_EQ(c.v[2], 1);
+  c = gridCell(cells, pose(-0.1, 3.0, -1.0 * deg));  // below zero: cell -1; theta wraps to 359
+  EXPECT_EQ(c.v[0], -1);
+  EXPECT_EQ(c.v[1], 6);
+  EXPECT_EQ(c.v[2], 11);
+  EXPECT_EQ(gridCell(cells, pose(0.0, 0.0, 2.0 * std::numbers::pi)).v[2], 0);
+  EXPECT_EQ(gridCell(cells, pose(1e9, 0.0, 0.0)).v[0], 32767);  // clamped to int16
+}
+
+TEST(Grid, OneRowPerCellNoGeneralisation) {
+  AgentConfig c;
+  c.method = "grid";
+  c.alpha = 0.5;
+  c.gamma = 0.9;
+  c.epsilon = 0.0;
+  Agent agent(metricSchema(), 2, c);
+  std::mt19937_64 rng(1);
+  // Two poses in one cell, then a neighbouring cell; terminal reward 10 on the second step.
+  agent.beginEpisode(pose(0.1, 0.1, 0.1), rng);
+  agent.step(0.0, pose(0.4, 0.2, 0.3), false, rng);
+  agent.step(10.0, pose(0.6, 0.1, 0.1), true, rng);
+  agent.endEpisode();
+  EXPECT_EQ(agent.distinctObservations(), 1u);
+  EXPECT_EQ(agent.learnedCount(), 1u);
+  EXPECT_EQ(agent.visits(pose(0.2, 0.2, 0.2)), 2u);
+  EXPECT_FALSE(agent.known(pose(0.6, 0.1, 0.1)));
+  // Both updates hit the one row: the first bootstraps on that row (all 0, delta 0), the second
+  // moves the action taken towards 10 by alpha = 0.5: Q = 5 (the replacing trace dropped the
+  // first action's); the neighbouring cell learned nothing.
+  double q[2];
+  agent.qValues(pose(0.3, 0.3, 0.3), q);
+  EXPECT_DOUBLE_EQ(std::max(q[0], q[1]), 5.0);
+  EXPECT_DOUBLE_EQ(std::min(q[0], q[1]), 0.0);
+  agent.qValues(pose(0.6, 0.1, 0.1), q);
+  EXPECT_DOUBLE_EQ(q[0], 0.0);
+  EXPECT_DOUBLE_EQ(q[1], 0.0);
+  // setQValues addresses the pose's cell.
+  const double v[2] = {1.0, -2.0};
+  EXPECT_TRUE(agent.setQValues(pose(0.9, 0.9, 0.0), v, 3));
+  agent.qValues(pose(0.6, 0.6, 0.2), q);
+  EXPECT_DOUBLE_EQ(q[1], -2.0);
+  EXPECT_EQ(agent.visits(pose(0.6, 0.6, 0.2)), 3u);
+  EXPECT_FALSE(agent.seedStructure(obs({1}), v));
+}
+
+TEST(Acmac, ValueIsTheMeanOfTheTilesAndStartsAtQ0) {
+  AgentConfig c;
+  c.method = "acmac";
+  c.q0 = 4.0;
+  c.alpha = 0.5;
+  c.tiles.log2Size = 12;
+  Agent agent(metricSchema(), 2, c);
+  double q[2];
+  agent.qValues(pose(3.0, 2.0, 1.0), q);
+  EXPECT_DOUBLE_EQ(q[0], 4.0);  // every tile starts at q0, their mean is q0
+  std::mt19937_64 rng(1);
+  const int a = agent.beginEpisode(pose(3.0, 2.0, 1.0), rng);
+  agent.step(10.0, pose(0.0, 0.0, 0.0), true, rng);
+  agent.qValues(pose(3.0, 2.0, 1.0), q);
+  EXPECT_DOUBLE_EQ(q[a], 7.0);  // each tile 4 + 0.5 (10 - 4)
+  EXPECT_DOUBLE_EQ(q[1 - a], 4.0);
+  EXPECT_EQ(agent.distinctObservations(), 10u);
+  EXPECT_EQ(agent.learnedCount(), 0u);
+  EXPECT_FALSE(agent.setQValues(pose(1.0, 1.0, 1.0), q, 1));
 }
 
 }  // namespace

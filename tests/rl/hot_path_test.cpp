@@ -55,7 +55,7 @@ TEST(HotPath, CounterSeesAllocations) {
 
 TEST(HotPath, AgentStepsDoNotAllocateInSteadyState) {
   const std::vector<Observation> s = stream();
-  for (const char* method : {"plain", "tstc", "tiles"}) {
+  for (const char* method : {"plain", "tstc", "tiles", "acmac", "grid"}) {
     for (const char* learner : {"q-lambda", "q", "sarsa-lambda"}) {
       AgentConfig c;
       c.method = method;

@@ -1,5 +1,6 @@
 // Hand-computed TD updates: one-step Q-learning, TD(0), Watkins Q(lambda) with
-// replacing traces on a 3-state chain (incl. the cut after an exploratory action), SARSA(lambda).
+// replacing traces on a 3-state chain (incl. the cut after an exploratory action), SARSA(lambda),
+// and the averager CMAC (A-CMAC) against the summing tile coding.
 #include "rl/learners.h"
 
 #include <gtest/gtest.h>
@@ -186,6 +187,73 @@ TEST_F(ChainTest, SarsaLambdaFollowsTheChosenAction) {
   learner.update(q, tabular(1), 1, 0.0, n, 0);
   EXPECT_NEAR(q.value(tabular(1), 1), 2.25, 1e-12);
   EXPECT_NEAR(q.value(tabular(0), 0), 2.916, 1e-12);
+}
+
+// Two tiles per state, Q their mean (A-CMAC): s_a = {t0, t1}, s_b = {t1, t2} share tile t1.
+FeatureVec mean(uint32_t first, uint32_t second) {
+  FeatureVec f;
+  f.push(featureId(0, first));
+  f.push(featureId(0, second));
+  f.scale = 0.5;
+  return f;
+}
+
+TEST(Acmac, EachTileMovesTowardsTheTarget) {
+  // alpha 0.5, terminal targets: s_b <- 16, then s_a <- 10.
+  // s_b: w1 = w2 = 0 + 0.5 (16 - 0) = 8, Q(s_b) = 8.
+  // s_a: Q = (0 + 8) / 2 = 4; w0 = 0 + 0.5 (10 - 0) = 5, w1 = 8 + 0.5 (10 - 8) = 9; Q(s_a) = 7,
+  // and Q(s_b) = (9 + 8) / 2 = 8.5 stays between the two targets.
+  for (LearnerKind kind : {LearnerKind::kQ, LearnerKind::kQLambda, LearnerKind::kSarsaLambda}) {
+    LinearQ q = table(3, 2);
+    Learner learner(kind, {0.5, 0.9, 0.8, 0.01, true});
+    EXPECT_DOUBLE_EQ(learner.update(q, mean(1, 2), 0, 16.0, nullptr, 0), 16.0);
+    EXPECT_DOUBLE_EQ(q.value(mean(1, 2), 0), 8.0);
+    learner.beginEpisode();
+    EXPECT_DOUBLE_EQ(learner.update(q, mean(0, 1), 0, 10.0, nullptr, 0), 6.0);
+    EXPECT_DOUBLE_EQ(q.row(featureId(0, 0))[0], 5.0);
+    EXPECT_DOUBLE_EQ(q.row(featureId(0, 1))[0], 9.0);
+    EXPECT_DOUBLE_EQ(q.value(mean(0, 1), 0), 7.0);
+    EXPECT_DOUBLE_EQ(q.value(mean(1, 2), 0), 8.5);
+    EXPECT_DOUBLE_EQ(q.value(mean(1, 2), 1), 0.0);
+  }
+  // The summing tile coding (step alpha / 2 on each tile, Q = sum) reaches the same Q(s_a) = 7
+  // but with w0 = 1.5, w1 = 5.5, w2 = 4, so Q(s_b) = 9.5: outside the targets seen at s_b.
+  LinearQ q = table(3, 2);
+  FeatureVec a = mean(0, 1), b = mean(1, 2);
+  a.scale = b.scale = 1.0;
+  qLearningUpdate(q, b, 0, 16.0, nullptr, 0.5, 0.9);
+  qLearningUpdate(q, a, 0, 10.0, nullptr, 0.5, 0.9);
+  EXPECT_DOUBLE_EQ(q.value(a, 0), 7.0);
+  EXPECT_DOUBLE_EQ(q.value(b, 0), 9.5);
+}
+
+TEST(Acmac, RepeatedTransitionHandComputed) {
+  // s -> s with r = 10: each tile 0 + 0.5 (10 - 0) = 5, then 5 + 0.5 (10 + 0.9 * 5 - 5) = 9.75.
+  LinearQ q = table(2, 2);
+  Learner learner(LearnerKind::kQLambda, {0.5, 0.9, 0.8, 0.01, true});
+  double next[2];
+  for (double expected : {5.0, 9.75}) {
+    q.values(mean(0, 1), next);
+    learner.update(q, mean(0, 1), 0, 10.0, next, 0);
+    EXPECT_DOUBLE_EQ(q.row(featureId(0, 0))[0], expected);
+    EXPECT_DOUBLE_EQ(q.row(featureId(0, 1))[0], expected);
+    EXPECT_DOUBLE_EQ(q.value(mean(0, 1), 0), expected);
+  }
+}
+
+TEST(Acmac, TracesCarryDeltaToEarlierTiles) {
+  // s0 = {t0, t1} -> s1 = {t2, t3} -> terminal r = 10; alpha 0.5, gamma 0.9, lambda 0.8.
+  // Step 1: delta = 0. Step 2: delta = 10; s1's tiles 0.5 (10 - 0) = 5, s0's tiles (trace
+  // 0.72) 0.5 * 0.72 * 10 = 3.6 each, so Q(s0) = 3.6 (a pull towards their mean 0 adds nothing).
+  LinearQ q = table(4, 2);
+  Learner learner(LearnerKind::kQLambda, {0.5, 0.9, 0.8, 0.01, true});
+  double next[2];
+  q.values(mean(2, 3), next);
+  EXPECT_DOUBLE_EQ(learner.update(q, mean(0, 1), 0, 0.0, next, 0), 0.0);
+  learner.update(q, mean(2, 3), 0, 10.0, nullptr, 0);
+  EXPECT_DOUBLE_EQ(q.value(mean(2, 3), 0), 5.0);
+  EXPECT_DOUBLE_EQ(q.row(featureId(0, 0))[0], 3.6);
+  EXPECT_DOUBLE_EQ(q.value(mean(0, 1), 0), 3.6);
 }
 
 TEST(TraceList, DecayDropsBelowCutoff) {

@@ -97,7 +97,7 @@ void expectSameAgent(const Agent& a, const Agent& b) {
 }
 
 TEST_F(TableIoTest, RoundTripEveryMethod) {
-  for (const std::string method : {"tstc", "plain", "tiles"}) {
+  for (const std::string method : {"tstc", "plain", "tiles", "acmac", "grid"}) {
     const Agent agent = trained(method);
     ASSERT_GT(agent.distinctObservations(), 0u);
     const std::string p = path(method + ".bin");
@@ -261,6 +261,8 @@ TEST_F(TableIoTest, CsvExport) {
             "0,0,1,0,0.25,-1,1,1\n");
   ASSERT_TRUE(exportAgentCsv(trained("tiles"), p, error)) << error;
   EXPECT_EQ(read(p).rfind("tile,q_0,q_1,q_2,visits,greedy\n", 0), 0u);
+  ASSERT_TRUE(exportAgentCsv(trained("grid"), p, error)) << error;
+  EXPECT_EQ(read(p).rfind("x_cell,y_cell,q_0,q_1,q_2,visits,greedy\n0,0,", 0), 0u);
 }
 
 }  // namespace
