@@ -1,4 +1,4 @@
-// `rlpr-lab map ...`: validate, summarise, export, import and convert map files.
+// `rlpr-lab map ...`: validate, summarise, export, import, convert and generate map files.
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
@@ -10,10 +10,12 @@
 #include "app/cli/commands.h"
 #include "app/cli/common.h"
 #include "app/lab/data_dir.h"
+#include "engine/map/generator.h"
 #include "engine/map/map_check.h"
 #include "engine/map/map_info.h"
 #include "engine/map/map_io.h"
 #include "engine/map/ros_map.h"
+#include "engine/map/shortest_path.h"
 #include "engine/map/svg_export.h"
 
 namespace cli {
@@ -31,6 +33,11 @@ struct MapArgs {
   std::string title;
   double resolution = engine::MapInfoConfig{}.resolution;
   bool json = false;
+  bool cap = false;
+  std::string size;
+  bool noJambs = false;
+  bool noLandmarks = false;
+  engine::GeneratorConfig generator;
 };
 
 engine::Map loadOrFail(const std::string& path, bool requireGoal) {
@@ -95,6 +102,7 @@ void runInfo(const MapArgs& args) {
   const engine::Map map = loadOrFail(args.file, false);
   engine::MapInfoConfig config;
   config.resolution = args.resolution;
+  config.episodeCap = args.cap;
   const engine::MapInfo info = engine::mapInfo(map, config);
   const std::string text = args.json ? engine::mapInfoToJson(info) : engine::mapInfoToText(info);
   std::fputs(text.c_str(), stdout);
@@ -134,6 +142,49 @@ void runImport(const MapArgs& args) {
   }
 }
 
+// "WxH" in metres (e.g. "30x15").
+void parseSize(const std::string& text, double& width, double& height) {
+  const size_t x = text.find_first_of("xX");
+  try {
+    size_t used = 0;
+    if (x == std::string::npos) throw std::invalid_argument(text);
+    width = std::stod(text.substr(0, x), &used);
+    if (used != x) throw std::invalid_argument(text);
+    height = std::stod(text.substr(x + 1), &used);
+    if (used != text.size() - x - 1) throw std::invalid_argument(text);
+  } catch (const std::exception&) {
+    fail("--size: expected WIDTHxHEIGHT in metres (e.g. 30x15), got '" + text + "'");
+  }
+}
+
+void runGenerate(MapArgs& args) {
+  engine::GeneratorConfig& g = args.generator;
+  if (!args.size.empty()) parseSize(args.size, g.width, g.height);
+  g.jambs = !args.noJambs;
+  g.pointLandmarks = !args.noLandmarks;
+  if (const std::string e = engine::validateGeneratorConfig(g); !e.empty()) fail("--" + e);
+  const engine::GeneratedMap gen = engine::generateOffice(g);
+  // Never write a map that does not validate.
+  const std::vector<engine::MapProblem> problems = engine::checkMap(gen.map);
+  if (!engine::noErrors(problems))
+    fail("generated map " + gen.map.name + " does not validate: " +
+         engine::formatProblem(problems.front()));
+  std::string error;
+  if (!engine::saveMap(gen.map, args.out, error)) fail(error);
+  const engine::EpisodeCap cap = engine::episodeCap(gen.map);
+  const double share = gen.map.walls.empty()
+                           ? 0.0
+                           : 100.0 * gen.coloredWalls / static_cast<double>(gen.map.walls.size());
+  std::printf(
+      "wrote %s: %s, %g x %g m, %zu rooms, %d + %d corridors, %zu doors, %zu walls (%d coloured, "
+      "%.0f %%), %zu point landmarks\nepisode cap: episode.max_steps=%d (%g x longest path %.2f "
+      "m / %g m)\n",
+      args.out.c_str(), gen.map.name.c_str(), g.width, g.height, gen.rooms.size(), gen.corridors,
+      gen.crossCorridors, gen.doors.size(), gen.map.walls.size(), gen.coloredWalls, share,
+      gen.map.landmarks.size(), cap.maxSteps, engine::EpisodeCapConfig{}.factor, cap.longestPath,
+      engine::EpisodeCapConfig{}.forward);
+}
+
 void runConvert(const MapArgs& args) {
   const engine::Map map = loadOrFail(args.file, false);
   std::string error;
@@ -159,6 +210,8 @@ void addMapCommands(CLI::App& app) {
   info->add_flag("--json", args->json, "print JSON instead of text");
   info->add_option("--resolution", args->resolution, "free-space grid cell, metres")
       ->capture_default_str();
+  info->add_flag("--cap", args->cap,
+                 "also the episode cap: 17 x longest shortest path to the goal / 0.25 m");
   info->callback([args] { runInfo(*args); });
 
   CLI::App* exp = map->add_subcommand("export", "Write a map as ROS map_server YAML+image or SVG");
@@ -180,6 +233,32 @@ void addMapCommands(CLI::App& app) {
   imp->add_option("--out", args->out, "rlpr-map JSON file to write")->required();
   imp->add_option("--goal", args->goal, "goal disc X,Y,R in metres");
   imp->callback([args] { runImport(*args); });
+
+  CLI::App* gen = map->add_subcommand("generate", "Generate an office floor from a seed");
+  engine::GeneratorConfig& g = args->generator;
+  gen->add_option("--seed", g.seed, "generator seed")->capture_default_str();
+  gen->add_option("--size", args->size, "floor WIDTHxHEIGHT in metres (default 20x12)");
+  gen->add_option("--rooms", g.rooms, "rooms wanted (0: about one per 4.5 m of room row)")
+      ->capture_default_str();
+  gen->add_option("--corridors", g.corridors, "corridors along x (0: by height)")
+      ->capture_default_str();
+  gen->add_option("--cross-corridors", g.crossCorridors, "corridors along y (0: by width)")
+      ->capture_default_str();
+  gen->add_option("--corridor-width", g.corridorWidth, "metres")->capture_default_str();
+  gen->add_option("--door-width", g.doorWidth, "metres")->capture_default_str();
+  gen->add_option("--jamb-length", g.jambLength, "coloured piece beside a door, metres")
+      ->capture_default_str();
+  gen->add_option("--density", g.density, "chance of each coloured element, 0..1")
+      ->capture_default_str();
+  gen->add_flag("--no-jambs", args->noJambs, "doors in plain walls");
+  gen->add_option("--colors", g.colors, "palette colours used, 1..7 (fewer repeat more)")
+      ->capture_default_str();
+  gen->add_option("--inner-doors", g.innerDoors, "chance of a door between neighbours")
+      ->capture_default_str();
+  gen->add_flag("--no-point-landmarks", args->noLandmarks, "no point landmarks");
+  gen->add_option("--name", g.name, "map name (default gen-SEED-WxH)");
+  gen->add_option("--out", args->out, "rlpr-map JSON file to write")->required();
+  gen->callback([args] { runGenerate(*args); });
 
   CLI::App* convert = map->add_subcommand("convert", "Rewrite a map in the canonical format");
   convert->add_option("in", args->file, "rlpr-map JSON file")->required();

@@ -2,6 +2,7 @@
 set(ENGINE_MAP_SOURCES
   atomic_file.cpp
   free_space.cpp
+  generator.cpp
   gray_image.cpp
   map_check.cpp
   map_info.cpp

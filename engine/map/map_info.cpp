@@ -5,6 +5,7 @@
 
 #include "engine/map/free_space.h"
 #include "engine/map/number_text.h"
+#include "engine/map/shortest_path.h"
 
 namespace engine {
 
@@ -80,6 +81,12 @@ MapInfo mapInfo(const Map& map, const MapInfoConfig& config) {
   info.enclosed = fs.enclosed();
   for (int g = 0; g < info.goals; ++g)
     info.goalReachable.push_back(fs.goalReachable(g, map.starts));
+  if (config.episodeCap) {
+    const EpisodeCap cap = episodeCap(map);
+    info.hasEpisodeCap = true;
+    info.longestPath = cap.longestPath;
+    info.maxSteps = cap.maxSteps;
+  }
   return info;
 }
 
@@ -113,6 +120,13 @@ std::string mapInfoToText(const MapInfo& info) {
     s += "  goals[" + std::to_string(g) +
          "]: " + (info.goalReachable[g] ? "reachable" : "NOT reachable") + "\n";
   }
+  if (info.hasEpisodeCap) {
+    const EpisodeCapConfig rule;
+    s += "episode cap: episode.max_steps=" + std::to_string(info.maxSteps) + " (" +
+         formatShortest(rule.factor) + " x longest path to the goal " +
+         formatFixed(info.longestPath, 2) + " m / forward " + formatShortest(rule.forward) +
+         " m)\n";
+  }
   return s;
 }
 
@@ -135,6 +149,10 @@ std::string mapInfoToJson(const MapInfo& info) {
   j["free_area_m2"] = info.freeArea;
   j["enclosed"] = info.enclosed;
   j["goal_reachable"] = info.goalReachable;
+  if (info.hasEpisodeCap) {
+    j["longest_path_m"] = info.longestPath;
+    j["max_steps"] = info.maxSteps;
+  }
   return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
 }
 

@@ -12,6 +12,7 @@ namespace engine {
 /// Settings of the summary (our choices).
 struct MapInfoConfig {
   double resolution = 0.05;  ///< free-space grid cell, metres
+  bool episodeCap = false;   ///< also compute the episode cap (shortest_path.h; about a second)
 };
 
 /// Summary of a map.
@@ -33,6 +34,9 @@ struct MapInfo {
   double freeArea = 0.0;            ///< m² the robot's centre can occupy, connected to a goal
   bool enclosed = true;             ///< the free space connected to the goals is enclosed by walls
   std::vector<bool> goalReachable;  ///< per goal: reachable from the starts
+  bool hasEpisodeCap = false;       ///< episodeCap was asked for
+  double longestPath = 0.0;         ///< longest shortest path to a goal, metres (episodeCap)
+  int maxSteps = 0;                 ///< episode cap by the default EpisodeCapConfig rule
 };
 
 /// Computes the summary; out-of-palette colours are not counted.

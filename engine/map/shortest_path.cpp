@@ -1,8 +1,11 @@
 #include "engine/map/shortest_path.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <limits>
+
+#include "engine/map/free_space.h"
 
 namespace engine {
 
@@ -132,6 +135,21 @@ double ShortestPaths::toGoal(const Vec2& p) const {
     if (via < best && supports(i, d) && clear(p, vertices_[i])) best = via;
   }
   return best;
+}
+
+EpisodeCap episodeCap(const Map& map, const EpisodeCapConfig& config) {
+  assert(config.factor > 0.0 && config.forward > 0.0 && config.probe > 0.0);
+  const double radius = map.robot.radius;
+  const FreeSpace free(map, config.probe, radius);
+  const ShortestPaths paths(map, radius);
+  EpisodeCap cap;
+  for (int cell : free.freeCells()) {
+    const double d = paths.toGoal(free.cellCenter(cell));
+    if (std::isfinite(d)) cap.longestPath = std::max(cap.longestPath, d);
+  }
+  if (!free.freeCells().empty())
+    cap.maxSteps = static_cast<int>(std::ceil(config.factor * cap.longestPath / config.forward));
+  return cap;
 }
 
 }  // namespace engine

@@ -61,4 +61,24 @@ class ShortestPaths {
   std::vector<double> dist_;    // shortest path length from each vertex into a goal
 };
 
+/// The rule for the episode step cap of a floor: max_steps = ceil(factor × the longest
+/// shortest path to the goal from any free place / forward step). Factor 17 gives 1502 on
+/// `maps/office.json` (longest path 22.08 m, forward 0.25 m), i.e. the default cap 1500 there,
+/// and scales it with the floor (docs/simulation.md).
+struct EpisodeCapConfig {
+  double factor = 17.0;   ///< k: steps per forward step of the longest path, > 0
+  double forward = 0.25;  ///< forward step of the robot, metres (MotionConfig::forward)
+  double probe = 0.25;    ///< grid of probe places, metres
+};
+
+/// An episode cap and what it was computed from.
+struct EpisodeCap {
+  double longestPath = 0.0;  ///< metres, over the free places connected to a goal
+  int maxSteps = 0;          ///< the cap (0 if no free place reaches a goal)
+};
+
+/// Computes the episode cap of a map for its robot radius (probe places: the centres of the
+/// free cells of a `probe`-metre free-space grid).
+EpisodeCap episodeCap(const Map& map, const EpisodeCapConfig& config = {});
+
 }  // namespace engine

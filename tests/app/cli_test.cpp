@@ -314,3 +314,28 @@ TEST_F(Cli, RlprDataDirIsUsedAndAMissingOneIsAnError) {
 }
 
 }  // namespace
+
+namespace {
+
+// `map generate`: the same seed writes the same bytes, the map validates, bad flags name
+// themselves; `map info --cap` prints the episode cap of the rule.
+TEST_F(Cli, MapGenerateIsDeterministicAndValidates) {
+  const std::string a = (dir_ / "a.json").string(), b = (dir_ / "b.json").string();
+  CmdResult r = run("map generate --seed 4 --size 30x15 --density 0.5 --out " + a);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("episode cap: episode.max_steps="), std::string::npos) << r.out;
+  ASSERT_EQ(run("map generate --seed 4 --size 30x15 --density 0.5 --out " + b).code, 0);
+  EXPECT_EQ(readAll(a), readAll(b));
+  r = run("map validate " + a);
+  EXPECT_EQ(r.code, 0) << r.out;
+  r = run("map info --cap " + a);
+  EXPECT_NE(r.out.find("episode cap: episode.max_steps="), std::string::npos) << r.out;
+  r = run("map generate --size 30by15 --out " + a);
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.out.find("--size: expected WIDTHxHEIGHT"), std::string::npos) << r.out;
+  r = run("map generate --size 8x15 --out " + a);
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.out.find("--size: width: 8 is outside [12, 100]"), std::string::npos) << r.out;
+}
+
+}  // namespace

@@ -3,6 +3,7 @@ rlpr_test(engine_map_tests
   SOURCES
     ${CMAKE_CURRENT_SOURCE_DIR}/atomic_file_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/free_space_test.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/generator_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/map_check_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/map_io_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/map_malformed_test.cpp
