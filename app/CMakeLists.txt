@@ -4,6 +4,7 @@ set(LAB_SOURCES
   app/lab/checkpoint.cpp
   app/lab/version.cpp
   app/lab/compare_video.cpp
+  app/lab/ablations.cpp
   app/lab/config.cpp
   app/lab/config_io.cpp
   app/lab/data_dir.cpp

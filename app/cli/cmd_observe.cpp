@@ -5,6 +5,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/common.h"
+#include "app/lab/ablations.h"
 #include "app/lab/agreement.h"
 #include "app/lab/session.h"
 #include "app/lab/training.h"
@@ -16,7 +17,9 @@ namespace {
 struct ObserveFlags {
   std::string map;
   std::string pose;
-  std::string repr = "le-rlpr";
+  std::string repr;  // empty: le-rlpr, or what an ablation chose
+  std::vector<std::string> ablations;
+  std::vector<std::string> sets;
   std::string visibility = "visible";
   bool laser = false;
   bool json = false;
@@ -103,16 +106,21 @@ void runCensus(const ObserveFlags& f, const lab::TrainConfig& c, const lab::Sess
 
 void runObserve(const ObserveFlags& f) {
   lab::TrainConfig c;
+  std::string error;
+  // defaults < --ablation < flags < --set
+  for (const std::string& a : f.ablations)
+    if (!lab::applyAblation(c, a, error)) fail("--ablation: " + error);
   if (!f.map.empty()) c.map = f.map;
-  c.repr = f.repr;
+  if (!f.repr.empty()) c.repr = f.repr;
   c.episodes = 0;
   c.eval.starts = 1;
   c.sensors.visibility = f.visibility == "all" ? engine::Visibility::kAll : engine::Visibility::kVisible;
   if (f.laser) c.sensors.source = engine::SensorSource::kLaser;
+  for (const std::string& s : f.sets)
+    if (!lab::setConfigField(c, s, error)) fail(error);
   if ((f.census ? 1 : 0) + (f.agreement ? 1 : 0) + (f.pose.empty() ? 0 : 1) != 1)
     fail("observe: give exactly one of --pose, --census and --agreement");
   engine::Map map;
-  std::string error;
   if (!lab::loadConfigMap(c.map, map, error)) fail(error);
   if (f.agreement) return runAgreement(f, c, map);
   auto session = lab::Session::create(map, c, error);
@@ -199,6 +207,8 @@ void addObserveCommand(CLI::App& app) {
       ->check(CLI::IsMember({"visible", "all"}));
   cmd->add_flag("--laser", f->laser, "segments from the simulated laser scan");
   cmd->add_flag("--json", f->json, "print JSON");
+  cmd->add_option("--ablation", f->ablations, lab::ablationHelp());
+  cmd->add_option("--set", f->sets, "PATH=VALUE: set any configuration field (repeatable)");
   cmd->callback([f, cell, headings] {
     f->cellGiven = cell->count() > 0;
     f->headingsGiven = headings->count() > 0;

@@ -12,6 +12,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/common.h"
 #include "app/cli/progress.h"
+#include "app/lab/ablations.h"
 #include "app/lab/checkpoint.h"
 #include "app/lab/eval_json.h"
 #include "app/lab/trace.h"
@@ -31,6 +32,7 @@ struct ConfigFlags {
   std::string repr;
   std::string method;
   std::vector<std::string> sets;
+  std::vector<std::string> ablations;
   long long seed = -1;
   int episodes = -1;
   bool helpConfig = false;
@@ -39,14 +41,16 @@ struct ConfigFlags {
     cmd->add_option("--config", configFile, "JSON file with any configuration fields");
     cmd->add_option("--map", map, "map file (default maps/office.json)");
     cmd->add_option("--repr", repr, "representation: le-rlpr, rlpr, task-space, point-landmarks, metric");
-    cmd->add_option("--method", method, "auto, tstc, plain or tiles (train: also sitsa)");
+    cmd->add_option("--method", method,
+                    "auto, tstc, plain; on metric tiles, acmac or grid (train: also sitsa)");
+    cmd->add_option("--ablation", ablations, lab::ablationHelp());
     cmd->add_option("--seed", seed, "seed of the run");
     cmd->add_option("--episodes", episodes, "training episodes");
     cmd->add_option("--set", sets, "PATH=VALUE: set any configuration field (repeatable)");
     cmd->add_flag("--help-config", helpConfig, "list every configuration field and exit");
   }
 
-  // defaults < --config file < flags < --set
+  // defaults < --config file < --ablation < flags < --set
   lab::TrainConfig build() const {
     lab::TrainConfig c;
     std::string error;
@@ -57,6 +61,8 @@ struct ConfigFlags {
       ss << in.rdbuf();
       if (!lab::configFromJson(ss.str(), configFile, c, error)) fail(error);
     }
+    for (const auto& a : ablations)
+      if (!lab::applyAblation(c, a, error)) fail("--ablation: " + error);
     if (!map.empty()) c.map = map;
     if (!repr.empty()) c.repr = repr;
     if (!method.empty()) c.method = method;

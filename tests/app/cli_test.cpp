@@ -338,4 +338,21 @@ TEST_F(Cli, MapGenerateIsDeterministicAndValidates) {
   EXPECT_NE(r.out.find("--size: width: 8 is outside [12, 100]"), std::string::npos) << r.out;
 }
 
+// observe --census takes named ablations and --set: the structure-only census counts exactly
+// the structure parts; an unknown ablation is an error naming the flag.
+TEST_F(Cli, ObserveCensusTakesAblations) {
+  CmdResult r = run("observe --map tests/app/data/small_room.json --census --cell 0.25 "
+                    "--headings 12 --json --ablation structure-only");
+  ASSERT_EQ(r.code, 0) << r.out;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["repr"], "rlpr");
+  EXPECT_EQ(j["distinct"], j["distinct_structure"]);
+  r = run("observe --map tests/app/data/small_room.json --census --cell 0.25 --headings 12 "
+          "--json --ablation views-3 --set rlpr.d_rlpr=1.5");
+  ASSERT_EQ(r.code, 0) << r.out;
+  r = run("observe --census --ablation views-4");
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.out.find("--ablation: unknown ablation 'views-4'"), std::string::npos) << r.out;
+}
+
 }  // namespace
