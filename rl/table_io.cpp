@@ -181,14 +181,13 @@ bool readTables(ByteReader& r, Agent& agent) {
   const uint64_t exact = r.count("exact observations", 12 + rowBytes);
   // Grid keys are cells: one dimension per continuous one.
   const bool grid = agent.method() == Method::kGrid;
-  const auto dims = static_cast<int>(grid ? agent.schema().continuousNames.size()
-                                          : agent.schema().names.size());
+  const auto dims =
+      static_cast<int>(grid ? agent.schema().continuousNames.size() : agent.schema().names.size());
   for (uint64_t i = 0; i < exact && r.error.empty(); ++i) {
     const Observation o = r.obs("observation");
     const uint64_t visits = r.u64("visit count");
     if (!r.error.empty()) break;
-    if (o.n != dims || hashedTiles(agent.method()))
-      return r.fail("observation of wrong length");
+    if (o.n != dims || hashedTiles(agent.method())) return r.fail("observation of wrong length");
     if (featureRow(enc.restoreExact(o, visits, q)) != i) return r.fail("duplicate observation");
   }
   for (uint64_t i = 0; i < exact && r.error.empty(); ++i)
@@ -198,8 +197,7 @@ bool readTables(ByteReader& r, Agent& agent) {
     const uint32_t row = r.u32("tile row");
     const uint64_t visits = r.u64("tile visits");
     if (!r.error.empty()) break;
-    if (!hashedTiles(agent.method()) || row >= q.rows(0))
-      return r.fail("tile row out of range");
+    if (!hashedTiles(agent.method()) || row >= q.rows(0)) return r.fail("tile row out of range");
     enc.restoreTileVisits(row, visits);
     r.row(q.row(featureId(0, row)), na, "tile weights");
   }

@@ -167,8 +167,8 @@ void runGenerate(MapArgs& args) {
   // Never write a map that does not validate.
   const std::vector<engine::MapProblem> problems = engine::checkMap(gen.map);
   if (!engine::noErrors(problems))
-    fail("generated map " + gen.map.name + " does not validate: " +
-         engine::formatProblem(problems.front()));
+    fail("generated map " + gen.map.name +
+         " does not validate: " + engine::formatProblem(problems.front()));
   std::string error;
   if (!engine::saveMap(gen.map, args.out, error)) fail(error);
   const engine::EpisodeCap cap = engine::episodeCap(gen.map);

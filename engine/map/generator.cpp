@@ -49,9 +49,8 @@ int corridorsAlongX(const GeneratorConfig& c) {
                          : std::max(1, static_cast<int>(std::lround((c.height - 5.0) / 9.0)));
 }
 int corridorsAlongY(const GeneratorConfig& c) {
-  return c.crossCorridors > 0
-             ? c.crossCorridors
-             : std::max(1, static_cast<int>(std::lround((c.width - 10.0) / 15.0)));
+  return c.crossCorridors > 0 ? c.crossCorridors
+                              : std::max(1, static_cast<int>(std::lround((c.width - 10.0) / 15.0)));
 }
 
 // A straight wall line along +x or +y with doorways and coloured stretches, split into pieces
@@ -295,8 +294,8 @@ void Builder::layRooms() {
     const int cap = std::max(1, len / minW);
     const double ideal = c_.rooms > 0 ? static_cast<double>(c_.rooms) * len / total
                                       : static_cast<double>(len) / quarters(4.5);
-    const int n = c_.rooms > 0 ? static_cast<int>(std::floor(ideal))
-                               : static_cast<int>(std::lround(ideal));
+    const int n =
+        c_.rooms > 0 ? static_cast<int>(std::floor(ideal)) : static_cast<int>(std::lround(ideal));
     count[i] = std::clamp(n, 1, cap);
     rest[i] = ideal - count[i];
     made += count[i];
@@ -409,15 +408,15 @@ void Builder::buildRuns() {
   for (size_t i = 0; i < rooms_.size(); ++i) {
     const Room& r = rooms_[i];
     const Band& b = bands_[static_cast<size_t>(r.band)];
-    WallRun& w = r.doorOnCross ? crossWall(r.doorLeft ? r.leftCross : r.rightCross, r.band,
-                                           !r.doorLeft)
-                               : horizontalWall(r.band, r.doorBelow);
+    WallRun& w = r.doorOnCross
+                     ? crossWall(r.doorLeft ? r.leftCross : r.rightCross, r.band, !r.doorLeft)
+                     : horizontalWall(r.band, r.doorBelow);
     const int s0 = r.doorAt - half - (r.doorOnCross ? w.y : w.x);
     w.gaps.push_back({s0, s0 + door(), 0});
     doors_.push_back({w.at(s0), w.at(s0 + door()), false});
     // A partition to the next room of the same stretch, maybe with an inner door.
-    const bool next = i + 1 < rooms_.size() && rooms_[i + 1].band == r.band &&
-                      rooms_[i + 1].x0 == r.x1;
+    const bool next =
+        i + 1 < rooms_.size() && rooms_[i + 1].band == r.band && rooms_[i + 1].x0 == r.x1;
     if (!next) continue;
     WallRun p = makeRun(r.x1, b.y0, false, b.y1 - b.y0);
     if (draw_.chance(c_.innerDoors)) {
@@ -474,16 +473,15 @@ void Builder::colourJambs() {
   std::vector<std::pair<int, int>> used;
   for (const Room& r : rooms_) {
     if (!draw_.chance(c_.density)) continue;
-    WallRun& w = r.doorOnCross ? crossWall(r.doorLeft ? r.leftCross : r.rightCross, r.band,
-                                           !r.doorLeft)
-                               : horizontalWall(r.band, r.doorBelow);
+    WallRun& w = r.doorOnCross
+                     ? crossWall(r.doorLeft ? r.leftCross : r.rightCross, r.band, !r.doorLeft)
+                     : horizontalWall(r.band, r.doorBelow);
     const int s0 = r.doorAt - half - (r.doorOnCross ? w.y : w.x);
     const int s1 = s0 + door();
     int a = pick({r.backColor});
     int b = pick({a, r.backColor});
-    for (int tries = 0; tries < 8 && std::find(used.begin(), used.end(), std::pair{a, b}) !=
-                                         used.end();
-         ++tries) {
+    for (int tries = 0;
+         tries < 8 && std::find(used.begin(), used.end(), std::pair{a, b}) != used.end(); ++tries) {
       --uses_[static_cast<size_t>(b)];
       b = pick({a, b, r.backColor});
     }
@@ -621,8 +619,8 @@ GeneratedMap Builder::build() {
   GeneratedMap out;
   Map& map = out.map;
   map.name = !c_.name.empty() ? c_.name
-                              : "gen-" + std::to_string(c_.seed) + "-" +
-                                    formatMetres(metres(W_)) + "x" + formatMetres(metres(H_));
+                              : "gen-" + std::to_string(c_.seed) + "-" + formatMetres(metres(W_)) +
+                                    "x" + formatMetres(metres(H_));
   map.robot.radius = c_.robotRadius;
   for (const WallRun* run : allRuns()) {
     for (const WallRun::Span& p : run->pieces()) {

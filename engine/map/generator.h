@@ -19,12 +19,12 @@ namespace engine {
 
 /// What to generate. Lengths in metres; every length is rounded to 0.25 m.
 struct GeneratorConfig {
-  uint64_t seed = 1;         ///< the generator's seed
-  double width = 20.0;       ///< floor extent in x, [12, 100] m
-  double height = 12.0;      ///< floor extent in y, [8, 60] m
-  int rooms = 0;             ///< rooms wanted, 0 = about one per 4.5 m of room row; [0, 400]
-  int corridors = 0;         ///< corridors along x, [0, 6]; 0: max(1, round((height - 5) / 9))
-  int crossCorridors = 0;    ///< corridors along y, [0, 8]; 0: max(1, round((width - 10) / 15))
+  uint64_t seed = 1;           ///< the generator's seed
+  double width = 20.0;         ///< floor extent in x, [12, 100] m
+  double height = 12.0;        ///< floor extent in y, [8, 60] m
+  int rooms = 0;               ///< rooms wanted, 0 = about one per 4.5 m of room row; [0, 400]
+  int corridors = 0;           ///< corridors along x, [0, 6]; 0: max(1, round((height - 5) / 9))
+  int crossCorridors = 0;      ///< corridors along y, [0, 8]; 0: max(1, round((width - 10) / 15))
   double corridorWidth = 2.0;  ///< [1, 4] m
   double doorWidth = 1.0;      ///< doorway width, [2 robot radius, 2] m
   double jambLength = 0.75;    ///< coloured piece on each side of a door, [0.25, 1.5] m

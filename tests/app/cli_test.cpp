@@ -341,13 +341,15 @@ TEST_F(Cli, MapGenerateIsDeterministicAndValidates) {
 // observe --census takes named ablations and --set: the structure-only census counts exactly
 // the structure parts; an unknown ablation is an error naming the flag.
 TEST_F(Cli, ObserveCensusTakesAblations) {
-  CmdResult r = run("observe --map tests/app/data/small_room.json --census --cell 0.25 "
-                    "--headings 12 --json --ablation structure-only");
+  CmdResult r =
+      run("observe --map tests/app/data/small_room.json --census --cell 0.25 "
+          "--headings 12 --json --ablation structure-only");
   ASSERT_EQ(r.code, 0) << r.out;
   auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["repr"], "rlpr");
   EXPECT_EQ(j["distinct"], j["distinct_structure"]);
-  r = run("observe --map tests/app/data/small_room.json --census --cell 0.25 --headings 12 "
+  r =
+      run("observe --map tests/app/data/small_room.json --census --cell 0.25 --headings 12 "
           "--json --ablation views-3 --set rlpr.d_rlpr=1.5");
   ASSERT_EQ(r.code, 0) << r.out;
   r = run("observe --census --ablation views-4");

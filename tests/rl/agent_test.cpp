@@ -8,6 +8,7 @@
 #include <numbers>
 #include <string>
 #include <vector>
+
 #include "tests/rl/rl_test_util.h"
 
 namespace rl {

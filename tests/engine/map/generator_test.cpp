@@ -56,8 +56,8 @@ void expectSound(const GeneratedMap& g, const std::string& what) {
   const FreeSpace free(g.map, 0.05, r);
   EXPECT_TRUE(free.enclosed()) << what;
   for (const FreeComponent& c : free.components())
-    EXPECT_TRUE(c.touchesBorder || c.hasGoal) << what << ": a free area of " << c.area
-                                              << " m² is cut off from the goal";
+    EXPECT_TRUE(c.touchesBorder || c.hasGoal)
+        << what << ": a free area of " << c.area << " m² is cut off from the goal";
   ASSERT_FALSE(g.doors.empty()) << what;
   for (const GeneratedDoor& d : g.doors) {
     EXPECT_GE((d.b - d.a).norm(), 2.0 * r) << what;
@@ -84,8 +84,8 @@ TEST(Generator, FiftySeedsOnThreeSizesAndDensitiesValidate) {
       } else if (seed % 3 == 2) {
         c.colors = 3;
       }
-      expectSound(generateOffice(c), "seed " + std::to_string(seed) + " " +
-                                         std::to_string(s.w) + "x" + std::to_string(s.h));
+      expectSound(generateOffice(c), "seed " + std::to_string(seed) + " " + std::to_string(s.w) +
+                                         "x" + std::to_string(s.h));
     }
   }
 }
