@@ -138,7 +138,11 @@ struct CrossCorridor {
 class Builder {
  public:
   explicit Builder(const GeneratorConfig& c)
-      : c_(c), draw_(c.seed), W_(quarters(c.width)), H_(quarters(c.height)) {}
+      : c_(c),
+        draw_(c.seed),
+        colour_(c.seed ^ 0x9e3779b97f4a7c15ULL),
+        W_(quarters(c.width)),
+        H_(quarters(c.height)) {}
 
   GeneratedMap build();
 
@@ -167,7 +171,11 @@ class Builder {
   std::vector<WallRun*> allRuns();
 
   const GeneratorConfig& c_;
+  // Two streams: the layout (corridors, rooms, doors, goal, landmark places) and the colours,
+  // so that floors of one seed and size differ only in their colours along density, colours
+  // and jambs.
   Draw draw_;
+  Draw colour_;
   int W_, H_;
   std::vector<std::pair<int, int>> corridors_;  // y extents, bottom to top
   std::vector<Band> bands_;
@@ -442,7 +450,7 @@ int Builder::pick(const std::vector<int>& avoid) {
   std::vector<int> least;
   for (int c : allowed)
     if (uses_[static_cast<size_t>(c)] == fewest) least.push_back(c);
-  const int c = least[static_cast<size_t>(draw_.between(0, static_cast<int>(least.size()) - 1))];
+  const int c = least[static_cast<size_t>(colour_.between(0, static_cast<int>(least.size()) - 1))];
   ++uses_[static_cast<size_t>(c)];
   return c;
 }
@@ -457,7 +465,7 @@ void Builder::markColoured(WallRun& run, int s0, int s1, std::vector<int> avoid)
 void Builder::colourBackWalls() {
   for (size_t i = 0; i < rooms_.size(); ++i) {
     Room& r = rooms_[i];
-    if (!draw_.chance(c_.density)) continue;
+    if (!colour_.chance(c_.density)) continue;
     WallRun& w = horizontalWall(r.band, r.backBelow);
     std::vector<int> avoid;
     if (i > 0 && rooms_[i - 1].band == r.band) avoid.push_back(rooms_[i - 1].backColor);
@@ -472,7 +480,7 @@ void Builder::colourJambs() {
   const int half = door() / 2;
   std::vector<std::pair<int, int>> used;
   for (const Room& r : rooms_) {
-    if (!draw_.chance(c_.density)) continue;
+    if (!colour_.chance(c_.density)) continue;
     WallRun& w = r.doorOnCross
                      ? crossWall(r.doorLeft ? r.leftCross : r.rightCross, r.band, !r.doorLeft)
                      : horizontalWall(r.band, r.doorBelow);
@@ -494,12 +502,12 @@ void Builder::colourJambs() {
 // Corridor ends: where a corridor meets an outer wall.
 void Builder::colourCorridorEnds() {
   for (const auto& [y0, y1] : corridors_) {
-    if (draw_.chance(c_.density)) markColoured(west_, y0, y1);
-    if (draw_.chance(c_.density)) markColoured(east_, y0, y1);
+    if (colour_.chance(c_.density)) markColoured(west_, y0, y1);
+    if (colour_.chance(c_.density)) markColoured(east_, y0, y1);
   }
   for (const CrossCorridor& cc : cross_) {
-    if (cc.cuts.front() && draw_.chance(c_.density)) markColoured(south_, cc.x0, cc.x1);
-    if (cc.cuts.back() && draw_.chance(c_.density)) markColoured(north_, cc.x0, cc.x1);
+    if (cc.cuts.front() && colour_.chance(c_.density)) markColoured(south_, cc.x0, cc.x1);
+    if (cc.cuts.back() && colour_.chance(c_.density)) markColoured(north_, cc.x0, cc.x1);
   }
 }
 
@@ -508,7 +516,7 @@ void Builder::colourCorridorEnds() {
 void Builder::colourSideStretches() {
   const int len = quarters(1.5);
   auto stretch = [&](WallRun& w) {
-    if (!draw_.chance(0.4 * c_.density) || w.length < len + 2) return;
+    if (!colour_.chance(0.4 * c_.density) || w.length < len + 2) return;
     // The longest door-free part of the wall.
     int lo = 0, hi = w.length;
     for (const WallRun::Span& g : w.gaps) {
@@ -519,14 +527,14 @@ void Builder::colourSideStretches() {
       }
     }
     if (hi - lo < len + 2) return;
-    const int s0 = draw_.between(lo + 1, hi - 1 - len);
+    const int s0 = colour_.between(lo + 1, hi - 1 - len);
     markColoured(w, s0, s0 + len);
   };
   // The outer side walls of the first and last room of each band.
   for (const Band& band : bands_) {
     for (WallRun* outer : {&west_, &east_}) {
-      if (!draw_.chance(0.4 * c_.density)) continue;
-      const int s0 = draw_.between(band.y0 + 1, band.y1 - 1 - len);
+      if (!colour_.chance(0.4 * c_.density)) continue;
+      const int s0 = colour_.between(band.y0 + 1, band.y1 - 1 - len);
       markColoured(*outer, s0, s0 + len);
     }
   }
@@ -541,8 +549,8 @@ void Builder::colourPosters() {
   for (WallRun& w : crossWalls_) walls.push_back(&w);
   for (WallRun* w : walls) {
     for (const WallRun::Span& p : w->pieces()) {
-      if (p.color != 0 || p.s1 - p.s0 <= need || !draw_.chance(c_.density)) continue;
-      const int s0 = draw_.between(p.s0 + kQ, p.s1 - kQ - len);
+      if (p.color != 0 || p.s1 - p.s0 <= need || !colour_.chance(c_.density)) continue;
+      const int s0 = colour_.between(p.s0 + kQ, p.s1 - kQ - len);
       markColoured(*w, s0, s0 + len);
     }
   }
@@ -556,7 +564,7 @@ void Builder::addLandmarks(Map& map) {
     PointLandmark lm;
     lm.id = static_cast<int>(map.landmarks.size()) + 1;
     lm.pos = Vec2(x, y);
-    lm.color = draw_.between(1, c_.colors);
+    lm.color = colour_.between(1, c_.colors);
     map.landmarks.push_back(lm);
   };
   for (const Room& r : rooms_) {

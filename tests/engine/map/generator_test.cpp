@@ -44,7 +44,7 @@ TEST(Generator, SameSeedSameBytes) {
   // Pinned: a sweep's maps must not change under it. This hash changes only if the generator
   // does (then say so in its commit) or if the platform maps the random numbers differently,
   // which the generator's own integer -> double mapping rules out.
-  EXPECT_EQ(fnv1a(mapToJson(generateOffice(GeneratorConfig{}).map)), 13299652292810087052ull);
+  EXPECT_EQ(fnv1a(mapToJson(generateOffice(GeneratorConfig{}).map)), 9115003905368781025ull);
 }
 
 // Every generated map validates; doorways are at least the robot's diameter and open; no free
@@ -191,6 +191,33 @@ TEST(Generator, NeighbouringBackWallsAndJambPairsDiffer) {
     ++checked;
   }
   EXPECT_EQ(checked, static_cast<int>(g.rooms.size()));
+}
+
+// Density, colours and jambs change only the colours: the rooms, doors, goal and landmark
+// places of one seed and size stay, so a density sweep compares the same floor plan.
+TEST(Generator, DensityChangesOnlyTheColours) {
+  GeneratorConfig dense = sized(3, 35, 18);
+  GeneratorConfig sparse = dense;
+  sparse.density = 0.2;
+  sparse.colors = 3;
+  sparse.jambs = false;
+  const GeneratedMap a = generateOffice(dense), b = generateOffice(sparse);
+  ASSERT_EQ(a.rooms.size(), b.rooms.size());
+  for (size_t i = 0; i < a.rooms.size(); ++i) {
+    EXPECT_EQ(a.rooms[i].lo, b.rooms[i].lo) << "room " << i;
+    EXPECT_EQ(a.rooms[i].hi, b.rooms[i].hi) << "room " << i;
+  }
+  ASSERT_EQ(a.doors.size(), b.doors.size());
+  for (size_t i = 0; i < a.doors.size(); ++i) {
+    EXPECT_EQ(a.doors[i].a, b.doors[i].a) << "door " << i;
+    EXPECT_EQ(a.doors[i].b, b.doors[i].b) << "door " << i;
+  }
+  EXPECT_EQ(a.goalRoom, b.goalRoom);
+  ASSERT_EQ(a.map.landmarks.size(), b.map.landmarks.size());
+  for (size_t i = 0; i < a.map.landmarks.size(); ++i)
+    EXPECT_EQ(a.map.landmarks[i].pos, b.map.landmarks[i].pos) << "landmark " << i;
+  EXPECT_GT(a.coloredWalls, b.coloredWalls);
+  EXPECT_NEAR(episodeCap(a.map).longestPath, episodeCap(b.map).longestPath, 1e-9);
 }
 
 TEST(Generator, ValidationNamesTheFlag) {
