@@ -5,8 +5,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
 #include <set>
+#include <sstream>
 #include <string>
 
 #include "app/lab/session.h"
@@ -83,6 +88,44 @@ TEST(Ablations, UnknownNameListsTheKnownOnes) {
   EXPECT_FALSE(lab::applyAblation(c, "views-4", error));
   EXPECT_EQ(error.rfind("unknown ablation 'views-4' (known: views-7, views-5, views-3,", 0), 0u)
       << error;
+}
+
+// experiments/ablations.json: each group's axis `ablation` has one level per named ablation
+// (its name with '.' written '_', level names allow no dots), and each level's assignments give
+// exactly the configuration of `--ablation NAME`.
+TEST(Ablations, ExperimentFileLevelsAreTheAblations) {
+  std::ifstream in("experiments/ablations.json");
+  ASSERT_TRUE(in) << "experiments/ablations.json";
+  std::stringstream text;
+  text << in.rdbuf();
+  const nlohmann::json file = nlohmann::json::parse(text.str());
+  int groups = 0;
+  for (const nlohmann::json& group : file.at("groups")) {
+    ++groups;
+    std::map<std::string, nlohmann::json> levels;
+    for (const nlohmann::json& axis : group.at("axes")) {
+      ASSERT_EQ(axis.at("name"), "ablation");
+      for (const nlohmann::json& level : axis.at("levels"))
+        levels[level.at("name").get<std::string>()] = level.value("set", nlohmann::json::object());
+    }
+    EXPECT_EQ(levels.size(), lab::ablations().size()) << group.at("name");
+    for (const lab::Ablation& a : lab::ablations()) {
+      std::string levelName = a.name;
+      std::replace(levelName.begin(), levelName.end(), '.', '_');
+      auto it = levels.find(levelName);
+      ASSERT_NE(it, levels.end()) << group.at("name") << ": no level " << levelName;
+      lab::TrainConfig byName, byFile;
+      std::string error;
+      ASSERT_TRUE(lab::applyAblation(byName, a.name, error)) << error;
+      for (const auto& [path, value] : it->second.items()) {
+        const std::string v = value.is_string() ? value.get<std::string>() : value.dump();
+        ASSERT_TRUE(lab::setConfigField(byFile, path + "=" + v, error)) << error;
+      }
+      EXPECT_EQ(lab::configToJson(byFile), lab::configToJson(byName))
+          << group.at("name") << "/" << levelName;
+    }
+  }
+  EXPECT_EQ(groups, 2);
 }
 
 }  // namespace

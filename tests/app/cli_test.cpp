@@ -5,7 +5,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 #include "tests/app/cli_run.h"
@@ -336,6 +338,53 @@ TEST_F(Cli, MapGenerateIsDeterministicAndValidates) {
   r = run("map generate --size 8x15 --out " + a);
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.out.find("--size: width: 8 is outside [12, 100]"), std::string::npos) << r.out;
+}
+
+// maps/sweep: scripts/gen_sweep.sh regenerates every floor of maps/sweep/sweep.txt with the same
+// bytes, and experiments/sweep.json caps each training level at the floor's episode cap (the
+// rule of maps/README.md, printed by the script).
+TEST_F(Cli, SweepFloorsRegenerate) {
+  const std::string script = std::string(RLPR_SOURCE_DIR) + "/scripts/gen_sweep.sh";
+  const std::string cmd = script + " " + RLPR_CLI + " " + dir_.string() + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  ASSERT_NE(p, nullptr);
+  std::string out;
+  std::array<char, 4096> buf;
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
+  ASSERT_EQ(pclose(p), 0) << out;
+  // "wrote DIR/NAME.json: NAME, ...\nepisode cap: episode.max_steps=N (...)"
+  std::map<std::string, int> caps;
+  std::istringstream lines(out);
+  std::string line, name;
+  while (std::getline(lines, line)) {
+    if (line.rfind("wrote ", 0) == 0) {
+      const size_t colon = line.find(": ");
+      name = fs::path(line.substr(6, colon - 6)).stem().string();
+    } else if (line.rfind("episode cap: episode.max_steps=", 0) == 0) {
+      caps[name] = std::stoi(line.substr(31));
+    }
+  }
+  ASSERT_EQ(caps.size(), 9u) << out;
+  const fs::path shipped = fs::path(RLPR_SOURCE_DIR) / "maps" / "sweep";
+  for (const auto& [floor, cap] : caps)
+    EXPECT_EQ(readAll(dir_ / (floor + ".json")), readAll(shipped / (floor + ".json"))) << floor;
+  const nlohmann::json exp =
+      nlohmann::json::parse(readAll(fs::path(RLPR_SOURCE_DIR) / "experiments" / "sweep.json"));
+  std::set<std::string> used;
+  for (const nlohmann::json& group : exp.at("groups")) {
+    if (group.value("kind", "train") != "train") continue;
+    for (const nlohmann::json& axis : group.at("axes"))
+      for (const nlohmann::json& level : axis.at("levels")) {
+        const nlohmann::json set = level.value("set", nlohmann::json::object());
+        if (!set.contains("map")) continue;
+        const std::string floor = fs::path(set.at("map").get<std::string>()).stem().string();
+        ASSERT_TRUE(caps.count(floor)) << floor;
+        EXPECT_EQ(set.at("episode.max_steps").get<int>(), caps[floor]) << floor;
+        used.insert(floor);
+      }
+  }
+  EXPECT_EQ(used.size(), caps.size());
 }
 
 // observe --census takes named ablations and --set: the structure-only census counts exactly
