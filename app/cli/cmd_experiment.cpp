@@ -104,7 +104,7 @@ void writeReports(const std::string& dir, const std::string& docs, bool figures)
 void listExperiments() {
   std::vector<std::string> files;
   std::string error;
-  if (!ex::resolveExperimentFiles("all", files, error)) fail(error);
+  if (!ex::shippedExperimentFiles(false, files, error)) fail(error);
   std::printf("%-12s %6s %6s  %s\n", "name", "cells", "quick", "title");
   for (const std::string& file : files) {
     auto text = engine::readFile(file, error);

@@ -5,7 +5,6 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -90,9 +89,8 @@ TEST(Ablations, UnknownNameListsTheKnownOnes) {
       << error;
 }
 
-// experiments/ablations.json: each group's axis `ablation` has one level per named ablation
-// (its name with '.' written '_', level names allow no dots), and each level's assignments give
-// exactly the configuration of `--ablation NAME`.
+// experiments/ablations.json: each group's axis `ablation` has one level per named ablation, of
+// the same name, and each level's assignments give exactly the configuration of `--ablation NAME`.
 TEST(Ablations, ExperimentFileLevelsAreTheAblations) {
   std::ifstream in("experiments/ablations.json");
   ASSERT_TRUE(in) << "experiments/ablations.json";
@@ -110,8 +108,7 @@ TEST(Ablations, ExperimentFileLevelsAreTheAblations) {
     }
     EXPECT_EQ(levels.size(), lab::ablations().size()) << group.at("name");
     for (const lab::Ablation& a : lab::ablations()) {
-      std::string levelName = a.name;
-      std::replace(levelName.begin(), levelName.end(), '.', '_');
+      const std::string& levelName = a.name;
       auto it = levels.find(levelName);
       ASSERT_NE(it, levels.end()) << group.at("name") << ": no level " << levelName;
       lab::TrainConfig byName, byFile;

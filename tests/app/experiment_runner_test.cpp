@@ -303,7 +303,8 @@ TEST(ExperimentCommand, ListsTheExperimentsOfTheFolder) {
   EXPECT_NE(r.out.find("runner-test       8     12  Two methods"), std::string::npos) << r.out;
 }
 
-TEST(ExperimentCommand, AllRunsEveryFileIntoOneFolderAndSharesTheirCells) {
+// `all` runs the claim files (claim*.json) and skips the others of experiments/.
+TEST(ExperimentCommand, AllRunsEveryClaimFileIntoOneFolderAndSharesTheirCells) {
   const std::string dir = tempDir("all");
   fs::create_directories(dir + "/experiments");
   fs::create_directories(dir + "/tests/app/data");
@@ -312,12 +313,16 @@ TEST(ExperimentCommand, AllRunsEveryFileIntoOneFolderAndSharesTheirCells) {
     "set": {"map": "tests/app/data/small_room.json", "episodes": 30, "eval.starts": 3},)";
   std::string error;
   ASSERT_TRUE(engine::writeFileAtomic(
-      dir + "/experiments/a.json",
+      dir + "/experiments/claim-a.json",
       "{\"name\": \"a\", " + common + R"("groups": [{"name": "learn"}]})", error));
   ASSERT_TRUE(engine::writeFileAtomic(
-      dir + "/experiments/b.json",
+      dir + "/experiments/claim-b.json",
       "{\"name\": \"b\", " + common +
           R"("groups": [{"name": "learn"}, {"name": "check", "kind": "eval", "from": "learn"}]})",
+      error));
+  ASSERT_TRUE(engine::writeFileAtomic(
+      dir + "/experiments/other.json",
+      "{\"name\": \"other\", " + common + R"("groups": [{"name": "learn", "set": {"episodes": 40}}]})",
       error));
   // --dry-run counts and estimates, and makes no folder.
   clitest::CmdResult dry = clitest::run("experiment run all --dry-run", "", dir);

@@ -119,21 +119,29 @@ std::set<std::pair<std::string, std::string>> identity(const ordered_json& exper
 
 std::string experimentsFolder() { return resolveDataPath("experiments"); }
 
+bool shippedExperimentFiles(bool claimsOnly, std::vector<std::string>& files, std::string& error) {
+  files.clear();
+  const std::string folder = experimentsFolder();
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(folder, ec))
+    if (e.path().extension() == ".json" &&
+        (!claimsOnly || e.path().filename().string().rfind("claim", 0) == 0))
+      files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  if (files.empty()) {
+    error =
+        folder + (claimsOnly ? ": no claim files (claim*.json)" : ": no experiment files (*.json)");
+    return false;
+  }
+  return true;
+}
+
 bool resolveExperimentFiles(const std::string& nameOrFile, std::vector<std::string>& files,
                             std::string& error) {
   files.clear();
   const std::string folder = experimentsFolder();
-  if (nameOrFile == "all") {
-    std::error_code ec;
-    for (const auto& e : fs::directory_iterator(folder, ec))
-      if (e.path().extension() == ".json") files.push_back(e.path().string());
-    std::sort(files.begin(), files.end());
-    if (files.empty()) {
-      error = folder + ": no experiment files (*.json)";
-      return false;
-    }
-    return true;
-  }
+  // The book's claims only (claim*.json); the other files (baselines, sweep, ...) run by name.
+  if (nameOrFile == "all") return shippedExperimentFiles(true, files, error);
   if (fs::is_regular_file(nameOrFile)) {
     files.push_back(nameOrFile);
     return true;

@@ -31,8 +31,12 @@ struct RunOptions {
 /// folder (app/lab/data_dir.h).
 std::string experimentsFolder();
 
-/// NAME (a file of experimentsFolder() without .json), `all` (every file there, sorted) or a path
-/// -> experiment files; false with a message naming what was not found.
+/// The experiment files of experimentsFolder(), sorted: every *.json, or with claimsOnly the
+/// claim*.json files; false with a message if there are none.
+bool shippedExperimentFiles(bool claimsOnly, std::vector<std::string>& files, std::string& error);
+
+/// NAME (a file of experimentsFolder() without .json), `all` (the claim*.json files there,
+/// sorted) or a path -> experiment files; false with a message naming what was not found.
 bool resolveExperimentFiles(const std::string& nameOrFile, std::vector<std::string>& files,
                             std::string& error);
 
