@@ -13,7 +13,7 @@ set(ENGINE_MAP_SOURCES
   wall_extraction.cpp
 )
 list(TRANSFORM ENGINE_MAP_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
-rlpr_library(engine_map SOURCES ${ENGINE_MAP_SOURCES} DEPS Eigen3::Eigen)
+rlpr_library(engine_map SOURCES ${ENGINE_MAP_SOURCES} DEPS base Eigen3::Eigen)
 # nlohmann-json and libpng are implementation details: no public header includes them.
 target_link_libraries(engine_map PRIVATE nlohmann_json::nlohmann_json PNG::PNG)
 

@@ -4,8 +4,9 @@
 #include <cassert>
 #include <cmath>
 #include <cstdio>
-#include <random>
 #include <utility>
+
+#include "base/random.h"
 
 namespace engine {
 namespace {
@@ -17,23 +18,20 @@ constexpr int kQ = 4;
 int quarters(double metres) { return static_cast<int>(std::lround(metres * kQ)); }
 double metres(int q) { return static_cast<double>(q) / kQ; }
 
-// Our own mapping of the generator's output (the same as rl::uniform01 and rng() % n), so that
-// a seed makes the same floor with every standard library.
+// Every draw goes through base/random.h, so that a seed makes the same floor with every
+// standard library.
 class Draw {
  public:
   explicit Draw(uint64_t seed) : rng_(seed) {}
   /// Uniform in [0, 1).
-  double unit() { return static_cast<double>(rng_() >> 11) * 0x1.0p-53; }
+  double unit() { return base::uniform01(rng_); }
   /// Uniform integer in [lo, hi] (lo <= hi).
-  int between(int lo, int hi) {
-    assert(lo <= hi);
-    return lo + static_cast<int>(rng_() % static_cast<uint64_t>(hi - lo + 1));
-  }
+  int between(int lo, int hi) { return base::uniformInt(rng_, lo, hi); }
   /// True with probability p.
   bool chance(double p) { return unit() < p; }
 
  private:
-  std::mt19937_64 rng_;
+  base::Rng rng_;
 };
 
 // Room and band sizes that hold a door with its jambs and 0.25 m to either corner.

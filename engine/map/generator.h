@@ -6,7 +6,7 @@
 // coloured door jambs, coloured corridor ends, posters on long plain corridor stretches, a few
 // coloured stretches on side walls, neighbours in different colours; `density` thins them out.
 // Same config (seed included), same map, on every platform: random numbers come only from one
-// std::mt19937_64 and are mapped by our own code, never by std::*_distribution.
+// std::mt19937_64 per stream and are mapped by base/random.h, never by std::*_distribution.
 #pragma once
 
 #include <cstdint>

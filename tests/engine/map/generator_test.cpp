@@ -43,8 +43,8 @@ TEST(Generator, SameSeedSameBytes) {
   EXPECT_NE(a, mapToJson(generateOffice(sized(8, 30, 15)).map));
   // Pinned: a sweep's maps must not change under it. This hash changes only if the generator
   // does (then say so in its commit) or if the platform maps the random numbers differently,
-  // which the generator's own integer -> double mapping rules out.
-  EXPECT_EQ(fnv1a(mapToJson(generateOffice(GeneratorConfig{}).map)), 9115003905368781025ull);
+  // which base/random.h rules out.
+  EXPECT_EQ(fnv1a(mapToJson(generateOffice(GeneratorConfig{}).map)), 8718610479285029192ull);
 }
 
 // Every generated map validates; doorways are at least the robot's diameter and open; no free
