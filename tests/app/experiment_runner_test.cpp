@@ -320,10 +320,11 @@ TEST(ExperimentCommand, AllRunsEveryClaimFileIntoOneFolderAndSharesTheirCells) {
       "{\"name\": \"b\", " + common +
           R"("groups": [{"name": "learn"}, {"name": "check", "kind": "eval", "from": "learn"}]})",
       error));
-  ASSERT_TRUE(engine::writeFileAtomic(
-      dir + "/experiments/other.json",
-      "{\"name\": \"other\", " + common + R"("groups": [{"name": "learn", "set": {"episodes": 40}}]})",
-      error));
+  ASSERT_TRUE(
+      engine::writeFileAtomic(dir + "/experiments/other.json",
+                              "{\"name\": \"other\", " + common +
+                                  R"("groups": [{"name": "learn", "set": {"episodes": 40}}]})",
+                              error));
   // --dry-run counts and estimates, and makes no folder.
   clitest::CmdResult dry = clitest::run("experiment run all --dry-run", "", dir);
   ASSERT_EQ(dry.code, 0) << dry.out;
