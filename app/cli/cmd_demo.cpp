@@ -8,14 +8,13 @@
 #include "app/cli/commands.h"
 #include "app/cli/common.h"
 #include "app/lab/training.h"
-#include "app/lab/video_export.h"
 
 namespace fs = std::filesystem;
 
 namespace cli {
 namespace {
 
-// Longest demo video, seconds: the episodes of the greedy policy are cut to fit.
+// Longest demo video, seconds: long episodes play faster to fit, none is cut.
 constexpr double kDemoVideoSeconds = 60.0;
 
 // Runs one subcommand line through a fresh parser with every command registered.
@@ -52,8 +51,8 @@ void runDemo(const std::string& mapPath, const std::string& out, int episodes, l
   std::string run = (dir / "le-rlpr-tstc").string();
   std::printf("rlpr-lab demo: le-RLPR with TSTC learns %s; outputs go to %s/\n", map.c_str(),
               out.c_str());
-  std::vector<std::string> train = {"train", "--map", map, "--out", run, "--force", "--seed",
-                                    std::to_string(seed)};
+  std::vector<std::string> train = {"train", "--map",   map,      "--out",
+                                    run,     "--force", "--seed", std::to_string(seed)};
   if (episodes >= 0) {
     train.push_back("--episodes");
     train.push_back(std::to_string(episodes));
@@ -72,21 +71,19 @@ void runDemo(const std::string& mapPath, const std::string& out, int episodes, l
   const engine::Pose& p = session->testStarts().front();
   char pose[96];
   std::snprintf(pose, sizeof pose, "%.3f,%.3f,%.1f", p.x, p.y, engine::radToDeg(p.theta));
-  runLine({"render", "--run", run, "--pose", pose, "--views", "map,robot,perception,rlpr",
-           "--out", (dir / "le-rlpr-explained.png").string()});
+  runLine({"render", "--run", run, "--pose", pose, "--views", "map,robot,perception,rlpr", "--out",
+           (dir / "le-rlpr-explained.png").string()});
   runLine({"render", "--run", run, "--views", "map,q", "--out", (dir / "q-field.png").string()});
   runLine({"render", "--run", run, "--views", "map,decision", "--out",
            (dir / "decision-states.png").string()});
-  // The video stays within kDemoVideoSeconds: longer episodes are cut, and the frame says so.
-  lab::VideoExportConfig videoConfig;
-  videoConfig.episodes = videoEpisodes;
-  std::vector<std::string> video = {"video", "--run", run, "--episodes",
-                                    std::to_string(videoEpisodes), "--out",
-                                    (dir / "greedy-episodes.mp4").string()};
-  if (const int cut = lab::maxActionsWithin(videoConfig, kDemoVideoSeconds); cut > 0) {
-    video.push_back("--max-steps");
-    video.push_back(std::to_string(cut));
-  }
+  // The video shows whole episodes that reach the goal: the first test starts whose evaluated
+  // greedy episode does (the video command prints which), played faster when they would not
+  // fit into kDemoVideoSeconds.
+  char seconds[32];
+  std::snprintf(seconds, sizeof seconds, "%g", kDemoVideoSeconds);
+  std::vector<std::string> video = {
+      "video",       "--run", run,     "--episodes", std::to_string(videoEpisodes),
+      "--goal-only", "--fit", seconds, "--out",      (dir / "greedy-episodes.mp4").string()};
   runLine(video);
   std::printf(
       "\ndemo done. In %s/:\n"
@@ -95,7 +92,8 @@ void runDemo(const std::string& mapPath, const std::string& out, int episodes, l
       "  le-rlpr-explained.png  the RLPR regions and colour views at one pose\n"
       "  q-field.png            the learned Q-values projected onto the map\n"
       "  decision-states.png    decision / non-decision states\n"
-      "  greedy-episodes.mp4    %d greedy episodes of the learned policy (at most 60 s)\n",
+      "  greedy-episodes.mp4    %d greedy episodes that reach the goal (at most 60 s; the\n"
+      "                         test starts shown are printed above)\n",
       out.c_str(), videoEpisodes);
 }
 

@@ -254,6 +254,9 @@ struct VideoFlags {
   int framesPerAction = 4;
   double titleSeconds = 1.0;
   int maxSteps = 0;
+  int actionsPerFrame = 1;
+  bool goalOnly = false;
+  double fit = 0.0;
   uint64_t seed = 1;
   bool seedGiven = false;
   GridOptions grid;
@@ -372,12 +375,12 @@ void runGridVideo(const VideoFlags& f, const views::ViewSet& set) {
   auto progress = [&](const lab::GridSnapshot& s) { last = views::gridTitle(s); };
   if (!lab::exportGridVideo(run, map, vc, f.picture.out, result, error, progress)) fail(error);
   if (!f.picture.quiet)
-    std::printf("wrote %s (%dx%d, %d frames, %.1f s at %d fps; %d pictures, one per %s; %s; "
-                "%.1f frames/s)\n",
-                f.picture.out.c_str(), vc.width, vc.height, result.frames,
-                static_cast<double>(result.frames) / vc.fps, vc.fps, result.pictures,
-                f.framePer.c_str(), last.c_str(),
-                result.seconds > 0 ? result.frames / result.seconds : 0.0);
+    std::printf(
+        "wrote %s (%dx%d, %d frames, %.1f s at %d fps; %d pictures, one per %s; %s; "
+        "%.1f frames/s)\n",
+        f.picture.out.c_str(), vc.width, vc.height, result.frames,
+        static_cast<double>(result.frames) / vc.fps, vc.fps, result.pictures, f.framePer.c_str(),
+        last.c_str(), result.seconds > 0 ? result.frames / result.seconds : 0.0);
 }
 
 void runVideo(const VideoFlags& f) {
@@ -387,8 +390,9 @@ void runVideo(const VideoFlags& f) {
   if (hasGridViews(vc.views)) return runGridVideo(f, vc.views);
   if (!f.versus.empty()) return runCompareVideo(f);
   if (f.run.empty())
-    fail("video: --run is required (the run folder with the learned agent), unless --views "
-         "shows grid views");
+    fail(
+        "video: --run is required (the run folder with the learned agent), unless --views "
+        "shows grid views");
   if (f.episodes > 1000) fail("--episodes: at most 1000 greedy episodes");
   parseSize(f.picture.size, vc.width, vc.height);
   if (vc.width % 2 || vc.height % 2) fail("--size: H.264 needs an even width and height");
@@ -399,6 +403,9 @@ void runVideo(const VideoFlags& f) {
   vc.framesPerAction = f.framesPerAction;
   vc.titleSeconds = f.titleSeconds;
   vc.maxActions = f.maxSteps;
+  vc.actionsPerFrame = f.actionsPerFrame;
+  vc.goalOnly = f.goalOnly;
+  vc.fitSeconds = f.fit;
   vc.style.scale = f.picture.scale;
   auto session = openSession(f.run, f.map, f.seedGiven ? &f.seed : nullptr);
   prepareOutput(f.picture.out);
@@ -423,14 +430,27 @@ void runVideo(const VideoFlags& f) {
     }
     std::string cutText;
     if (cut > 0)
-      cutText = ", " + std::to_string(cut) + " cut at " + std::to_string(vc.maxActions) +
-                " actions";
-    std::printf("wrote %s (%dx%d, %d frames, %.1f s at %d fps; %d of %zu episodes reached the "
-                "goal%s; %.1f frames/s)\n",
-                f.picture.out.c_str(), vc.width, vc.height, result.frames,
-                static_cast<double>(result.frames) / vc.fps, vc.fps, goals,
-                result.episodes.size(), cutText.c_str(),
-                result.seconds > 0 ? result.frames / result.seconds : 0.0);
+      cutText =
+          ", " + std::to_string(cut) + " cut at " + std::to_string(vc.maxActions) + " actions";
+    if (vc.goalOnly) {
+      std::string list;
+      for (const auto& e : result.episodes)
+        list += (list.empty() ? "" : ", ") + std::to_string(e.start + 1);
+      std::printf(
+          "test starts shown: %s (the first %zu of %d tried from test start %d whose greedy "
+          "episode reaches the goal)\n",
+          list.c_str(), result.episodes.size(), result.startsTried, vc.firstStart + 1);
+    }
+    if (result.actionsPerFrame > 1)
+      std::printf("playback: a frame every %d actions\n", result.actionsPerFrame);
+    else
+      std::printf("playback: %d frames per action\n", result.framesPerAction);
+    std::printf(
+        "wrote %s (%dx%d, %d frames, %.1f s at %d fps; %d of %zu episodes reached the "
+        "goal%s; %.1f frames/s)\n",
+        f.picture.out.c_str(), vc.width, vc.height, result.frames,
+        static_cast<double>(result.frames) / vc.fps, vc.fps, goals, result.episodes.size(),
+        cutText.c_str(), result.seconds > 0 ? result.frames / result.seconds : 0.0);
   }
 }
 
@@ -515,6 +535,16 @@ void addRenderCommands(CLI::App& app) {
                     "cut each episode after N actions, saying so in the frame (default: no cut); "
                     "grid views: the step cap of each episode")
       ->check(CLI::Range(1, 1000000));
+  video->add_option("--actions-per-frame", v->actionsPerFrame,
+                    "fast forward: a frame every K actions (with --frames-per-action 1)")
+      ->check(CLI::Range(1, 100000));
+  video->add_option("--fit", v->fit,
+                    "play faster (fewer frames per action, then a frame every few actions) so "
+                    "that the video lasts at most SECONDS; the episodes are the evaluated ones")
+      ->check(CLI::Range(1.0, 36000.0));
+  video->add_flag("--goal-only", v->goalOnly,
+                  "show the first test starts (from --first-start) whose greedy episode, as the "
+                  "evaluation scores it, reaches the goal");
   video->add_option("--views", v->views, viewHelp() + " (default map,robot,perception,rlpr)");
   video->add_option("--heading", v->heading, "Q field heading in degrees, or 'best'");
   video->add_option("--seed", v->seed, "seed of the motion noise (default: the run's)")

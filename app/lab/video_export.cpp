@@ -53,6 +53,36 @@ int maxActionsWithin(const VideoExportConfig& c, double seconds) {
   return perEpisode < c.framesPerAction ? 0 : static_cast<int>(perEpisode / c.framesPerAction);
 }
 
+int motionFrameCount(int actions, int framesPerAction, int actionsPerFrame) {
+  if (actions <= 0) return 0;
+  if (actionsPerFrame > 1) return (actions + actionsPerFrame - 1) / actionsPerFrame;
+  return framesPerAction * actions;
+}
+
+bool fitPlayback(const VideoExportConfig& c, const std::vector<int>& actions, double seconds,
+                 int& framesPerAction, int& actionsPerFrame) {
+  const long frames = static_cast<long>(std::floor(seconds * c.fps + 1e-9));
+  const long room =
+      frames - static_cast<long>(actions.size()) * (titleFrameCount(c) + resultFrameCount(c));
+  auto motion = [&](int f, int k) {
+    long n = 0;
+    for (int a : actions) n += motionFrameCount(a, f, k);
+    return n;
+  };
+  if (c.actionsPerFrame <= 1)
+    for (framesPerAction = std::max(1, c.framesPerAction); framesPerAction >= 1;
+         --framesPerAction) {
+      actionsPerFrame = 1;
+      if (motion(framesPerAction, 1) <= room) return true;
+    }
+  framesPerAction = 1;
+  long most = 2;
+  for (int a : actions) most = std::max<long>(most, a);
+  for (actionsPerFrame = std::max(2, c.actionsPerFrame); actionsPerFrame <= most; ++actionsPerFrame)
+    if (motion(1, actionsPerFrame) <= room) return true;
+  return false;
+}
+
 namespace {
 
 // H.264 encoding on a worker thread: the next frame renders while the last one encodes. At most
@@ -225,6 +255,63 @@ engine::Pose lerpPose(const engine::Pose& a, const engine::Pose& b, double t) {
 
 }  // namespace
 
+namespace {
+
+// One action of an episode as the video shows it: the poses around it and how many primitive
+// actions it stood for (a decision of an evaluation trace can last several).
+struct PlayedStep {
+  engine::Pose before, after;
+  int actions = 1;
+};
+
+// An episode to show: its record and its steps.
+struct Played {
+  VideoEpisode record;
+  std::vector<PlayedStep> steps;
+};
+
+// The greedy episode from test start `start`, driven step-wise by the session (its own
+// generator, as before fitSeconds and goalOnly existed).
+Played stepwiseEpisode(Session& session, int start, int maxActions) {
+  Played p;
+  p.record.start = start;
+  p.record.startPose = session.testStarts()[static_cast<size_t>(start)];
+  session.beginEpisode(false, &p.record.startPose);
+  StepInfo info;
+  do {
+    info = session.stepEpisode();
+    ++p.record.actions;
+    p.steps.push_back({info.before, info.after, 1});
+  } while (session.inEpisode() && (maxActions <= 0 || p.record.actions < maxActions));
+  p.record.success = info.goal;
+  p.record.collision = info.collision;
+  p.record.timeout = info.timeout && !info.goal && !info.collision;
+  p.record.cut = session.inEpisode();
+  return p;
+}
+
+// The greedy episodes of every test start exactly as Session::evaluate scores them (each start
+// with its own generator), from its per-decision trace.
+std::vector<Played> evaluatedEpisodes(const Session& session) {
+  const std::vector<engine::Pose>& starts = session.testStarts();
+  std::vector<Played> all(starts.size());
+  for (size_t i = 0; i < starts.size(); ++i) {
+    all[i].record.start = static_cast<int>(i);
+    all[i].record.startPose = starts[i];
+  }
+  session.evaluate(starts, {}, [&](const EvalStep& s) {
+    Played& p = all[s.start];
+    p.steps.push_back({s.before, s.after, s.duration});
+    p.record.actions = s.step + s.duration;
+    p.record.success = s.goal;
+    p.record.collision = s.collision;
+    p.record.timeout = s.timeout;
+  });
+  return all;
+}
+
+}  // namespace
+
 bool exportVideo(Session& session, const VideoExportConfig& config, const std::string& path,
                  VideoExportResult& result, std::string& error, const VideoProgressFn& progress) {
   auto t0 = std::chrono::steady_clock::now();
@@ -238,8 +325,13 @@ bool exportVideo(Session& session, const VideoExportConfig& config, const std::s
     error = "the session has no test starts (eval.starts is 0)";
     return false;
   }
-  if (config.fps < 1 || config.framesPerAction < 1) {
-    error = "fps and frames per action must be at least 1";
+  if (config.fps < 1 || config.framesPerAction < 1 || config.actionsPerFrame < 1) {
+    error = "fps, frames per action and actions per frame must be at least 1";
+    return false;
+  }
+  if (config.actionsPerFrame > 1 && config.framesPerAction > 1) {
+    error = "a frame every " + std::to_string(config.actionsPerFrame) +
+            " actions needs 1 frame per action, not " + std::to_string(config.framesPerAction);
     return false;
   }
   if (config.width < 2 || config.height < 2 || config.width % 2 || config.height % 2) {
@@ -247,10 +339,54 @@ bool exportVideo(Session& session, const VideoExportConfig& config, const std::s
             ": width and height must be even and at least 2";
     return false;
   }
-  Exporter ex(session, config);
-  if (!ex.screen.init(config.width, config.height, error)) return false;
+  // The episodes first, then the pictures. With goalOnly or fitSeconds they are the evaluated
+  // episodes (their outcome and length must be known before the first frame); otherwise the
+  // session steps them with its own generator.
+  const int n = static_cast<int>(starts.size());
+  std::vector<Played> shown;
+  if (config.goalOnly || config.fitSeconds > 0.0) {
+    std::vector<Played> all = evaluatedEpisodes(session);
+    for (int i = 0; i < n && static_cast<int>(shown.size()) < config.episodes; ++i) {
+      Played& p = all[static_cast<size_t>((config.firstStart + i) % n)];
+      ++result.startsTried;
+      if (config.maxActions > 0 && p.record.actions > config.maxActions) {
+        p.record.actions = config.maxActions;
+        p.record.cut = true;
+        p.record.success = p.record.collision = p.record.timeout = false;
+        int kept = 0, taken = 0;
+        while (taken < config.maxActions) taken += p.steps[static_cast<size_t>(kept++)].actions;
+        p.steps.resize(static_cast<size_t>(kept));
+        p.record.actions = taken;
+      }
+      if (config.goalOnly && !p.record.success) continue;
+      shown.push_back(std::move(p));
+    }
+    if (shown.empty()) {
+      error = "no test start's greedy episode reaches the goal (" + std::to_string(n) + " tried)";
+      return false;
+    }
+  } else {
+    for (int e = 0; e < config.episodes; ++e)
+      shown.push_back(stepwiseEpisode(session, (config.firstStart + e) % n, config.maxActions));
+  }
+  VideoExportConfig c = config;
+  c.episodes = static_cast<int>(shown.size());
+  if (c.fitSeconds > 0.0) {
+    std::vector<int> lengths;
+    for (const Played& p : shown) lengths.push_back(p.record.actions);
+    if (!fitPlayback(c, lengths, c.fitSeconds, c.framesPerAction, c.actionsPerFrame)) {
+      error = "the episodes do not fit into " + std::to_string(c.fitSeconds) +
+              " s of video even at one frame per episode";
+      return false;
+    }
+  }
+  result.framesPerAction = c.framesPerAction;
+  result.actionsPerFrame = c.actionsPerFrame;
+
+  Exporter ex(session, c);
+  if (!ex.screen.init(c.width, c.height, error)) return false;
   views::QFieldCache cache;
-  if (config.views.q || config.views.decision) ex.field = &cache.get(session, config.field);
+  if (c.views.q || c.views.decision) ex.field = &cache.get(session, c.field);
   {
     views::FrameContent content;
     content.map = &session.map();
@@ -258,55 +394,59 @@ bool exportVideo(Session& session, const VideoExportConfig& config, const std::s
     content.trail = &ex.trail;
     content.field = ex.field;
     views::captureScene(session, starts[0], ex.scene);
-    ex.camera = views::frameCamera(content, config.views, config.width, config.height,
-                                   config.style);
+    ex.camera = views::frameCamera(content, c.views, c.width, c.height, c.style);
   }
-  if (!ex.pipe.open(path, config.width, config.height, config.fps, error, config.video))
-    return false;
-  result.titleFrames = titleFrameCount(config);
-  result.resultFrames = resultFrameCount(config);
+  if (!ex.pipe.open(path, c.width, c.height, c.fps, error, c.video)) return false;
+  result.titleFrames = titleFrameCount(c);
+  result.resultFrames = resultFrameCount(c);
   const TrainConfig& tc = session.config();
   const Color accent = Color::hex(0x1F4E9A);
+  const std::string speed =
+      c.actionsPerFrame > 1
+          ? "fast forward: a frame every " + std::to_string(c.actionsPerFrame) + " actions"
+          : std::to_string(c.framesPerAction) + " frame" + (c.framesPerAction > 1 ? "s" : "") +
+                " per action";
 
-  for (int e = 0; e < config.episodes; ++e) {
-    VideoEpisode ep;
-    ep.start = (config.firstStart + e) % static_cast<int>(starts.size());
-    ep.startPose = starts[static_cast<size_t>(ep.start)];
+  for (int e = 0; e < c.episodes; ++e) {
+    const Played& p = shown[static_cast<size_t>(e)];
+    const VideoEpisode& ep = p.record;
     ex.trail.beginEpisode(Vec2(ep.startPose.x, ep.startPose.y));
     std::vector<std::string> card = {
-        "Episode " + std::to_string(e + 1) + " of " + std::to_string(config.episodes),
+        "Episode " + std::to_string(e + 1) + " of " + std::to_string(c.episodes),
         "map " + session.map().name + "   ·   " + tc.repr + ", " + tc.agent.method,
-        "greedy policy, test start " + std::to_string(ep.start + 1) + ", " +
-            poseText(ep.startPose)};
+        "greedy policy, test start " + std::to_string(ep.start + 1) + ", " + poseText(ep.startPose),
+        speed + (c.goalOnly ? "   ·   test starts whose episode reaches the goal" : "")};
     for (int f = 0; f < result.titleFrames; ++f)
       if (!ex.frame(ep.startPose, &card, accent, CardPlace::kCentre, error)) return false;
 
-    session.beginEpisode(false, &ep.startPose);
-    StepInfo info;
-    do {
-      info = session.stepEpisode();
-      ++ep.actions;
-      // Frames k = 1..F of an action show the pose k/F of the way: the last one is the pose
-      // the next decision is taken in.
-      for (int k = 1; k <= config.framesPerAction; ++k) {
-        double t = static_cast<double>(k) / config.framesPerAction;
-        if (!ex.frame(lerpPose(info.before, info.after, t), nullptr, accent, CardPlace::kTop,
-                      error))
-          return false;
+    int done = 0;
+    for (size_t i = 0; i < p.steps.size(); ++i) {
+      const PlayedStep& st = p.steps[i];
+      const int before = done;
+      done += st.actions;
+      if (c.actionsPerFrame > 1) {
+        // A frame whenever the count passes a multiple of k, and after the last action.
+        if (done / c.actionsPerFrame > before / c.actionsPerFrame || i + 1 == p.steps.size())
+          if (!ex.frame(st.after, nullptr, accent, CardPlace::kTop, error)) return false;
+      } else {
+        // Frames k = 1..F of an action show the pose k/F of the way: the last one is the pose
+        // the next decision is taken in.
+        const int frames = c.framesPerAction * st.actions;
+        for (int k = 1; k <= frames; ++k)
+          if (!ex.frame(lerpPose(st.before, st.after, static_cast<double>(k) / frames), nullptr,
+                        accent, CardPlace::kTop, error))
+            return false;
       }
-      ex.trail.add(Vec2(info.after.x, info.after.y));
-    } while (session.inEpisode() && (config.maxActions <= 0 || ep.actions < config.maxActions));
-    ep.success = info.goal;
-    ep.collision = info.collision;
-    ep.timeout = info.timeout && !info.goal && !info.collision;
-    ep.cut = session.inEpisode();
+      ex.trail.add(Vec2(st.after.x, st.after.y));
+    }
 
-    const std::vector<std::string> end = outcomeCard(ep, e, config);
+    const std::vector<std::string> end = outcomeCard(ep, e, c);
     Color endAccent = ep.success     ? Color::hex(0x2CA02C)
                       : ep.collision ? Color::hex(0xD62728)
                                      : Color::hex(0x6E6E6E);
+    const engine::Pose last = p.steps.empty() ? ep.startPose : p.steps.back().after;
     for (int f = 0; f < result.resultFrames; ++f)
-      if (!ex.frame(info.after, &end, endAccent, CardPlace::kTop, error)) return false;
+      if (!ex.frame(last, &end, endAccent, CardPlace::kTop, error)) return false;
     result.episodes.push_back(ep);
     if (progress) progress(ep);
   }

@@ -1,6 +1,7 @@
 // Videos of greedy episodes (framed in simulation time, docs/architecture.md): from the session's
 // test starts, each episode after a title card, a fixed number of frames per action with the motion
-// interpolated between the poses, and the outcome held at the end; H.264 via VideoEncoder.
+// interpolated between the poses (or a frame every few actions), and the outcome held at the end;
+// H.264 via VideoEncoder. Each episode is the one Session::evaluate scores for its test start.
 #pragma once
 
 #include <functional>
@@ -23,33 +24,40 @@ struct VideoExportConfig {
   double titleSeconds = 1.0;   ///< title card before each episode
   double resultSeconds = 1.0;  ///< the last frame held with the outcome after each episode
   int maxActions = 0;          ///< cut each episode after this many actions (0: never)
+  int actionsPerFrame = 1;     ///< > 1: one frame every this many actions (framesPerAction 1)
+  bool goalOnly = false;       ///< only test starts whose greedy episode reaches the goal
+  double fitSeconds = 0.0;     ///< > 0: play faster (fewer frames per action, then a frame every
+                               ///< few actions) until the whole video lasts at most this long
   int width = 1280;            ///< frame width, pixels (even)
   int height = 720;            ///< frame height, pixels (even)
   views::ViewSet views = {true, true, true, true, false, false, true};
   views::ViewStyle style;
   views::FrameConfig frame;
-  views::QFieldConfig field;   ///< the Q field of the q / decision views
+  views::QFieldConfig field;  ///< the Q field of the q / decision views
   engine::VideoOptions video;
 };
 
 /// One episode of the video.
 struct VideoEpisode {
-  int start = 0;               ///< index into the session's test starts
+  int start = 0;  ///< index into the session's test starts
   engine::Pose startPose;
   int actions = 0;
   bool success = false;
   bool collision = false;
   bool timeout = false;
-  bool cut = false;            ///< stopped by maxActions while still running
+  bool cut = false;  ///< stopped by maxActions while still running
 };
 
 /// What exportVideo wrote.
 struct VideoExportResult {
-  int frames = 0;               ///< frames in the file
-  int titleFrames = 0;          ///< frames of one title card
-  int resultFrames = 0;         ///< frames of one outcome hold
+  int frames = 0;        ///< frames in the file
+  int titleFrames = 0;   ///< frames of one title card
+  int resultFrames = 0;  ///< frames of one outcome hold
   std::vector<VideoEpisode> episodes;
-  double seconds = 0.0;         ///< wall time of the export
+  int framesPerAction = 1;  ///< frames per action used (after fitSeconds)
+  int actionsPerFrame = 1;  ///< actions per frame used (after fitSeconds)
+  int startsTried = 0;      ///< test starts simulated to find the goal-reaching ones
+  double seconds = 0.0;     ///< wall time of the export
 };
 
 /// Title-card frames of a config (round(titleSeconds * fps), at least 1 if titleSeconds > 0).
@@ -66,11 +74,24 @@ std::vector<std::string> outcomeCard(const VideoEpisode& episode, int index,
 /// cards and outcome holds included); 0 if not even one action per episode fits.
 int maxActionsWithin(const VideoExportConfig& config, double seconds);
 
+/// Frames of the motion of an episode of `actions` actions (cards not included): framesPerAction
+/// per action, or with actionsPerFrame k > 1 one per k actions and one after the last.
+int motionFrameCount(int actions, int framesPerAction, int actionsPerFrame);
+
+/// The playback speed with which episodes of these lengths fit into `seconds` of video (cards
+/// included): the config's framesPerAction if they fit, else the most frames per action that
+/// fit, else 1 frame every k actions with the smallest k that fits. False if not even one frame
+/// per episode fits.
+bool fitPlayback(const VideoExportConfig& config, const std::vector<int>& actions, double seconds,
+                 int& framesPerAction, int& actionsPerFrame);
+
 /// Called after each episode with its record (for progress output).
 using VideoProgressFn = std::function<void(const VideoEpisode&)>;
 
-/// Runs config.episodes greedy episodes of the session (no learning) and writes them to path
-/// (atomically: a temporary file renamed into place). False with a message on failure.
+/// Runs config.episodes greedy episodes of the session (no learning; test starts firstStart, …,
+/// or with goalOnly the first ones from firstStart on whose episode reaches the goal, tried
+/// without rendering first) and writes them to path (atomically: a temporary file renamed into
+/// place). False with a message on failure, among them no test start reaching the goal.
 bool exportVideo(Session& session, const VideoExportConfig& config, const std::string& path,
                  VideoExportResult& result, std::string& error,
                  const VideoProgressFn& progress = {});

@@ -25,9 +25,11 @@ namespace {
 
 // `ffprobe` key=value lines of the first video stream and the format.
 std::map<std::string, std::string> probe(const std::string& path) {
-  std::string cmd = "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-                    "stream=codec_name,nb_read_frames,width,height,r_frame_rate:format=duration "
-                    "-of default=noprint_wrappers=1 '" + path + "' 2>&1";
+  std::string cmd =
+      "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+      "stream=codec_name,nb_read_frames,width,height,r_frame_rate:format=duration "
+      "-of default=noprint_wrappers=1 '" +
+      path + "' 2>&1";
   std::map<std::string, std::string> out;
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return out;
@@ -157,6 +159,79 @@ TEST(VideoExport, MaxActionsWithinFitsTheEpisodesIntoTheDuration) {
   EXPECT_EQ(maxActionsWithin(vc, 10.0), 60);
 }
 
+// 30 frames/s, 4 frames per action, 1 s title and outcome per episode: 60 s leave 1800 - 3 x 60
+// = 1620 frames for the motion of three episodes.
+TEST(VideoExport, FitPlaybackSlowsDownThenSkipsActions) {
+  VideoExportConfig vc;
+  int f = 0, k = 0;
+  ASSERT_TRUE(fitPlayback(vc, {100, 120, 130}, 60.0, f, k));  // 4 x 350 = 1400 fit
+  EXPECT_EQ(f, 4);
+  EXPECT_EQ(k, 1);
+  ASSERT_TRUE(fitPlayback(vc, {329, 300, 350}, 60.0, f, k));  // 2 x 979 = 1958 do not, 979 do
+  EXPECT_EQ(f, 1);
+  EXPECT_EQ(k, 1);
+  ASSERT_TRUE(fitPlayback(vc, {1000, 900, 800}, 60.0, f, k));  // 500 + 450 + 400 = 1350
+  EXPECT_EQ(f, 1);
+  EXPECT_EQ(k, 2);
+  ASSERT_TRUE(fitPlayback(vc, {1000}, 2.5, f, k));  // 75 - 60 = 15 frames: ceil(1000 / 67) = 15
+  EXPECT_EQ(k, 67);
+  EXPECT_FALSE(fitPlayback(vc, {10, 10, 10}, 6.0, f, k));  // the cards alone fill 6 s
+  EXPECT_EQ(motionFrameCount(10, 1, 3), 4);                // after actions 3, 6, 9 and 10
+  EXPECT_EQ(motionFrameCount(10, 2, 1), 20);
+}
+
+// With --goal-only the video shows whole episodes that end at the goal: the first test starts
+// whose evaluated greedy episode does, each exactly as Session::evaluate scores it.
+TEST(VideoExport, GoalOnlyShowsWholeEvaluatedEpisodesThatReachTheGoal) {
+  TrainConfig config = views::test::testConfig();
+  config.eval.starts = 40;
+  config.episode.maxSteps = 200;
+  auto session = views::test::makeSession(config);
+  views::test::fillAgentByHand(*session);
+  std::vector<int> steps(40, 0);
+  std::vector<bool> goal(40, false);
+  session->evaluate(session->testStarts(), {}, [&](const EvalStep& s) {
+    steps[s.start] = s.step + s.duration;
+    goal[s.start] = s.goal;
+  });
+  std::vector<int> successful;
+  for (int i = 0; i < 40; ++i)
+    if (goal[static_cast<size_t>(i)]) successful.push_back(i);
+  // The test needs starts that fail before some that succeed, and two that succeed.
+  ASSERT_GE(successful.size(), 2u);
+  ASSERT_LT(successful.size(), 40u);
+
+  VideoExportConfig vc;
+  vc.episodes = 2;
+  vc.goalOnly = true;
+  vc.fitSeconds = 4.0;
+  vc.fps = 10;
+  vc.titleSeconds = 0.2;
+  vc.resultSeconds = 0.2;
+  vc.width = 160;
+  vc.height = 96;
+  vc.style.scale = 0.25f;
+  fs::path out = fs::path(RLPR_BINARY_DIR) / "test-output" / "views" / "goal-only.mp4";
+  fs::create_directories(out.parent_path());
+  VideoExportResult result;
+  std::string error;
+  ASSERT_TRUE(exportVideo(*session, vc, out.string(), result, error)) << error;
+  ASSERT_EQ(result.episodes.size(), 2u);
+  int motion = 0;
+  for (size_t e = 0; e < 2; ++e) {
+    const VideoEpisode& ep = result.episodes[e];
+    EXPECT_EQ(ep.start, successful[e]);
+    EXPECT_TRUE(ep.success);
+    EXPECT_FALSE(ep.cut);
+    EXPECT_EQ(ep.actions, steps[static_cast<size_t>(ep.start)]);
+    motion += motionFrameCount(ep.actions, result.framesPerAction, result.actionsPerFrame);
+  }
+  EXPECT_EQ(result.startsTried, successful[1] + 1);
+  EXPECT_EQ(result.frames, 2 * (result.titleFrames + result.resultFrames) + motion);
+  EXPECT_LE(result.frames, 40);  // 4 s at 10 frames/s
+  EXPECT_EQ(probe(out.string())["nb_read_frames"], std::to_string(result.frames));
+}
+
 TEST(VideoExport, RejectsOddSizesAndEmptyRequests) {
   auto session = views::test::makeSession();
   VideoExportConfig vc;
@@ -211,9 +286,9 @@ TEST(GridVideoExport, APicturePerStep) {
   vc.views.gridTraces = true;
   int seen = 0;
   const std::string qPath = (dir / "q.mp4").string();
-  ASSERT_TRUE(exportGridVideo(learner, map, vc, qPath, result, error,
-                              [&](const GridSnapshot& s) { EXPECT_EQ(s.episodes, seen++); }))
-      << error;
+  ASSERT_TRUE(exportGridVideo(learner, map, vc, qPath, result, error, [&](const GridSnapshot& s) {
+    EXPECT_EQ(s.episodes, seen++);
+  })) << error;
   EXPECT_EQ(result.pictures, 4);
   EXPECT_EQ(result.frames, 2 + 3 * 2 + 2);
   EXPECT_EQ(probe(qPath)["nb_read_frames"], std::to_string(result.frames));
