@@ -421,6 +421,23 @@ TEST(Placeholders, FillFromTheDataAndRefuseUnknownOnes) {
             "say whether lower or higher distinct_observations is better: {{poi A B "
             "distinct_observations lower|higher}}");
   EXPECT_FALSE(fill("{{verdict claim9}}"));
+  // No value is shown as such: a condition with no finished cell (a suite still running) or a
+  // measure no seed has (no path ratio without a success).
+  fs::path d = tinyFolder("placeholders-unfinished");
+  for (int seed = 1; seed <= 3; ++seed)
+    fs::remove_all(d / "cells" / ("learn-office-tstc-" + std::to_string(seed)));
+  ExperimentResults unfinished = load(d);
+  out.clear();
+  ASSERT_TRUE(fillPlaceholders(unfinished, verdicts, "{{iqm learn/office/tstc final_success}}",
+                               "discussion[0]", out, error))
+      << error;
+  EXPECT_EQ(out, "– (no finished cell yet)");
+  out.clear();
+  ASSERT_TRUE(fillPlaceholders(unfinished, verdicts,
+                               "{{diff learn/office/tstc learn/office/metric final_success}}",
+                               "discussion[0]", out, error))
+      << error;
+  EXPECT_EQ(out.rfind("– (", 0), 0u) << out;
   EXPECT_FALSE(fill("{{iqm learn final_success"));
   EXPECT_EQ(error, "discussion[0]: \"{{\" without \"}}\"");
 }

@@ -70,9 +70,12 @@ bool expand(const ExperimentResults& r, const std::map<std::string, Outcome>& ve
     Selector sel;
     if (!sampleAt(r, w[1], w[2], s, conds, sel, error)) return false;
     stats::Estimate e = stats::estimateIqm(s, kVerdictBootstrap);
+    // No value is a result (an unfinished suite, a path ratio without a success), not an error.
     if (!e.defined) {
-      error = e.why;
-      return false;
+      int done = 0;
+      for (const Condition* c : conds) done += static_cast<int>(c->seeds.size()) - c->missing();
+      out = done == 0 ? "– (no finished cell yet)" : "– (" + e.why + ")";
+      return true;
     }
     out = kind == "ci" ? formatEstimate(e) : stats::boundPrefix(e.bound) + formatNumber(e.value);
     return true;
@@ -118,8 +121,8 @@ bool expand(const ExperimentResults& r, const std::map<std::string, Outcome>& ve
                          : stats::estimateIqmRatio(a, b, kVerdictBootstrap);
     }
     if (!e.defined) {
-      error = e.why;
-      return false;
+      out = "– (" + e.why + ")";
+      return true;
     }
     out = formatEstimate(e);
     return true;
