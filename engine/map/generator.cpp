@@ -41,6 +41,24 @@ int doorMargin(const GeneratorConfig& c) {
 int minRoomWidth(const GeneratorConfig& c) { return std::max(quarters(3.0), 2 * doorMargin(c)); }
 int minBandDepth(const GeneratorConfig& c) { return std::max(quarters(3.5), 2 * doorMargin(c)); }
 
+// `total` in `parts` lengths as equal as they go (the remainder to the first ones), then each
+// boundary between two of them moved by a draw in [-maxShift, maxShift], kept only where both
+// lengths beside it stay at least `least`.
+std::vector<int> splitWithShifts(Draw& draw, int total, int parts, int maxShift, int least) {
+  std::vector<int> len(static_cast<size_t>(parts), total / parts);
+  for (int i = 0; i < total % parts; ++i) ++len[static_cast<size_t>(i)];
+  for (int k = 0; k + 1 < parts; ++k) {
+    const int shift = draw.between(-maxShift, maxShift);
+    int& before = len[static_cast<size_t>(k)];
+    int& after = len[static_cast<size_t>(k + 1)];
+    if (before + shift >= least && after - shift >= least) {
+      before += shift;
+      after -= shift;
+    }
+  }
+  return len;
+}
+
 // Corridors along x and y as the config asks, or by floor size.
 int corridorsAlongX(const GeneratorConfig& c) {
   return c.corridors > 0 ? c.corridors
@@ -194,17 +212,7 @@ class Builder {
 void Builder::layCorridors() {
   const int nh = corridorsAlongX(c_);
   const int depth = H_ - nh * cw();
-  std::vector<int> d(static_cast<size_t>(nh + 1), depth / (nh + 1));
-  for (int i = 0; i < depth % (nh + 1); ++i) ++d[static_cast<size_t>(i)];
-  for (int k = 0; k < nh; ++k) {
-    const int shift = draw_.between(-2, 2);
-    int& lower = d[static_cast<size_t>(k)];
-    int& upper = d[static_cast<size_t>(k + 1)];
-    if (lower + shift >= minBandDepth(c_) && upper - shift >= minBandDepth(c_)) {
-      lower += shift;
-      upper -= shift;
-    }
-  }
+  const std::vector<int> d = splitWithShifts(draw_, depth, nh + 1, 2, minBandDepth(c_));
   int y = 0;
   for (int b = 0; b <= nh; ++b) {
     Band band;
@@ -230,17 +238,7 @@ void Builder::layCrossCorridors() {
   const int nv = corridorsAlongY(c_);
   const int nb = bands();
   const int free = W_ - nv * cw();
-  std::vector<int> gap(static_cast<size_t>(nv + 1), free / (nv + 1));
-  for (int i = 0; i < free % (nv + 1); ++i) ++gap[static_cast<size_t>(i)];
-  for (int k = 0; k < nv; ++k) {
-    const int shift = draw_.between(-4, 4);
-    int& left = gap[static_cast<size_t>(k)];
-    int& right = gap[static_cast<size_t>(k + 1)];
-    if (left + shift >= minRoomWidth(c_) && right - shift >= minRoomWidth(c_)) {
-      left += shift;
-      right -= shift;
-    }
-  }
+  const std::vector<int> gap = splitWithShifts(draw_, free, nv + 1, 4, minRoomWidth(c_));
   int x = 0;
   for (int k = 0; k < nv; ++k) {
     x += gap[static_cast<size_t>(k)];
