@@ -4,6 +4,24 @@
 
 namespace rl {
 
+namespace {
+
+// Values per packed key: 6 bits of n and 5 bits per value fill 126 of the 127 bits below the
+// packed flag.
+constexpr int kPackedDims = 24;
+constexpr int kPackedBits = 5;
+constexpr int kPackedLow = -1;  // kBottom
+constexpr int kPackedHigh = kPackedLow + (1 << kPackedBits) - 1;
+
+// SplitMix64 finaliser.
+uint64_t mix64(uint64_t x) {
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+
+}  // namespace
+
 bool sameDiscrete(const Observation& a, const Observation& b) {
   if (a.n != b.n) return false;
   for (int i = 0; i < a.n; ++i)
@@ -19,28 +37,58 @@ Observation projectDims(const Observation& o, const std::vector<int>& dims) {
   return p;
 }
 
+ObsIndex::Key ObsIndex::keyOf(const Observation& o) {
+  Key k;
+  if (o.n <= kPackedDims) {
+    // 128 bits as one bit string: n in bits 0..5, value i in bits 6 + 5i .. 10 + 5i.
+    uint64_t words[2] = {static_cast<uint64_t>(o.n), 0};
+    bool fits = true;
+    for (int i = 0; i < o.n && fits; ++i) {
+      const int v = o.v[static_cast<size_t>(i)];
+      fits = v >= kPackedLow && v <= kPackedHigh;
+      const auto u = static_cast<uint64_t>(v - kPackedLow);
+      const int bit = 6 + kPackedBits * i;
+      words[bit / 64] |= u << (bit % 64);
+      if (bit % 64 > 64 - kPackedBits) words[1] |= u >> (64 - bit % 64);
+    }
+    if (fits) {
+      k.lo = words[0];
+      k.hi = words[1] | (uint64_t{1} << 63);
+      return k;
+    }
+  }
+  k.lo = o.key();
+  return k;
+}
+
+size_t ObsIndex::home(const Key& k, size_t mask) {
+  return static_cast<size_t>(mix64(k.lo ^ mix64(k.hi))) & mask;
+}
+
 int32_t ObsIndex::find(const Observation& o) const {
   if (slots_.empty()) return -1;
-  const uint64_t key = o.key();
+  const Key key = keyOf(o);
   const size_t mask = slots_.size() - 1;
-  // Linear probing; a hash match is confirmed on the stored vector (keys may collide).
-  for (size_t s = key & mask;; s = (s + 1) & mask) {
+  // Linear probing; a hashed key is confirmed on the stored vector (hashes may collide).
+  for (size_t s = home(key, mask);; s = (s + 1) & mask) {
     const Slot& slot = slots_[s];
     if (slot.id < 0) return -1;
-    if (slot.key == key && sameDiscrete(obs_[static_cast<size_t>(slot.id)], o)) return slot.id;
+    if (slot.key == key && (key.packed() || sameDiscrete(obs_[static_cast<size_t>(slot.id)], o)))
+      return slot.id;
   }
 }
 
 int32_t ObsIndex::insert(const Observation& o, bool* isNew) {
   if (isNew) *isNew = false;
   if (2 * (obs_.size() + 1) > slots_.size()) grow();
-  const uint64_t key = o.key();
+  const Key key = keyOf(o);
   const size_t mask = slots_.size() - 1;
-  size_t s = key & mask;
+  size_t s = home(key, mask);
   for (;; s = (s + 1) & mask) {
     const Slot& slot = slots_[s];
     if (slot.id < 0) break;
-    if (slot.key == key && sameDiscrete(obs_[static_cast<size_t>(slot.id)], o)) return slot.id;
+    if (slot.key == key && (key.packed() || sameDiscrete(obs_[static_cast<size_t>(slot.id)], o)))
+      return slot.id;
   }
   // New observation: store its discrete part only.
   Observation stored;
@@ -63,8 +111,8 @@ void ObsIndex::grow() {
   slots_.assign(capacity, Slot{});
   const size_t mask = capacity - 1;
   for (size_t id = 0; id < obs_.size(); ++id) {
-    const uint64_t key = obs_[id].key();
-    size_t s = key & mask;
+    const Key key = keyOf(obs_[id]);
+    size_t s = home(key, mask);
     while (slots_[s].id >= 0) s = (s + 1) & mask;
     slots_[s] = Slot{key, static_cast<int32_t>(id)};
   }

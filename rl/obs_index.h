@@ -32,10 +32,21 @@ class ObsIndex {
   void clear();
 
  private:
+  // The key of an observation: its discrete part itself, packed into 128 bits, when it fits
+  // (n <= kPackedDims values in -1..30), so that equal keys mean equal observations and a
+  // look-up never reads the stored vector; else its 64-bit hash, confirmed on the stored vector.
+  struct Key {
+    uint64_t lo = 0;
+    uint64_t hi = 0;  ///< top bit set: packed
+    bool operator==(const Key& k) const { return lo == k.lo && hi == k.hi; }
+    bool packed() const { return (hi >> 63) != 0; }
+  };
   struct Slot {
-    uint64_t key = 0;
+    Key key;
     int32_t id = -1;  ///< -1: empty
   };
+  static Key keyOf(const Observation& o);
+  static size_t home(const Key& k, size_t mask);
   void grow();
 
   std::vector<Observation> obs_;  // by dense id

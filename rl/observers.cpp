@@ -46,13 +46,6 @@ void writeColors(const ObserverConfig& config, const Percept& percept, Observati
   }
 }
 
-// ψ_S of the percept into out.v[offset ..]; returns the number of dims written.
-int writeStructure(const RlprConfig& config, const Percept& percept, Observation& out, int offset) {
-  RlprCounts counts{};
-  rlprCounts(config, percept.segments, counts);
-  return writeRlpr(config, counts, out, offset);
-}
-
 // The kept RLPR regions with their occupancy for this percept.
 void addRlprGeometry(const RlprConfig& config, const std::vector<std::vector<Vec2>>& polygons,
                      const Percept& percept, ObserverGeometry& out) {
@@ -118,12 +111,12 @@ Observer::~Observer() = default;
 // ---- RLPR ---------------------------------------------------------------------------------
 
 RlprObserver::RlprObserver(const RlprConfig& config)
-    : config_(config), polygons_(rlprRegionPolygons(config, config.dRlpr)) {
+    : config_(config), grid_(config), polygons_(rlprRegionPolygons(config, config.dRlpr)) {
   appendRlprSchema(config_, schema_);
 }
 
 void RlprObserver::observe(const Percept& percept, Observation& out) const {
-  out.n = writeStructure(config_, percept, out, 0);
+  out.n = grid_.write(percept.segments, out, 0);
   out.nc = 0;
 }
 
@@ -157,7 +150,9 @@ void ColorViewObserver::geometry(const Percept& percept, ObserverGeometry& out) 
 // ---- le-RLPR ----------------------------------------------------------------------------------
 
 LeRlprObserver::LeRlprObserver(const ObserverConfig& config)
-    : config_(config), polygons_(rlprRegionPolygons(config.rlpr, config.rlpr.dRlpr)) {
+    : config_(config),
+      grid_(config.rlpr),
+      polygons_(rlprRegionPolygons(config.rlpr, config.rlpr.dRlpr)) {
   assert(config.views >= 1 && config.views + rlprDims(config.rlpr) <= kMaxDims);
   appendColorSchema(config_, schema_);
   appendRlprSchema(config_.rlpr, schema_);
@@ -165,7 +160,7 @@ LeRlprObserver::LeRlprObserver(const ObserverConfig& config)
 
 void LeRlprObserver::observe(const Percept& percept, Observation& out) const {
   writeColors(config_, percept, out);
-  out.n = config_.views + writeStructure(config_.rlpr, percept, out, config_.views);
+  out.n = config_.views + grid_.write(percept.segments, out, config_.views);
   out.nc = 0;
 }
 
@@ -180,7 +175,9 @@ void LeRlprObserver::geometry(const Percept& percept, ObserverGeometry& out) con
 // ---- Point landmarks -------------------------------------------------------------------------
 
 PointLandmarkObserver::PointLandmarkObserver(const ObserverConfig& config)
-    : config_(config), polygons_(rlprRegionPolygons(config.rlpr, config.rlpr.dRlpr)) {
+    : config_(config),
+      grid_(config.rlpr),
+      polygons_(rlprRegionPolygons(config.rlpr, config.rlpr.dRlpr)) {
   assert(config.sectors >= 1 && config.lMax >= 1 &&
          config.sectors * config.lMax + rlprDims(config.rlpr) <= kMaxDims);
   for (int s = 1; s <= config.sectors; ++s) {
@@ -232,7 +229,7 @@ void PointLandmarkObserver::observe(const Percept& percept, Observation& out) co
     assert(lm == nullptr || (lm->color >= 1 && lm->color <= config_.colors));
     out.v[static_cast<size_t>(i)] = static_cast<int16_t>(lm != nullptr ? lm->color : 0);
   }
-  out.n = m + writeStructure(config_.rlpr, percept, out, m);
+  out.n = m + grid_.write(percept.segments, out, m);
   out.nc = 0;
 }
 

@@ -102,6 +102,7 @@ class RlprObserver : public Observer {
 
  private:
   RlprConfig config_;
+  RlprGrid grid_;
   Schema schema_;
   std::vector<std::vector<Vec2>> polygons_;
 };
@@ -134,6 +135,7 @@ class LeRlprObserver : public Observer {
 
  private:
   ObserverConfig config_;
+  RlprGrid grid_;
   Schema schema_;
   std::vector<std::vector<Vec2>> polygons_;
 };
@@ -164,6 +166,7 @@ class PointLandmarkObserver : public Observer {
   void select(const Percept& percept, Selection& sel) const;
 
   ObserverConfig config_;
+  RlprGrid grid_;
   Schema schema_;
   std::vector<std::vector<Vec2>> polygons_;
 };

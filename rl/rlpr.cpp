@@ -10,19 +10,8 @@
 namespace rl {
 namespace {
 
-// One side of a region along one axis: f > c, f >= c (lower) or f < c, f <= c (upper).
-struct Bound {
-  int axis = 0;  // 0 = x, 1 = y
-  double c = 0.0;
-  bool upper = false;
-  bool strict = false;
-};
-
-// A region is the conjunction of at most four bounds.
-struct RegionBounds {
-  std::array<Bound, 4> bounds{};
-  int n = 0;
-};
+using Bound = RlprBound;
+using RegionBounds = RlprRegionBounds;
 
 // The five interval kinds of the region table (docs/method.md) along one axis.
 enum class Band { kPos, kMid, kNeg, kNearPos, kNearNeg };
@@ -226,18 +215,27 @@ bool rlprOverlaps(const RlprConfig& config, int region, const Segment& s) {
   return overlapsOn(regionBounds(config, region), s, t0, t1);
 }
 
-void rlprCounts(const RlprConfig& config, std::span<const Segment> segments, RlprCounts& counts) {
-  // Exact bounds per region, and closed boxes around them for a cheap conservative reject.
+RlprGrid::RlprGrid(const RlprConfig& config) : config_(config) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
-  constexpr double kMargin = 1e-9;  // metres; the reject never decides a boundary case
-  std::array<RegionBounds, kRlprRegions> all;
-  std::array<std::array<double, 4>, kRlprRegions> boxes{};  // x0, x1, y0, y1
-  for (size_t r = 0; r < all.size(); ++r) {
-    all[r] = regionBounds(config, static_cast<int>(r) + 1);
-    auto& bx = boxes[r];
+  for (size_t r = 0; r < regions_.size(); ++r) {
+    regions_[r] = regionBounds(config, static_cast<int>(r) + 1);
+    auto& bx = regions_[r].box;
     bandRange(config, kRegionBands[r][0], kInf, bx[0], bx[1]);
     bandRange(config, kRegionBands[r][1], kInf, bx[2], bx[3]);
   }
+  keptCount_ = rlprKeptRegions(config, kept_);
+}
+
+namespace {
+
+// Counts, per region, the segments that overlap it, up to `cap[r]` (a region at its cap is not
+// tested again). The clipped segment's box against the region's box rejects most pairs; the
+// margin keeps the reject from deciding a boundary case.
+void countRegions(const RlprConfig& config,
+                  const std::array<RlprRegionBounds, kRlprRegions>& regions,
+                  std::span<const Segment> segments, const std::array<int, kRlprRegions>& cap,
+                  RlprCounts& counts) {
+  constexpr double kMargin = 1e-9;  // metres
   counts.fill(0);
   for (const Segment& s : segments) {
     double t0 = 0.0, t1 = 1.0;
@@ -245,12 +243,42 @@ void rlprCounts(const RlprConfig& config, std::span<const Segment> segments, Rlp
     const Vec2 d = s.b - s.a;
     const Vec2 p0 = s.a + t0 * d, p1 = s.a + t1 * d;
     const Vec2 lo = p0.cwiseMin(p1).array() - kMargin, hi = p0.cwiseMax(p1).array() + kMargin;
-    for (size_t r = 0; r < all.size(); ++r) {
-      const auto& bx = boxes[r];
+    for (size_t r = 0; r < regions.size(); ++r) {
+      if (counts[r] >= cap[r]) continue;
+      const auto& bx = regions[r].box;
       if (hi.x() < bx[0] || lo.x() > bx[1] || hi.y() < bx[2] || lo.y() > bx[3]) continue;
-      if (overlapsOn(all[r], s, t0, t1)) ++counts[r];
+      if (overlapsOn(regions[r], s, t0, t1)) ++counts[r];
     }
   }
+}
+
+}  // namespace
+
+void RlprGrid::counts(std::span<const Segment> segments, RlprCounts& counts) const {
+  std::array<int, kRlprRegions> cap;
+  cap.fill(std::numeric_limits<int>::max());
+  countRegions(config_, regions_, segments, cap, counts);
+}
+
+int RlprGrid::write(std::span<const Segment> segments, Observation& out, int offset) const {
+  assert(offset >= 0 && offset + keptCount_ <= kMaxDims);
+  // Regions not kept by the variant need no test at all.
+  std::array<int, kRlprRegions> cap;
+  cap.fill(0);
+  const int most = config_.counts ? kRlprMaxCount : 1;
+  for (int i = 0; i < keptCount_; ++i)
+    cap[static_cast<size_t>(kept_[static_cast<size_t>(i)] - 1)] = most;
+  RlprCounts counts;
+  countRegions(config_, regions_, segments, cap, counts);
+  for (int i = 0; i < keptCount_; ++i) {
+    const int c = counts[static_cast<size_t>(kept_[static_cast<size_t>(i)] - 1)];
+    out.v[static_cast<size_t>(offset + i)] = static_cast<int16_t>(c);
+  }
+  return keptCount_;
+}
+
+void rlprCounts(const RlprConfig& config, std::span<const Segment> segments, RlprCounts& counts) {
+  RlprGrid(config).counts(segments, counts);
 }
 
 int rlprKeptRegions(const RlprConfig& config, std::array<int, kRlprRegions>& regions) {
@@ -283,9 +311,7 @@ int writeRlpr(const RlprConfig& config, const RlprCounts& counts, Observation& o
 }
 
 void computeRlpr(const RlprConfig& config, std::span<const Segment> segments, Observation& out) {
-  RlprCounts counts{};
-  rlprCounts(config, segments, counts);
-  out.n = writeRlpr(config, counts, out, 0);
+  out.n = RlprGrid(config).write(segments, out, 0);
   out.nc = 0;
 }
 

@@ -46,6 +46,44 @@ bool rlprOverlaps(const RlprConfig& config, int region, const Segment& s);
 /// Allocation-free.
 void rlprCounts(const RlprConfig& config, std::span<const Segment> segments, RlprCounts& counts);
 
+/// One side of a region along one axis (f > c, f >= c, f < c or f <= c).
+struct RlprBound {
+  int axis = 0;  ///< 0 = x, 1 = y
+  double c = 0.0;
+  bool upper = false;
+  bool strict = false;
+};
+
+/// A region as the conjunction of at most four bounds, with a closed box around it (x0, x1,
+/// y0, y1; infinite for the far sides) for a cheap conservative reject.
+struct RlprRegionBounds {
+  std::array<RlprBound, 4> bounds{};
+  int n = 0;
+  std::array<double, 4> box{};
+};
+
+/// The RLPR regions of one configuration, prepared once for the per-step counts (an observer
+/// holds one; rlprCounts and computeRlpr build one per call).
+class RlprGrid {
+ public:
+  /// The regions of `config`.
+  explicit RlprGrid(const RlprConfig& config);
+  /// The configuration.
+  const RlprConfig& config() const { return config_; }
+  /// τ̄ for all 13 regions, exactly as rlprCounts. Allocation-free.
+  void counts(std::span<const Segment> segments, RlprCounts& counts) const;
+  /// ψ_S of a scene into out.v[offset ..], exactly as writeRlpr of the counts, but counting each
+  /// region only up to the value it can show (1, or kRlprMaxCount for the counting variant);
+  /// returns the number of values written. Allocation-free.
+  int write(std::span<const Segment> segments, Observation& out, int offset) const;
+
+ private:
+  RlprConfig config_;
+  std::array<RlprRegionBounds, kRlprRegions> regions_{};
+  std::array<int, kRlprRegions> kept_{};  ///< kept region numbers 1..13, output order
+  int keptCount_ = 0;
+};
+
 /// Region numbers (1..13) the variant keeps, in output order; returns how many.
 int rlprKeptRegions(const RlprConfig& config, std::array<int, kRlprRegions>& regions);
 

@@ -289,6 +289,7 @@ EvalRecord Session::evaluate(const std::vector<engine::Pose>& starts, const Poli
       }
       if (st.collision) ++collisions;
       retSum += episode.totalReward();
+      e.actions += episode.steps();
       break;
     }
   }

@@ -45,6 +45,7 @@ struct EvalRecord {
   /// Mean steps of the successful episodes; none when no episode succeeded.
   std::optional<double> meanSteps;
   double meanReturn = 0.0;     ///< mean return over all test starts
+  long actions = 0;            ///< actions taken over all test episodes
   size_t statesSeen = 0;
   /// Solution quality (book §7.2.3): mean over the successful episodes of the path travelled
   /// divided by the shortest collision-free path from the same start (>= 1 up to the 2 % bound

@@ -5,6 +5,8 @@
 // intervals. Only walls within the segment range can hide anything within it (the disc is convex).
 #include "engine/sim/sensors.h"
 
+#include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
 #include <limits>
@@ -67,12 +69,24 @@ bool hiddenPart(const Vec2& p0, const Vec2& p1, Vec2 q0, Vec2 q1, double& lo, do
 // at the back of the same vector, so nothing else is allocated.
 void keepVisible(std::vector<SeenSegment>& segs, double minLength) {
   const size_t m = segs.size();
+  // An occluder wholly farther from the eye than every point of a wall hides nothing of it: a
+  // hidden point lies beyond the occluder's point on the same sight line. The nearest distance
+  // of each wall is kept for the first kCached walls (no allocation); others compute it.
+  constexpr size_t kCached = 64;
+  std::array<double, kCached> nearest{};
+  const Vec2 eye = Vec2::Zero();
+  for (size_t o = 0; o < std::min(m, kCached); ++o)
+    nearest[o] = distancePointSegment(eye, segs[o].a, segs[o].b);
   for (size_t i = 0; i < m; ++i) {
     const size_t first = segs.size();
     SeenSegment whole = segs[i];
+    const double farthest = std::sqrt(std::max(whole.a.squaredNorm(), whole.b.squaredNorm()));
     segs.push_back(whole);
     for (size_t o = 0; o < m && segs.size() > first; ++o) {
       if (o == i) continue;
+      const double near =
+          o < kCached ? nearest[o] : distancePointSegment(eye, segs[o].a, segs[o].b);
+      if (near > farthest) continue;
       const Vec2 q0 = segs[o].a, q1 = segs[o].b;
       for (size_t k = first; k < segs.size();) {
         double lo = 0.0, hi = 0.0;

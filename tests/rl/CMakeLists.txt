@@ -15,6 +15,7 @@ set(RL_LEARN_TESTS
   hot_path_test.cpp
   learn_alloc_hook.cpp
   learners_test.cpp
+  obs_index_test.cpp
   policy_test.cpp
   quota_test.cpp
   sitsa_test.cpp
