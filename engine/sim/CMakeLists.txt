@@ -2,6 +2,7 @@
 set(SIM_SOURCES
   spatial_grid.cpp
   world.cpp
+  wall_rays.cpp
   episode.cpp
   sensors.cpp
   line_extraction.cpp

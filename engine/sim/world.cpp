@@ -15,6 +15,7 @@
 #include <cmath>
 
 #include "base/random.h"
+#include "engine/sim/wall_rays.h"
 
 namespace engine {
 
@@ -91,6 +92,7 @@ struct World::Impl {
   b2Body* robot = nullptr;
   Pose pose;
   SpatialGrid walls;
+  WallRays rays;
   SpatialGrid landmarks;
 };
 
@@ -121,6 +123,7 @@ World::World(const Map& map, const MotionConfig& motion) : impl_(std::make_uniqu
     wallBody->CreateFixture(&fd);
   }
   m.walls = SpatialGrid(wallBoxes);
+  m.rays = WallRays(map.walls);
   std::vector<Box> landmarkBoxes;
   landmarkBoxes.reserve(map.landmarks.size());
   for (const PointLandmark& l : map.landmarks) landmarkBoxes.push_back({l.pos, l.pos});
@@ -243,14 +246,23 @@ RayHit World::castRay(const Vec2& origin, const Vec2& dir, double range) const {
   RayHit hit;
   hit.distance = range;
   if (!(range > 0.0)) return hit;
-  NearestHit cb(m.map, origin, dir);
-  cb.setPiece(0.0, range);
-  m.physics.RayCast(&cb, toB2(origin), toB2(origin + range * dir));
-  // Box2D clips in float; the exact distance decides at the range limit.
-  if (cb.wall() < 0 || cb.distance() > range) return hit;
+  // Decided exactly where Box2D's float ray cast is sure to agree (almost every ray); Box2D
+  // decides the rest, so the results are always those of Box2D's ray cast.
+  int wall = -1;
+  double distance = 0.0;
+  if (!m.rays.cast(origin, dir, range, wall, distance)) {
+    NearestHit cb(m.map, origin, dir);
+    cb.setPiece(0.0, range);
+    m.physics.RayCast(&cb, toB2(origin), toB2(origin + range * dir));
+    // Box2D clips in float; the exact distance decides at the range limit.
+    if (cb.wall() < 0 || cb.distance() > range) return hit;
+    wall = cb.wall();
+    distance = cb.distance();
+  }
+  if (wall < 0) return hit;
   hit.hit = true;
-  hit.wall = cb.wall();
-  hit.distance = cb.distance();
+  hit.wall = wall;
+  hit.distance = distance;
   hit.point = origin + hit.distance * dir;
   return hit;
 }

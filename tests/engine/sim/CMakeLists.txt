@@ -1,8 +1,10 @@
-# engine_sim tests: motion, collisions, episodes, sensors, line extraction.
+# engine_sim tests: motion, collisions, episodes, sensors, line extraction, exact ray casts
+# (against Box2D itself).
 rlpr_test(engine_sim_tests
   SOURCES
     world_test.cpp
     episode_test.cpp
     sensors_test.cpp
     line_extraction_test.cpp
-  DEPS engine_sim)
+    wall_rays_test.cpp
+  DEPS engine_sim box2d::box2d)
