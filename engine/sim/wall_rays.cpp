@@ -15,6 +15,7 @@
 #include "engine/sim/wall_rays.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -28,6 +29,7 @@ constexpr double kSure = 1e-3;         // metres over the sine: 20 times kFloatE
 constexpr double kParallel = 0.05;     // sine below which a wall counts as along the ray
 constexpr double kPad = 1e-2;          // metres: walls are registered in the cells within this
 constexpr size_t kMaxDirections = 16;  // more distinct wall directions: never stop a walk early
+constexpr double kCell = 1.0;          // grid cell edge, metres (speed only)
 
 static_assert(kFloatError < kSure && kFloatError / kParallel < kPad);
 
@@ -38,13 +40,13 @@ bool within(const Vec2& p, double bound) { return std::abs(p.x()) <= bound && st
 WallRays::WallRays(const std::vector<Wall>& walls) {
   if (walls.empty()) return;
   exact_ = true;
-  std::vector<Box> boxes;
+  std::vector<std::array<Vec2, 2>> boxes;  // lo, hi
   boxes.reserve(walls.size());
   edges_.reserve(walls.size());
   for (const Wall& w : walls) {
     Edge ed{w.a, w.b, w.b - w.a, (w.b - w.a).norm()};
     edges_.push_back(ed);
-    boxes.push_back({w.a.cwiseMin(w.b).array() - kPad, w.a.cwiseMax(w.b).array() + kPad});
+    boxes.push_back({Vec2(w.a.cwiseMin(w.b).array() - kPad), Vec2(w.a.cwiseMax(w.b).array() + kPad)});
     exact_ = exact_ && within(w.a, kMaxCoord) && within(w.b, kMaxCoord);
     if (ed.len == 0.0 || directions_.size() > kMaxDirections) continue;
     // One direction per line orientation (u and -u are the same).
@@ -54,9 +56,40 @@ WallRays::WallRays(const std::vector<Wall>& walls) {
                                    [&](const Vec2& k) { return (k - u).norm() < 1e-9; });
     if (!known) directions_.push_back(u);
   }
-  grid_ = SpatialGrid(boxes);
-  gridOrigin_ = boxes[0].lo;
-  for (const Box& b : boxes) gridOrigin_ = gridOrigin_.cwiseMin(b.lo);
+  if (!exact_) return;
+  Vec2 lo = boxes[0][0], hi = boxes[0][1];
+  for (const auto& b : boxes) {
+    lo = lo.cwiseMin(b[0]);
+    hi = hi.cwiseMax(b[1]);
+  }
+  gridOrigin_ = lo;
+  cell_ = kCell;
+  nx_ = static_cast<int>(std::floor((hi.x() - lo.x()) / cell_)) + 1;
+  ny_ = static_cast<int>(std::floor((hi.y() - lo.y()) / cell_)) + 1;
+  auto cellOf = [&](double v, double o, int n) {
+    return std::clamp(static_cast<int>(std::floor((v - o) / cell_)), 0, n - 1);
+  };
+  // Two passes (count, fill) into compressed rows.
+  const size_t cells = static_cast<size_t>(nx_) * static_cast<size_t>(ny_);
+  cellStart_.assign(cells + 1, 0);
+  for (int pass = 0; pass < 2; ++pass) {
+    std::vector<uint32_t> fill(cellStart_.begin(), cellStart_.end() - 1);
+    for (size_t i = 0; i < boxes.size(); ++i) {
+      const int x0 = cellOf(boxes[i][0].x(), lo.x(), nx_), x1 = cellOf(boxes[i][1].x(), lo.x(), nx_);
+      const int y0 = cellOf(boxes[i][0].y(), lo.y(), ny_), y1 = cellOf(boxes[i][1].y(), lo.y(), ny_);
+      for (int iy = y0; iy <= y1; ++iy) {
+        for (int ix = x0; ix <= x1; ++ix) {
+          const size_t c = static_cast<size_t>(iy) * static_cast<size_t>(nx_) + static_cast<size_t>(ix);
+          if (pass == 0) ++cellStart_[c + 1];
+          else items_[fill[c]++] = static_cast<uint32_t>(i);
+        }
+      }
+    }
+    if (pass == 0) {
+      for (size_t c = 0; c < cells; ++c) cellStart_[c + 1] += cellStart_[c];
+      items_.resize(cellStart_[cells]);
+    }
+  }
 }
 
 bool WallRays::cast(const Vec2& origin, const Vec2& dir, double range, int& wall,
@@ -104,7 +137,7 @@ bool WallRays::cast(const Vec2& origin, const Vec2& dir, double range, int& wall
   };
 
   // Amanatides & Woo over the lattice of the grid's cells; a cell outside the grid holds nothing.
-  const double cell = grid_.cell();
+  const double cell = cell_;
   int ix = static_cast<int>(std::floor((origin.x() - gridOrigin_.x()) / cell));
   int iy = static_cast<int>(std::floor((origin.y() - gridOrigin_.y()) / cell));
   const int stepX = dir.x() > 0.0 ? 1 : -1, stepY = dir.y() > 0.0 ? 1 : -1;
@@ -116,8 +149,10 @@ bool WallRays::cast(const Vec2& origin, const Vec2& dir, double range, int& wall
   const double tDeltaX = dir.x() == 0.0 ? kInf : cell / std::abs(dir.x());
   const double tDeltaY = dir.y() == 0.0 ? kInf : cell / std::abs(dir.y());
   for (;;) {
-    const Vec2 center = gridOrigin_ + cell * Vec2(ix + 0.5, iy + 0.5);
-    grid_.forEachNear(center, center, visit);
+    if (ix >= 0 && ix < nx_ && iy >= 0 && iy < ny_) {
+      const size_t c = static_cast<size_t>(iy) * static_cast<size_t>(nx_) + static_cast<size_t>(ix);
+      for (uint32_t k = cellStart_[c]; k < cellStart_[c + 1]; ++k) visit(static_cast<int>(items_[k]));
+    }
     const double exit = std::min(tMaxX, tMaxY);
     if (exit >= range) break;
     if (wall >= 0 && !walkAll && best + bestTol + kPad < exit) break;

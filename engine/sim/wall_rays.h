@@ -4,11 +4,11 @@
 // (docs/simulation.md, "Ray casts").
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "engine/geom/geometry.h"
 #include "engine/map/map.h"
-#include "engine/sim/spatial_grid.h"
 
 namespace engine {
 
@@ -34,8 +34,13 @@ class WallRays {
     double len = 0.0;
   };
   std::vector<Edge> edges_;
-  SpatialGrid grid_;           ///< walls by their boxes grown by the registration pad
+  // Walls by cell (compressed rows), each in the cells its box grown by the registration pad
+  // overlaps; cell (ix, iy) covers origin + cell * [ix, ix + 1) x [iy, iy + 1).
   Vec2 gridOrigin_ = Vec2::Zero();
+  double cell_ = 1.0;
+  int nx_ = 0, ny_ = 0;
+  std::vector<uint32_t> cellStart_;  ///< nx * ny + 1 offsets into items_
+  std::vector<uint32_t> items_;      ///< wall indices
   std::vector<Vec2> directions_;  ///< distinct unit directions of the walls (empty: too many)
   bool exact_ = false;         ///< coordinates within the rounding bound
 };
