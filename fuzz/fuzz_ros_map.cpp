@@ -1,11 +1,13 @@
 // libFuzzer target: the ROS map_server YAML (engine::parseRosYaml) and its image. The input is
 // the YAML text, a NUL byte, then the image bytes (PGM or PNG); without a NUL it is YAML only.
 // Properties: never a crash; errors name the file; an accepted pair gives a grid of the image's
-// size whose walls (occupancyToMap) have finite end points.
+// size whose walls (occupancyToMap, and cleanOccupancyToMap for small grids) have finite end
+// points.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 
+#include "engine/map/building_import.h"
 #include "engine/map/gray_image.h"
 #include "engine/map/ros_map.h"
 #include "fuzz/fuzz_util.h"
@@ -37,5 +39,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const engine::Map map = engine::occupancyToMap(grid, "fuzz");
   for (const engine::Wall& w : map.walls)
     fuzz::require(w.a.allFinite() && w.b.allFinite(), "imported walls are finite");
+  // The cleaning import does a few passes over the grid; smaller grids keep inputs fast.
+  if (grid.cells.size() > 128 * 128) return 0;
+  engine::BuildingImportReport report;
+  std::optional<engine::Map> cleaned = engine::cleanOccupancyToMap(grid, "fuzz", {}, report, error);
+  if (!cleaned) return 0;
+  for (const engine::Wall& w : cleaned->walls)
+    fuzz::require(w.a.allFinite() && w.b.allFinite(), "cleaned walls are finite");
+  fuzz::require(report.keptCells <= report.freeCells, "kept cells are free cells");
   return 0;
 }

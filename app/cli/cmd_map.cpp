@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -10,6 +11,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/common.h"
 #include "app/lab/data_dir.h"
+#include "engine/map/building_import.h"
 #include "engine/map/generator.h"
 #include "engine/map/map_check.h"
 #include "engine/map/map_info.h"
@@ -17,6 +19,7 @@
 #include "engine/map/ros_map.h"
 #include "engine/map/shortest_path.h"
 #include "engine/map/svg_export.h"
+#include "engine/render/image.h"
 
 namespace cli {
 
@@ -38,6 +41,11 @@ struct MapArgs {
   bool noJambs = false;
   bool noLandmarks = false;
   engine::GeneratorConfig generator;
+  std::string walls = "boundary";
+  std::string inside;
+  std::string overlay;
+  int overlayScale = 2;
+  engine::BuildingImportOptions building;
 };
 
 engine::Map loadOrFail(const std::string& path, bool requireGoal) {
@@ -124,14 +132,75 @@ void runExport(const MapArgs& args) {
   std::printf("wrote %s\n", args.out.c_str());
 }
 
-void runImport(const MapArgs& args) {
+// "X,Y" in metres.
+engine::Vec2 parsePoint(const std::string& flag, const std::string& text) {
+  const size_t comma = text.find(',');
+  try {
+    size_t used = 0;
+    if (comma == std::string::npos) throw std::invalid_argument(text);
+    const double x = std::stod(text.substr(0, comma), &used);
+    if (used != comma) throw std::invalid_argument(text);
+    const double y = std::stod(text.substr(comma + 1), &used);
+    if (used != text.size() - comma - 1) throw std::invalid_argument(text);
+    return engine::Vec2(x, y);
+  } catch (const std::exception&) {
+    fail(flag + ": expected X,Y in metres, got '" + text + "'");
+  }
+  return engine::Vec2::Zero();
+}
+
+void runImport(MapArgs& args) {
   std::string error;
-  std::optional<engine::Map> map = engine::importRosMap(args.file, error);
-  if (!map) fail(error);
-  if (!args.goal.empty()) map->goals.push_back(parseGoal(args.goal));
-  const std::vector<engine::MapProblem> problems = engine::checkMapStructure(*map, false);
+  std::optional<engine::Region> goal;
+  if (!args.goal.empty()) goal = parseGoal(args.goal);
+  std::optional<engine::Map> map;
+  if (args.walls == "centre") {
+    map = engine::importRosMap(args.file, error);
+    if (!map) fail(error);
+  } else {
+    const std::optional<engine::OccupancyGrid> grid = engine::loadRosMap(args.file, error);
+    if (!grid) fail(error);
+    engine::BuildingImportOptions& o = args.building;
+    std::string seedFlag = "--inside " + args.inside;
+    if (!args.inside.empty()) {
+      o.inside = parsePoint("--inside", args.inside);
+    } else if (goal) {
+      o.inside = goal->center;
+      o.insideRadius = goal->radius;
+      seedFlag = "--goal " + args.goal;
+    }
+    engine::BuildingImportReport report;
+    const std::string stem = std::filesystem::path(args.file).stem().string();
+    map = engine::cleanOccupancyToMap(*grid, stem, o, report, error);
+    if (!map) {
+      // Name the file and the flag the problem comes from.
+      const std::string field = error.substr(0, error.find(':'));
+      const std::string flag = field == "inside" ? seedFlag : field == "image" ? "" : "--" + field;
+      fail(args.file + ": " + (flag.empty() ? "" : flag + ": ") +
+           error.substr(error.find(':') + 2));
+    }
+    std::printf("cleaned %s (%g m cells, robot radius %g m, tolerance %g m):\n%s",
+                args.file.c_str(), grid->resolution, o.robotRadius, o.tolerance,
+                engine::formatBuildingReport(report, grid->resolution).c_str());
+    if (!args.overlay.empty()) {
+      int width = 0, height = 0;
+      const std::vector<uint8_t> rgba =
+          engine::drawWallsOverGrid(*grid, map->walls, args.overlayScale, width, height);
+      if (!engine::writePng(args.overlay, width, height, rgba, error)) fail(error);
+      std::printf("wrote %s\n", args.overlay.c_str());
+    }
+  }
+  if (goal) map->goals.push_back(*goal);
+  std::vector<engine::MapProblem> problems = engine::checkMapStructure(*map, false);
+  if (problems.empty() && goal) {
+    // Never write a map that does not validate.
+    problems = engine::checkMap(*map);
+    std::erase_if(problems, [](const engine::MapProblem& p) {
+      return p.severity != engine::Severity::kError;
+    });
+  }
   if (!problems.empty())
-    fail("--goal " + args.goal + ": " + engine::formatProblem(problems.front()));
+    fail(args.file + ": --goal " + args.goal + ": " + engine::formatProblem(problems.front()));
   if (!engine::saveMap(*map, args.out, error)) fail(error);
   std::printf("wrote %s: %zu walls\n", args.out.c_str(), map->walls.size());
   if (map->goals.empty()) {
@@ -231,7 +300,31 @@ void addMapCommands(CLI::App& app) {
       ->required()
       ->check(CLI::IsMember({"ros"}));
   imp->add_option("--out", args->out, "rlpr-map JSON file to write")->required();
-  imp->add_option("--goal", args->goal, "goal disc X,Y,R in metres");
+  imp->add_option("--goal", args->goal,
+                  "goal disc X,Y,R in metres (also where the building is, unless --inside)");
+  imp->add_option("--walls", args->walls,
+                  "boundary: walls around the free space the robot reaches, cleaned (robot "
+                  "maps); centre: centre lines of the occupied cells (clean drawings)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"boundary", "centre"}));
+  imp->add_option("--inside", args->inside,
+                  "boundary: X,Y in metres, a place in the building (default: the goal, else "
+                  "the largest free area)");
+  imp->add_option("--robot-radius", args->building.robotRadius,
+                  "boundary: metres; gaps and spikes up to twice this wide are closed")
+      ->capture_default_str();
+  imp->add_option("--tolerance", args->building.tolerance,
+                  "boundary: simplification tolerance, metres")
+      ->capture_default_str();
+  imp->add_option("--clutter", args->building.maxClutterSize,
+                  "boundary: obstacles inside the free space that fit a square this big (metres) "
+                  "are dropped")
+      ->capture_default_str();
+  imp->add_option("--overlay", args->overlay,
+                  "boundary: PNG of the imported walls (red) over the occupancy image");
+  imp->add_option("--overlay-scale", args->overlayScale, "pixels per cell of the overlay")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 8));
   imp->callback([args] { runImport(*args); });
 
   CLI::App* gen = map->add_subcommand("generate", "Generate an office floor from a seed");

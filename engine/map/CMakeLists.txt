@@ -1,6 +1,7 @@
 # engine_map: the map model, its formats (rlpr-map JSON, ROS map_server, SVG) and free space.
 set(ENGINE_MAP_SOURCES
   atomic_file.cpp
+  building_import.cpp
   free_space.cpp
   generator.cpp
   gray_image.cpp

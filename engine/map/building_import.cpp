@@ -1,0 +1,557 @@
+#include "engine/map/building_import.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <vector>
+
+#include "engine/map/number_text.h"
+#include "engine/map/wall_extraction.h"
+
+namespace engine {
+
+namespace {
+
+constexpr double kFar = 1e20;
+
+// A grid with one blocked cell of padding all round, so the image border behaves as a wall.
+struct Padded {
+  int w = 0, h = 0;
+  int at(int col, int row) const { return (col + 1) + (row + 1) * w; }
+};
+
+// Squared Euclidean distance transform of one line (Felzenszwalb & Huttenlocher 2012,
+// "Distance transforms of sampled functions"): d[q] = min_p (q - p)² + f[p].
+void distanceLine(const std::vector<double>& f, std::vector<double>& d, std::vector<int>& v,
+                  std::vector<double>& z) {
+  constexpr double kEdge = 1e30;
+  const int n = static_cast<int>(f.size());
+  auto meet = [&](int q, int p) {
+    return ((f[q] + double(q) * q) - (f[p] + double(p) * p)) / (2.0 * (q - p));
+  };
+  int k = 0;
+  v[0] = 0;
+  z[0] = -kEdge;
+  z[1] = kEdge;
+  for (int q = 1; q < n; ++q) {
+    double s = meet(q, v[k]);
+    while (s <= z[k]) {
+      --k;
+      s = meet(q, v[k]);
+    }
+    ++k;
+    v[k] = q;
+    z[k] = s;
+    z[k + 1] = kEdge;
+  }
+  k = 0;
+  for (int q = 0; q < n; ++q) {
+    while (z[k + 1] < q) ++k;
+    const double dq = q - v[k];
+    d[q] = dq * dq + f[v[k]];
+  }
+}
+
+// Squared distance (cells²) from every cell to the nearest cell with target[c] != 0; kFar if
+// there is none.
+std::vector<double> squaredDistance(const std::vector<uint8_t>& target, int w, int h) {
+  std::vector<double> out(target.size());
+  for (size_t i = 0; i < target.size(); ++i) out[i] = target[i] ? 0.0 : kFar;
+  const int n = std::max(w, h);
+  std::vector<double> f(static_cast<size_t>(n)), d(static_cast<size_t>(n)),
+      z(static_cast<size_t>(n) + 1);
+  std::vector<int> v(static_cast<size_t>(n));
+  for (int pass = 0; pass < 2; ++pass) {
+    const int lines = pass == 0 ? h : w, len = pass == 0 ? w : h;
+    f.resize(static_cast<size_t>(len));
+    d.resize(static_cast<size_t>(len));
+    for (int l = 0; l < lines; ++l) {
+      auto index = [&](int q) { return pass == 0 ? q + l * w : l + q * w; };
+      for (int q = 0; q < len; ++q) f[q] = out[index(q)];
+      distanceLine(f, d, v, z);
+      for (int q = 0; q < len; ++q) out[index(q)] = std::min(d[q], kFar);
+    }
+  }
+  return out;
+}
+
+// 4-connected components of the cells with mask[c] != 0 (8-connected if `eight`); -1 elsewhere.
+std::vector<int> components(const std::vector<uint8_t>& mask, int w, int h, bool eight,
+                            std::vector<int>& sizes) {
+  std::vector<int> comp(mask.size(), -1);
+  sizes.clear();
+  std::vector<int> queue;
+  for (int start = 0; start < w * h; ++start) {
+    if (!mask[start] || comp[start] >= 0) continue;
+    const int id = static_cast<int>(sizes.size());
+    sizes.push_back(0);
+    queue.assign(1, start);
+    comp[start] = id;
+    for (size_t q = 0; q < queue.size(); ++q) {
+      const int c = queue[q], x = c % w, y = c / w;
+      ++sizes[id];
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dx = -1; dx <= 1; ++dx) {
+          if ((dx == 0 && dy == 0) || (!eight && dx != 0 && dy != 0)) continue;
+          const int nx = x + dx, ny = y + dy;
+          if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+          const int nc = nx + ny * w;
+          if (mask[nc] && comp[nc] < 0) {
+            comp[nc] = id;
+            queue.push_back(nc);
+          }
+        }
+      }
+    }
+  }
+  return comp;
+}
+
+constexpr int kDx4[4] = {1, -1, 0, 0};
+constexpr int kDy4[4] = {0, 0, 1, -1};
+
+// Closed loops of the boundary of `region` (padded grid, never on its border), as the cell
+// corners where the boundary turns; corner (x, y) is the top-left corner of cell (x, y).
+std::vector<std::vector<Vec2>> traceBoundary(const std::vector<uint8_t>& region, int w, int h) {
+  const int cw = w + 1;
+  // Directed boundary edges with the region on the side (dy, -dx) of direction (dx, dy).
+  struct Edge {
+    int from, to;
+  };
+  std::vector<Edge> edges;
+  auto corner = [&](int x, int y) { return x + y * cw; };
+  for (int y = 1; y < h - 1; ++y) {
+    for (int x = 1; x < w - 1; ++x) {
+      if (!region[x + y * w]) continue;
+      if (!region[x + (y - 1) * w]) edges.push_back({corner(x + 1, y), corner(x, y)});
+      if (!region[x - 1 + y * w]) edges.push_back({corner(x, y), corner(x, y + 1)});
+      if (!region[x + (y + 1) * w]) edges.push_back({corner(x, y + 1), corner(x + 1, y + 1)});
+      if (!region[x + 1 + y * w]) edges.push_back({corner(x + 1, y + 1), corner(x + 1, y)});
+    }
+  }
+  // At most two edges leave a corner (where two region cells touch diagonally).
+  std::vector<int> firstOut(static_cast<size_t>(cw) * (h + 1), -1), secondOut(firstOut.size(), -1);
+  for (int e = 0; e < static_cast<int>(edges.size()); ++e) {
+    int& slot = firstOut[edges[e].from] < 0 ? firstOut[edges[e].from] : secondOut[edges[e].from];
+    slot = e;
+  }
+  std::vector<char> used(edges.size(), 0);
+  auto dir = [&](int e) {
+    const int f = edges[e].from, t = edges[e].to;
+    return std::pair{t % cw - f % cw, t / cw - f / cw};
+  };
+  std::vector<std::vector<Vec2>> loops;
+  for (int start = 0; start < static_cast<int>(edges.size()); ++start) {
+    if (used[start]) continue;
+    std::vector<int> chain;
+    for (int e = start; e >= 0 && !used[e];) {
+      used[e] = 1;
+      chain.push_back(e);
+      const int v = edges[e].to;
+      const int a = firstOut[v], b = secondOut[v];
+      if (b < 0 || used[b]) {
+        e = a;
+      } else if (used[a]) {
+        e = b;
+      } else {
+        // Two ways on: turn towards the region, so cells touching only diagonally get loops of
+        // their own (the robot cannot pass between them).
+        const auto [dx, dy] = dir(e);
+        e = dir(a) == std::pair{dy, -dx} ? a : b;
+      }
+    }
+    std::vector<Vec2> loop;
+    const int n = static_cast<int>(chain.size());
+    for (int i = 0; i < n; ++i) {
+      if (dir(chain[i]) == dir(chain[(i + n - 1) % n])) continue;
+      const int v = edges[chain[i]].from;
+      loop.emplace_back(static_cast<double>(v % cw), static_cast<double>(v / cw));
+    }
+    if (loop.size() >= 3) loops.push_back(std::move(loop));
+  }
+  return loops;
+}
+
+// Douglas-Peucker on a closed loop: from its lowest-leftmost vertex (a corner) to the vertex
+// farthest from it and back.
+std::vector<Vec2> simplifyLoop(const std::vector<Vec2>& loop, double tolerance) {
+  size_t i0 = 0;
+  for (size_t i = 1; i < loop.size(); ++i) {
+    if (loop[i].y() < loop[i0].y() || (loop[i].y() == loop[i0].y() && loop[i].x() < loop[i0].x()))
+      i0 = i;
+  }
+  std::vector<Vec2> pts;
+  for (size_t k = 0; k < loop.size(); ++k) pts.push_back(loop[(i0 + k) % loop.size()]);
+  size_t i1 = 0;
+  for (size_t i = 1; i < pts.size(); ++i) {
+    if ((pts[i] - pts[0]).squaredNorm() > (pts[i1] - pts[0]).squaredNorm()) i1 = i;
+  }
+  std::vector<Vec2> first(pts.begin(), pts.begin() + static_cast<long>(i1) + 1);
+  std::vector<Vec2> second(pts.begin() + static_cast<long>(i1), pts.end());
+  second.push_back(pts[0]);
+  std::vector<Vec2> out;
+  for (size_t k : simplifyPolyline(first, tolerance)) out.push_back(first[k]);
+  out.pop_back();
+  const std::vector<size_t> keep = simplifyPolyline(second, tolerance);
+  for (size_t k = 0; k + 1 < keep.size(); ++k) out.push_back(second[keep[k]]);
+  return out;
+}
+
+// Image position (column, row; pixel centres at integers) of a world point.
+Vec2 toCell(const OccupancyGrid& g, const Vec2& p) {
+  const double c = std::cos(g.yaw), s = std::sin(g.yaw);
+  const Vec2 d = p - g.origin;
+  const Vec2 local(c * d.x() + s * d.y(), -s * d.x() + c * d.y());
+  return Vec2(local.x() / g.resolution - 0.5, g.height - 1 - (local.y() / g.resolution - 0.5));
+}
+
+}  // namespace
+
+std::optional<Map> cleanOccupancyToMap(const OccupancyGrid& grid, const std::string& name,
+                                       const BuildingImportOptions& options,
+                                       BuildingImportReport& report, std::string& error) {
+  report = BuildingImportReport{};
+  if (!(options.robotRadius > 0.0) || !std::isfinite(options.robotRadius)) {
+    error = "robot-radius: must be a finite number > 0, got " + formatShortest(options.robotRadius);
+    return std::nullopt;
+  }
+  if (!(options.tolerance >= 0.0) || !std::isfinite(options.tolerance)) {
+    error = "tolerance: must be a finite number >= 0, got " + formatShortest(options.tolerance);
+    return std::nullopt;
+  }
+  if (!(options.maxClutterSize >= 0.0) || !std::isfinite(options.maxClutterSize)) {
+    error = "clutter: must be a finite size >= 0, got " + formatShortest(options.maxClutterSize);
+    return std::nullopt;
+  }
+  if (grid.width <= 0 || grid.height <= 0 || !(grid.resolution > 0.0) ||
+      grid.cells.size() != static_cast<size_t>(grid.width) * static_cast<size_t>(grid.height)) {
+    error = "image: empty occupancy grid";
+    return std::nullopt;
+  }
+  const Padded pad{grid.width + 2, grid.height + 2};
+  const int w = pad.w, h = pad.h, n = w * h;
+  std::vector<uint8_t> free(static_cast<size_t>(n), 0), blocked(static_cast<size_t>(n), 1);
+  for (int row = 0; row < grid.height; ++row) {
+    for (int col = 0; col < grid.width; ++col) {
+      const Occupancy o = grid.cells[col + static_cast<size_t>(row) * grid.width];
+      report.freeCells += o == Occupancy::kFree;
+      report.occupiedCells += o == Occupancy::kOccupied;
+      report.unknownCells += o == Occupancy::kUnknown;
+      free[pad.at(col, row)] = o == Occupancy::kFree;
+      blocked[pad.at(col, row)] = o != Occupancy::kFree;
+    }
+  }
+
+  // 1. Where the disc fits: the centre at least radius + half a cell from every blocked centre.
+  const double reach = options.robotRadius / grid.resolution + 0.5;
+  const double reach2 = reach * reach;
+  const std::vector<double> toBlocked = squaredDistance(blocked, w, h);
+  std::vector<uint8_t> fits(static_cast<size_t>(n), 0);
+  for (int c = 0; c < n; ++c) fits[c] = free[c] && toBlocked[c] >= reach2;
+  std::vector<int> fitSizes;
+  const std::vector<int> fitComp = components(fits, w, h, false, fitSizes);
+  int seed = -1;
+  if (options.inside) {
+    const Vec2 p = toCell(grid, *options.inside);
+    const double radius = std::max(options.insideRadius, options.robotRadius) / grid.resolution;
+    double best = std::numeric_limits<double>::infinity();
+    const int c0 = static_cast<int>(std::floor(p.x() - radius)),
+              c1 = static_cast<int>(std::ceil(p.x() + radius));
+    const int r0 = static_cast<int>(std::floor(p.y() - radius)),
+              r1 = static_cast<int>(std::ceil(p.y() + radius));
+    for (int row = std::max(r0, 0); row <= std::min(r1, grid.height - 1); ++row) {
+      for (int col = std::max(c0, 0); col <= std::min(c1, grid.width - 1); ++col) {
+        const double d = (Vec2(col, row) - p).norm();
+        if (d <= radius && d < best && fits[pad.at(col, row)]) {
+          best = d;
+          seed = fitComp[pad.at(col, row)];
+        }
+      }
+    }
+    if (seed < 0) {
+      error = "inside: (" + formatShortest(options.inside->x()) + ", " +
+              formatShortest(options.inside->y()) + ") has no place for the robot (radius " +
+              formatShortest(options.robotRadius) + " m) within " +
+              formatShortest(radius * grid.resolution) + " m in the free cells of the image";
+      return std::nullopt;
+    }
+  } else {
+    for (int k = 0; k < static_cast<int>(fitSizes.size()); ++k) {
+      if (seed < 0 || fitSizes[k] > fitSizes[seed]) seed = k;
+    }
+    if (seed < 0) {
+      error = "image: no free space wide enough for the robot (radius " +
+              formatShortest(options.robotRadius) + " m)";
+      return std::nullopt;
+    }
+  }
+
+  // 2. The free space the disc sweeps from there.
+  std::vector<uint8_t> centres(static_cast<size_t>(n), 0);
+  for (int c = 0; c < n; ++c) centres[c] = fitComp[c] == seed;
+  const std::vector<double> toCentres = squaredDistance(centres, w, h);
+  std::vector<uint8_t> region(static_cast<size_t>(n), 0);
+  for (int c = 0; c < n; ++c) region[c] = free[c] && toCentres[c] < reach2;
+
+  // The disc reaches into a hole in a thin wall from both sides and would bridge it. A cell is a
+  // bridge if the disc centres that reach it are not connected near it (through centres within
+  // two cells more than the reach): the robot reaches it from two places, but cannot pass.
+  {
+    const int span = static_cast<int>(std::ceil(reach)) + 2;
+    const double link2 = (reach + 2.0) * (reach + 2.0);
+    std::vector<int> stamp(static_cast<size_t>(n), -1), owners, queue;
+    std::vector<int> bridges;
+    for (int c = 0; c < n; ++c) {
+      // Far from obstacles every centre around is connected (a disc of centres).
+      if (!region[c] || toBlocked[c] >= 4.0 * reach2) continue;
+      const int cx = c % w, cy = c / w;
+      owners.clear();
+      for (int dy = -span; dy <= span; ++dy) {
+        for (int dx = -span; dx <= span; ++dx) {
+          const int x = cx + dx, y = cy + dy;
+          if (x < 0 || y < 0 || x >= w || y >= h) continue;
+          if (centres[x + y * w] && dx * dx + dy * dy < reach2) owners.push_back(x + y * w);
+        }
+      }
+      if (owners.size() < 2) continue;
+      stamp[owners[0]] = c;
+      queue.assign(1, owners[0]);
+      for (size_t q = 0; q < queue.size(); ++q) {
+        const int e = queue[q];
+        for (int d = 0; d < 4; ++d) {
+          const int x = e % w + kDx4[d], y = e / w + kDy4[d];
+          const int dx = x - cx, dy = y - cy;
+          if (dx * dx + dy * dy >= link2) continue;
+          const int ne = x + y * w;
+          if (centres[ne] && stamp[ne] != c) {
+            stamp[ne] = c;
+            queue.push_back(ne);
+          }
+        }
+      }
+      for (int o : owners) {
+        if (stamp[o] != c) {
+          bridges.push_back(c);
+          break;
+        }
+      }
+    }
+    for (int c : bridges) region[c] = 0;
+  }
+
+  // 3. The free cells cut off next to the region: gaps, corners or spikes.
+  std::vector<uint8_t> cut(static_cast<size_t>(n), 0);
+  for (int c = 0; c < n; ++c) cut[c] = free[c] && !region[c];
+  std::vector<int> cutSizes;
+  const std::vector<int> cutComp = components(cut, w, h, false, cutSizes);
+  const std::vector<double> toRegion = squaredDistance(region, w, h);
+  const int pieces = static_cast<int>(cutSizes.size());
+  std::vector<std::vector<int>> cellsOf(static_cast<size_t>(pieces));
+  for (int c = 0; c < n; ++c) {
+    if (cutComp[c] >= 0) cellsOf[cutComp[c]].push_back(c);
+  }
+  // A corner the disc cannot reach is (sqrt 2 - 1) radius deep; two cells more for wall noise
+  // in the corner.
+  const double cornerDepth = (std::sqrt(2.0) - 1.0) * options.robotRadius / grid.resolution + 2.0;
+  std::vector<uint8_t> contact(static_cast<size_t>(n), 0);
+  std::vector<int> restore;
+  int keptFree = 0;
+  // A walk this long inside the region joins the two sides of a corner, never the two sides of
+  // a hole in a wall (the way round is through a doorway, far away).
+  const int walkSteps = static_cast<int>(std::ceil(2.0 * reach)) + 2;
+  std::vector<int> walked(static_cast<size_t>(n), 0);
+  int walkId = 0;
+  for (int k = 0; k < pieces; ++k) {
+    std::vector<int> touching;
+    bool hidesSpace = false;
+    double depth2 = 0.0;
+    for (int c : cellsOf[k]) {
+      hidesSpace = hidesSpace || fits[c];
+      depth2 = std::max(depth2, toRegion[c]);
+      for (int d = 0; d < 4; ++d) {
+        const int nc = c + kDx4[d] + kDy4[d] * w;
+        if (region[nc] && !contact[nc]) {
+          contact[nc] = 1;
+          touching.push_back(nc);
+        }
+      }
+    }
+    if (touching.empty()) {
+      report.unreachableCells += cutSizes[k];
+      continue;
+    }
+    // Places where the piece meets the region: 8-connected groups of touching region cells,
+    // and groups a short walk apart inside the region are one place (both sides of a corner).
+    std::vector<std::vector<int>> groups;
+    std::vector<int> queue;
+    for (int t : touching) {
+      if (contact[t] != 1) continue;
+      contact[t] = 2;
+      queue.assign(1, t);
+      for (size_t q = 0; q < queue.size(); ++q) {
+        const int c = queue[q];
+        for (int dy = -1; dy <= 1; ++dy) {
+          for (int dx = -1; dx <= 1; ++dx) {
+            const int nc = c + dx + dy * w;
+            if (contact[nc] == 1) {
+              contact[nc] = 2;
+              queue.push_back(nc);
+            }
+          }
+        }
+      }
+      groups.push_back(queue);
+    }
+    int places = static_cast<int>(groups.size());
+    if (places >= 2) {
+      places = 0;
+      std::vector<int> groupOf(static_cast<size_t>(n), -1);
+      for (int g = 0; g < static_cast<int>(groups.size()); ++g)
+        for (int c : groups[g]) groupOf[c] = g;
+      std::vector<char> placed(groups.size(), 0);
+      for (int g = 0; g < static_cast<int>(groups.size()); ++g) {
+        if (placed[g]) continue;
+        ++places;
+        placed[g] = 1;
+        ++walkId;
+        std::vector<int> frontier = groups[g], next;
+        for (int c : frontier) walked[c] = walkId;
+        for (int step = 0; step < walkSteps && !frontier.empty(); ++step) {
+          next.clear();
+          for (int c : frontier) {
+            for (int d = 0; d < 4; ++d) {
+              const int nc = c + kDx4[d] + kDy4[d] * w;
+              if (!region[nc] || walked[nc] == walkId) continue;
+              walked[nc] = walkId;
+              if (groupOf[nc] >= 0) placed[groupOf[nc]] = 1;
+              next.push_back(nc);
+            }
+          }
+          frontier.swap(next);
+        }
+      }
+      for (int g = 0; g < static_cast<int>(groups.size()); ++g)
+        for (int c : groups[g]) groupOf[c] = -1;
+    }
+    for (int t : touching) contact[t] = 0;
+    if (places >= 2 || hidesSpace) {
+      ++report.gapsClosed;
+      report.gapCells += cutSizes[k];
+    } else if (depth2 <= cornerDepth * cornerDepth) {
+      restore.insert(restore.end(), cellsOf[k].begin(), cellsOf[k].end());
+    } else {
+      ++report.spikesDropped;
+      report.spikeCells += cutSizes[k];
+    }
+  }
+  for (int c : restore) region[c] = 1;
+
+  // 4. Obstacles enclosed by the region: small ones are clutter.
+  std::vector<uint8_t> outside(static_cast<size_t>(n), 0);
+  for (int c = 0; c < n; ++c) outside[c] = !region[c];
+  std::vector<int> holeSizes;
+  const std::vector<int> holeComp = components(outside, w, h, true, holeSizes);
+  const int border = holeComp[0];  // the padding corner is never in the region
+  // Bounding box of each obstacle, in cells.
+  std::vector<std::array<int, 4>> box(holeSizes.size(), {w, h, -1, -1});
+  for (int c = 0; c < n; ++c) {
+    if (holeComp[c] < 0) continue;
+    std::array<int, 4>& b = box[holeComp[c]];
+    b = {std::min(b[0], c % w), std::min(b[1], c / w), std::max(b[2], c % w),
+         std::max(b[3], c / w)};
+  }
+  const double clutterCells = options.maxClutterSize / grid.resolution;
+  std::vector<char> fill(holeSizes.size(), 0);
+  for (int k = 0; k < static_cast<int>(holeSizes.size()); ++k) {
+    if (k == border) continue;
+    const int extent = std::max(box[k][2] - box[k][0], box[k][3] - box[k][1]) + 1;
+    if (extent <= clutterCells + 1e-9) {
+      fill[k] = 1;
+      ++report.clutterDropped;
+      report.clutterCells += holeSizes[k];
+    } else {
+      ++report.obstaclesKept;
+    }
+  }
+  for (int c = 0; c < n; ++c) {
+    if (holeComp[c] >= 0 && fill[holeComp[c]]) region[c] = 1;
+    keptFree += region[c] && free[c];
+  }
+  report.keptCells = keptFree;
+
+  // 5. The boundary, simplified, as walls.
+  Map map;
+  map.name = name;
+  map.robot.radius = options.robotRadius;
+  const double tol = options.tolerance / grid.resolution;
+  for (const std::vector<Vec2>& loop : traceBoundary(region, w, h)) {
+    report.wallsBefore += static_cast<int>(loop.size());
+    const std::vector<Vec2> kept = simplifyLoop(loop, tol);
+    for (size_t i = 0; i < kept.size(); ++i) {
+      const Vec2& a = kept[i];
+      const Vec2& b = kept[(i + 1) % kept.size()];
+      Wall wall;
+      // Padded corner (x, y) is the top-left corner of image pixel (x - 1, y - 1).
+      wall.a = grid.toWorld(a.x() - 1.5, a.y() - 1.5);
+      wall.b = grid.toWorld(b.x() - 1.5, b.y() - 1.5);
+      map.walls.push_back(wall);
+    }
+  }
+  report.wallsAfter = static_cast<int>(map.walls.size());
+  return map;
+}
+
+std::vector<uint8_t> drawWallsOverGrid(const OccupancyGrid& grid, const std::vector<Wall>& walls,
+                                       int scale, int& width, int& height) {
+  scale = std::max(scale, 1);
+  width = grid.width * scale;
+  height = grid.height * scale;
+  std::vector<uint8_t> rgba(static_cast<size_t>(width) * height * 4, 255);
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      const Occupancy o = grid.cells[x / scale + static_cast<size_t>(y / scale) * grid.width];
+      const uint8_t v = o == Occupancy::kFree ? 255 : o == Occupancy::kOccupied ? 0 : 190;
+      uint8_t* p = &rgba[(x + static_cast<size_t>(y) * width) * 4];
+      p[0] = p[1] = p[2] = v;
+    }
+  }
+  // Walls as red lines about 1.5 pixels wide: pixels whose centre is near the segment.
+  const double half = 0.75;
+  for (const Wall& wall : walls) {
+    const Vec2 a = (toCell(grid, wall.a) + Vec2(0.5, 0.5)) * scale;
+    const Vec2 b = (toCell(grid, wall.b) + Vec2(0.5, 0.5)) * scale;
+    const int x0 = std::max(0, static_cast<int>(std::floor(std::min(a.x(), b.x()) - 2)));
+    const int x1 = std::min(width - 1, static_cast<int>(std::ceil(std::max(a.x(), b.x()) + 2)));
+    const int y0 = std::max(0, static_cast<int>(std::floor(std::min(a.y(), b.y()) - 2)));
+    const int y1 = std::min(height - 1, static_cast<int>(std::ceil(std::max(a.y(), b.y()) + 2)));
+    for (int y = y0; y <= y1; ++y) {
+      for (int x = x0; x <= x1; ++x) {
+        if (distancePointSegment(Vec2(x + 0.5, y + 0.5), a, b) > half) continue;
+        uint8_t* p = &rgba[(x + static_cast<size_t>(y) * width) * 4];
+        p[0] = 230;
+        p[1] = 25;
+        p[2] = 40;
+      }
+    }
+  }
+  return rgba;
+}
+
+std::string formatBuildingReport(const BuildingImportReport& r, double resolution) {
+  const double a = resolution * resolution;
+  char buf[1024];
+  std::snprintf(buf, sizeof buf,
+                "cells: %d free, %d occupied, %d unknown; kept %d free cells (%.1f m²), %d "
+                "unreachable\n"
+                "gaps closed: %d (%d cells); spikes dropped: %d (%d cells); clutter dropped: %d "
+                "(%d cells); obstacles kept: %d\n"
+                "walls: %d boundary runs before simplification, %d after\n",
+                r.freeCells, r.occupiedCells, r.unknownCells, r.keptCells, r.keptCells * a,
+                r.unreachableCells, r.gapsClosed, r.gapCells, r.spikesDropped, r.spikeCells,
+                r.clutterDropped, r.clutterCells, r.obstaclesKept, r.wallsBefore, r.wallsAfter);
+  return buf;
+}
+
+}  // namespace engine
