@@ -11,6 +11,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/common.h"
 #include "app/lab/data_dir.h"
+#include "engine/map/auto_landmarks.h"
 #include "engine/map/building_import.h"
 #include "engine/map/generator.h"
 #include "engine/map/map_check.h"
@@ -46,6 +47,8 @@ struct MapArgs {
   std::string overlay;
   int overlayScale = 2;
   engine::BuildingImportOptions building;
+  bool autoLandmarks = false;
+  engine::AutoLandmarkConfig landmarks;
 };
 
 engine::Map loadOrFail(const std::string& path, bool requireGoal) {
@@ -254,6 +257,35 @@ void runGenerate(MapArgs& args) {
       engine::EpisodeCapConfig{}.forward);
 }
 
+void runLandmarks(const MapArgs& args) {
+  if (!args.autoLandmarks) fail("map landmarks: give --auto (the only way so far)");
+  const engine::Map map = loadOrFail(args.file, true);
+  const std::vector<engine::MapProblem> problems = engine::checkMap(map);
+  if (!engine::noErrors(problems))
+    fail(args.file + ": " + engine::formatProblem(problems.front()) +
+         " (map landmarks needs a valid map: map validate " + args.file + ")");
+  if (const std::string e = engine::validateAutoLandmarkConfig(args.landmarks, map); !e.empty())
+    fail("--" + e);
+  const engine::AutoLandmarkResult r = engine::autoLandmarks(map, args.landmarks);
+  // Never write a map that does not validate (the input stays as it was).
+  const std::vector<engine::MapProblem> after = engine::checkMap(r.map);
+  if (!engine::noErrors(after))
+    fail("coloured map does not validate: " + engine::formatProblem(after.front()) + "; " +
+         args.out + " not written");
+  std::string error;
+  if (!engine::saveMap(r.map, args.out, error)) fail(error);
+  int rooms = 0;
+  for (const engine::AutoPlace& p : r.places) rooms += p.corridor ? 0 : 1;
+  const double share =
+      r.map.walls.empty() ? 0.0 : 100.0 * r.coloredWalls / static_cast<double>(r.map.walls.size());
+  std::printf(
+      "wrote %s: %zu places (%d rooms, %zu corridors), %zu doors (%d with jambs), %d corridor "
+      "ends, %d posters; %zu walls (%d coloured, %.0f %%)\n",
+      args.out.c_str(), r.places.size(), rooms, r.places.size() - static_cast<size_t>(rooms),
+      r.doors.size(), r.jambPairs, r.corridorEnds, r.posters, r.map.walls.size(), r.coloredWalls,
+      share);
+}
+
 void runConvert(const MapArgs& args) {
   const engine::Map map = loadOrFail(args.file, false);
   std::string error;
@@ -352,6 +384,25 @@ void addMapCommands(CLI::App& app) {
   gen->add_option("--name", g.name, "map name (default gen-SEED-WxH)");
   gen->add_option("--out", args->out, "rlpr-map JSON file to write")->required();
   gen->callback([args] { runGenerate(*args); });
+
+  CLI::App* marks = map->add_subcommand(
+      "landmarks", "Colour the walls of a map by the scheme of the shipped offices");
+  engine::AutoLandmarkConfig& l = args->landmarks;
+  marks->add_option("map", args->file, "rlpr-map JSON file (valid: with a goal)")->required();
+  marks->add_flag("--auto", args->autoLandmarks,
+                  "back walls of rooms, door jambs, corridor ends, posters (maps/README.md)");
+  marks->add_option("--out", args->out, "rlpr-map JSON file to write")->required();
+  marks->add_option("--seed", l.seed, "ties between colours, poster places")->capture_default_str();
+  marks->add_option("--colors", l.colors, "palette colours used")->capture_default_str();
+  marks->add_option("--jamb-length", l.jambLength, "coloured piece beside a door, metres")
+      ->capture_default_str();
+  marks->add_option("--door-width", l.doorWidth, "openings up to this wide separate places, m")
+      ->capture_default_str();
+  marks
+      ->add_option("--corridor-width", l.corridorWidth,
+                   "narrower elongated places are corridors, m")
+      ->capture_default_str();
+  marks->callback([args] { runLandmarks(*args); });
 
   CLI::App* convert = map->add_subcommand("convert", "Rewrite a map in the canonical format");
   convert->add_option("in", args->file, "rlpr-map JSON file")->required();

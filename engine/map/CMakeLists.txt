@@ -1,8 +1,10 @@
 # engine_map: the map model, its formats (rlpr-map JSON, ROS map_server, SVG) and free space.
 set(ENGINE_MAP_SOURCES
   atomic_file.cpp
+  auto_landmarks.cpp
   building_import.cpp
   free_space.cpp
+  grid_ops.cpp
   generator.cpp
   gray_image.cpp
   map_check.cpp

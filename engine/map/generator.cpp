@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "base/random.h"
+#include "engine/map/landmark_scheme.h"
 
 namespace engine {
 namespace {
@@ -17,22 +18,6 @@ constexpr int kQ = 4;
 
 int quarters(double metres) { return static_cast<int>(std::lround(metres * kQ)); }
 double metres(int q) { return static_cast<double>(q) / kQ; }
-
-// Every draw goes through base/random.h, so that a seed makes the same floor with every
-// standard library.
-class Draw {
- public:
-  explicit Draw(uint64_t seed) : rng_(seed) {}
-  /// Uniform in [0, 1).
-  double unit() { return base::uniform01(rng_); }
-  /// Uniform integer in [lo, hi] (lo <= hi).
-  int between(int lo, int hi) { return base::uniformInt(rng_, lo, hi); }
-  /// True with probability p.
-  bool chance(double p) { return unit() < p; }
-
- private:
-  base::Rng rng_;
-};
 
 // Room and band sizes that hold a door with its jambs and 0.25 m to either corner.
 int doorMargin(const GeneratorConfig& c) {
@@ -197,7 +182,7 @@ class Builder {
   std::vector<Band> bands_;
   std::vector<CrossCorridor> cross_;
   std::vector<Room> rooms_;
-  std::vector<int> uses_ = std::vector<int>(16, 0);  // marks per colour
+  ColourPicker picker_{c_.colors, colour_};
   WallRun south_, east_, north_, west_;
   std::vector<WallRun> corridorWalls_;  // corridor k: [2k] lower wall, [2k + 1] upper wall
   std::vector<WallRun> crossWalls_;     // per (cross, band) cut: left wall, right wall
@@ -433,23 +418,8 @@ void Builder::buildRuns() {
   }
 }
 
-// A colour from 1..colors not in `avoid` (all of them if none is left), the least used first,
-// ties at random.
-int Builder::pick(const std::vector<int>& avoid) {
-  std::vector<int> allowed;
-  for (int c = 1; c <= c_.colors; ++c)
-    if (std::find(avoid.begin(), avoid.end(), c) == avoid.end()) allowed.push_back(c);
-  if (allowed.empty())
-    for (int c = 1; c <= c_.colors; ++c) allowed.push_back(c);
-  int fewest = uses_[static_cast<size_t>(allowed[0])];
-  for (int c : allowed) fewest = std::min(fewest, uses_[static_cast<size_t>(c)]);
-  std::vector<int> least;
-  for (int c : allowed)
-    if (uses_[static_cast<size_t>(c)] == fewest) least.push_back(c);
-  const int c = least[static_cast<size_t>(colour_.between(0, static_cast<int>(least.size()) - 1))];
-  ++uses_[static_cast<size_t>(c)];
-  return c;
-}
+// A colour by the scheme's rule (engine/map/landmark_scheme.h).
+int Builder::pick(const std::vector<int>& avoid) { return picker_.pick(avoid); }
 
 // Colours [s0, s1) of a run, different from the marks it touches and from `avoid`.
 void Builder::markColoured(WallRun& run, int s0, int s1, std::vector<int> avoid) {
@@ -482,14 +452,7 @@ void Builder::colourJambs() {
                      : horizontalWall(r.band, r.doorBelow);
     const int s0 = r.doorAt - half - (r.doorOnCross ? w.y : w.x);
     const int s1 = s0 + door();
-    int a = pick({r.backColor});
-    int b = pick({a, r.backColor});
-    for (int tries = 0;
-         tries < 8 && std::find(used.begin(), used.end(), std::pair{a, b}) != used.end(); ++tries) {
-      --uses_[static_cast<size_t>(b)];
-      b = pick({a, b, r.backColor});
-    }
-    used.push_back({a, b});
+    const auto [a, b] = picker_.jambPair({r.backColor}, used);
     w.marks.push_back({s0 - jamb(), s0, a});
     w.marks.push_back({s1, s1 + jamb(), b});
   }

@@ -4,7 +4,9 @@
 // room with a door to a corridor, some neighbours joined by inner doors, one goal room. Colours
 // follow the scheme of the shipped offices (maps/README.md): coloured back walls of rooms,
 // coloured door jambs, coloured corridor ends, posters on long plain corridor stretches, a few
-// coloured stretches on side walls, neighbours in different colours; `density` thins them out.
+// coloured stretches on side walls, neighbours in different colours (the colour rules of
+// engine/map/landmark_scheme.h, shared with engine/map/auto_landmarks.h); `density` thins them
+// out.
 // Same config (seed included), same map, on every platform: random numbers come only from one
 // std::mt19937_64 per stream and are mapped by base/random.h, never by std::*_distribution.
 #pragma once

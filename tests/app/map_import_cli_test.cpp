@@ -93,4 +93,40 @@ TEST_F(MapImportCli, ErrorsNameTheFileAndFlagAndKeepTheOutput) {
   EXPECT_EQ(readAll(out), "precious");
 }
 
+// Import, then colour: the two commands that make a floor trainable with le-RLPR.
+TEST_F(MapImportCli, LandmarksAutoColoursTheImportDeterministically) {
+  const std::string plain = (dir_ / "plain.json").string();
+  const std::string a = (dir_ / "a.json").string(), b = (dir_ / "b.json").string();
+  ASSERT_EQ(run("map import --format ros " + yaml() + " --goal " + goal_ + " --out " + plain).code,
+            0);
+  CmdResult r = run("map landmarks --auto " + plain + " --out " + a + " --seed 2");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find(" rooms, "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(" with jambs), "), std::string::npos) << r.out;
+  ASSERT_EQ(run("map landmarks --auto " + plain + " --out " + b + " --seed 2").code, 0);
+  EXPECT_EQ(readAll(a), readAll(b));
+  EXPECT_NE(readAll(a), readAll(plain));
+  r = run("map validate " + a);
+  EXPECT_EQ(r.code, 0) << r.out;
+}
+
+TEST_F(MapImportCli, LandmarksNeverOverwriteOnFailure) {
+  const std::string plain = (dir_ / "plain.json").string(), out = (dir_ / "out.json").string();
+  ASSERT_EQ(run("map import --format ros " + yaml() + " --out " + plain).code, 0);  // no goal
+  { std::ofstream(out) << "precious"; }
+  CmdResult r = run("map landmarks --auto " + plain + " --out " + out);
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.out.find(plain), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("goals"), std::string::npos) << r.out;
+  ASSERT_EQ(run("map import --format ros " + yaml() + " --goal " + goal_ + " --out " + plain).code,
+            0);
+  r = run("map landmarks --auto " + plain + " --out " + out + " --colors 9");
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.out.find("--colors: 9 is outside [1, 7]"), std::string::npos) << r.out;
+  r = run("map landmarks " + plain + " --out " + out);
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.out.find("give --auto"), std::string::npos) << r.out;
+  EXPECT_EQ(readAll(out), "precious");
+}
+
 }  // namespace
