@@ -64,11 +64,58 @@ struct Door {
   Vec2 centre = Vec2::Zero();
 };
 
+// Joins walls that continue each other in a straight line from a shared end point, so that a
+// wall split by earlier colours (or drawn in pieces) is one wall again: the stretches, back
+// walls and posters then see the whole wall. The lower index keeps the joined wall.
+void mergeStraightRuns(std::vector<Wall>& walls) {
+  auto key = [](const Vec2& p) {
+    return std::pair{std::llround(p.x() * 1e6), std::llround(p.y() * 1e6)};
+  };
+  for (bool changed = true; changed;) {
+    changed = false;
+    std::map<std::pair<long long, long long>, std::vector<size_t>> at;
+    for (size_t i = 0; i < walls.size(); ++i) {
+      at[key(walls[i].a)].push_back(i);
+      at[key(walls[i].b)].push_back(i);
+    }
+    std::vector<char> gone(walls.size(), 0);
+    for (const auto& [k, list] : at) {
+      for (size_t x = 0; x < list.size() && !changed; ++x) {
+        for (size_t y = x + 1; y < list.size() && !changed; ++y) {
+          const size_t i = list[x], j = list[y];
+          if (i == j || gone[i] || gone[j]) continue;
+          Wall& wi = walls[i];
+          const Wall& wj = walls[j];
+          // The far ends, seen from the shared point.
+          const bool iAtA = key(wi.a) == k, jAtA = key(wj.a) == k;
+          const Vec2 p = iAtA ? wi.a : wi.b;
+          const Vec2 fi = iAtA ? wi.b : wi.a, fj = jAtA ? wj.b : wj.a;
+          const Vec2 di = fi - p, dj = fj - p;
+          if (di.norm() == 0 || dj.norm() == 0) continue;
+          if (std::abs(cross(di, dj)) > 1e-9 * di.norm() * dj.norm() || di.dot(dj) >= 0) continue;
+          wi.a = fi;
+          wi.b = fj;
+          gone[j] = 1;
+          changed = true;
+        }
+      }
+      if (changed) break;
+    }
+    if (changed) {
+      std::vector<Wall> kept;
+      for (size_t i = 0; i < walls.size(); ++i)
+        if (!gone[i]) kept.push_back(walls[i]);
+      walls = std::move(kept);
+    }
+  }
+}
+
 class Colourer {
  public:
   Colourer(const Map& map, const AutoLandmarkConfig& c)
       : c_(c), map_(map), draw_(c.seed), picker_(c.colors, draw_) {
     for (Wall& w : map_.walls) w.color = 0;
+    mergeStraightRuns(map_.walls);
   }
   AutoLandmarkResult run();
 

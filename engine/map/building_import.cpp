@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
 #include <vector>
 
 #include "engine/map/grid_ops.h"
@@ -248,6 +249,66 @@ std::optional<Map> cleanOccupancyToMap(const OccupancyGrid& grid, const std::str
           bridges.push_back(c);
           break;
         }
+      }
+    }
+    // Where the parts of the region reached from either side of a hole meet, neighbouring cells
+    // come from disc centres that are close but not connected nearby (the way round is through
+    // a doorway): such a seam is a bridge too, so a hole never stays open along its edge.
+    std::vector<int> source(static_cast<size_t>(n), -1);
+    queue.clear();
+    for (int c = 0; c < n; ++c) {
+      if (centres[c]) {
+        source[c] = c;
+        queue.push_back(c);
+      }
+    }
+    for (size_t q = 0; q < queue.size(); ++q) {
+      const int c = queue[q];
+      for (int d = 0; d < 4; ++d) {
+        const int nc = c + kDx4[d] + kDy4[d] * w;
+        if (region[nc] && source[nc] < 0) {
+          source[nc] = source[c];
+          queue.push_back(nc);
+        }
+      }
+    }
+    std::map<std::pair<int, int>, bool> near;  // (centre, centre) -> connected within a short walk
+    std::vector<int> walkStamp(static_cast<size_t>(n), -1), frontier, next;
+    int walk = 0;
+    auto connectedNear = [&](int a, int b) {
+      const auto key = std::pair{std::min(a, b), std::max(a, b)};
+      if (auto it = near.find(key); it != near.end()) return it->second;
+      const double gap = std::hypot(a % w - b % w, a / w - b / w);
+      const int steps = static_cast<int>(std::ceil(3.0 * gap)) + 6;
+      ++walk;
+      frontier.assign(1, a);
+      walkStamp[a] = walk;
+      bool found = false;
+      for (int step = 0; step < steps && !frontier.empty() && !found; ++step) {
+        next.clear();
+        for (int c : frontier) {
+          for (int d = 0; d < 4; ++d) {
+            const int nc = c + kDx4[d] + kDy4[d] * w;
+            if (!centres[nc] || walkStamp[nc] == walk) continue;
+            walkStamp[nc] = walk;
+            found = found || nc == b;
+            next.push_back(nc);
+          }
+        }
+        frontier.swap(next);
+      }
+      near[key] = found;
+      return found;
+    };
+    for (int c = 0; c < n; ++c) {
+      if (!region[c] || source[c] < 0) continue;
+      for (int d : {0, 2}) {  // right and down neighbours
+        const int nc = c + kDx4[d] + kDy4[d] * w;
+        if (!region[nc] || source[nc] < 0) continue;
+        const int a = source[c], b = source[nc];
+        if (std::hypot(a % w - b % w, a / w - b / w) < 3.0 || connectedNear(a, b)) continue;
+        bridges.push_back(c);
+        bridges.push_back(nc);
       }
     }
     for (int c : bridges) region[c] = 0;

@@ -123,7 +123,10 @@ TEST(BuildingImport, NarrowHoleIsClosedAndADoorIsKept) {
   for (int y = 15; y < 24; ++y) rows[y][20] = '.';
   const Map m = importOrFail(gridOf(rows), {}, report);
   EXPECT_EQ(report.gapsClosed, 1);
-  EXPECT_EQ(report.keptCells, 2 * 19 * 28 + 9);
+  // Both rooms and the doorway; the hole's cells (and at most a cell in front of each side of
+  // it) are cut.
+  EXPECT_LE(report.keptCells, 2 * 19 * 28 + 9);
+  EXPECT_GE(report.keptCells, 2 * 19 * 28 + 9 - 6);
   EXPECT_TRUE(enclosedWithGoal(m, Vec2(1, 1.5)));
 }
 
@@ -259,6 +262,42 @@ TEST(BuildingImport, LargeSlamOfficeComesBack) {
   c.rayFans = 8;
   c.holes = 12;
   expectOfficeBack(c);
+}
+
+// Each defect drawn alone is counted as what it is: holes in inner walls as gaps, rays as
+// spikes, nothing at all on a grid without defects (clutter makes gaps of its own: the space
+// between chair legs).
+TEST(BuildingImport, SlamOfficeCountsWhatWasDrawn) {
+  for (uint64_t seed : {1, 2, 3}) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    test::SlamGridConfig c;
+    c.seed = seed;
+    c.clutterPerRoom = 0;
+    c.rayFans = 0;
+    c.holes = 0;
+    auto importOf = [&](const test::SlamGrid& s) {
+      BuildingImportOptions o;
+      o.inside = s.truth.map.goals[0].center;
+      BuildingImportReport report;
+      importOrFail(s.grid, o, report);
+      return report;
+    };
+    BuildingImportReport r = importOf(test::makeSlamGrid(c));
+    EXPECT_EQ(r.gapsClosed, 0);
+    EXPECT_EQ(r.spikesDropped, 0);
+    EXPECT_EQ(r.clutterDropped, 0);
+    c.holes = 6;
+    const test::SlamGrid holes = test::makeSlamGrid(c);
+    r = importOf(holes);
+    EXPECT_EQ(r.gapsClosed, holes.innerHoles);
+    EXPECT_EQ(r.clutterDropped, 0);
+    c.holes = 0;
+    c.rayFans = 4;
+    r = importOf(test::makeSlamGrid(c));
+    EXPECT_EQ(r.gapsClosed, 0);
+    EXPECT_GE(r.spikesDropped, 1);
+    EXPECT_LE(r.spikesDropped, 12);
+  }
 }
 
 TEST(BuildingImport, TheCentreLineImportIsNotEnclosedOnASlamGrid) {

@@ -38,11 +38,12 @@ struct SlamGridConfig {
 /// The grid and what it was drawn from.
 struct SlamGrid {
   OccupancyGrid grid;
-  GeneratedMap truth;    ///< the office (its walls are the true walls, it has the goal)
-  int innerHoles = 0;    ///< holes drawn in walls between two free sides
-  int outerHoles = 0;    ///< holes drawn in outer walls
-  int rays = 0;          ///< laser rays drawn
-  int clutterBlobs = 0;  ///< blobs, legs and specks drawn
+  GeneratedMap truth;       ///< the office (its walls are the true walls, it has the goal)
+  int innerHoles = 0;       ///< holes drawn in walls between two free sides
+  int outerHoles = 0;       ///< holes drawn in outer walls
+  std::vector<Vec2> holes;  ///< centre of every hole, metres
+  int rays = 0;             ///< laser rays drawn
+  int clutterBlobs = 0;     ///< blobs, legs and specks drawn
 };
 
 /// Draws the grid (deterministic in the config).
@@ -95,11 +96,26 @@ inline SlamGrid makeSlamGrid(const SlamGridConfig& c) {
   for (const Wall& wall : m.walls) {
     if ((wall.b - wall.a).norm() >= 1.5) longWalls.push_back(&wall);
   }
+  std::vector<Vec2> holeAt;
   for (int k = 0; k < c.holes && !longWalls.empty(); ++k) {
-    const Wall& wall = *longWalls[base::uniformIndex(rng, longWalls.size())];
+    // Holes 1 m apart (two that overlap would be one).
+    const Wall* pick = nullptr;
+    double at = 0.0;
+    for (int tries = 0; tries < 10 && !pick; ++tries) {
+      const Wall& wall = *longWalls[base::uniformIndex(rng, longWalls.size())];
+      const double len = (wall.b - wall.a).norm();
+      at = base::uniformReal(rng, 0.5, len - 0.5);
+      const Vec2 p = wall.a + (wall.b - wall.a) * (at / len);
+      if (std::all_of(holeAt.begin(), holeAt.end(),
+                      [&](const Vec2& q) { return (q - p).norm() >= 1.0; })) {
+        pick = &wall;
+        holeAt.push_back(p);
+      }
+    }
+    if (!pick) continue;
+    const Wall& wall = *pick;
     const double len = (wall.b - wall.a).norm();
     const Vec2 d = (wall.b - wall.a) / len, nrm(-d.y(), d.x());
-    const double at = base::uniformReal(rng, 0.5, len - 0.5);
     const int cells = base::uniformInt(rng, 2, 6);
     for (int i = 0; i < cells; ++i) {
       for (double s = -0.1; s <= 0.1; s += res / 2) {
@@ -107,6 +123,7 @@ inline SlamGrid makeSlamGrid(const SlamGridConfig& c) {
       }
     }
     (isOuter(wall) ? out.outerHoles : out.innerHoles) += 1;
+    out.holes.push_back(holeAt.back());
   }
   // Laser rays through the outer walls (glass): fans of three, 0.5-3 m into the unknown.
   std::vector<const Wall*> outer;
