@@ -1,8 +1,11 @@
 // The paint tool: click a wall to give it the chosen palette colour (a landmark wall; colour 0
 // makes it plain again), or a point landmark to recolour it.
 #include <algorithm>
+#include <string>
 
+#include "app/gui/auto_landmarks_edit.h"
 #include "app/gui/tool_common.h"
+#include "imgui.h"
 
 namespace gui {
 namespace {
@@ -40,6 +43,18 @@ class PaintTool : public Tool {
     }
   }
 
+  void options(ToolContext& ctx) override {
+    // The whole map at once, by the scheme of the shipped offices (maps/README.md).
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 5.0f);
+    ImGui::InputInt("seed", &seed_);
+    if (ImGui::Button("auto landmarks")) {
+      std::string message;
+      applyAutoLandmarks(ctx.doc, static_cast<uint64_t>(std::max(seed_, 0)), message);
+      lastMessage_ = message;
+    }
+    if (!lastMessage_.empty()) ImGui::TextWrapped("%s", lastMessage_.c_str());
+  }
+
   void overlay(const ToolContext& ctx, engine::DrawList& list) const override {
     if (!hit_) return;
     const engine::Map& m = ctx.doc.map();
@@ -54,6 +69,8 @@ class PaintTool : public Tool {
 
  private:
   std::optional<ElementRef> hit_;
+  int seed_ = 1;
+  std::string lastMessage_;
 };
 
 // The landmark tool: click to place a point landmark of the chosen colour with a fresh id.
