@@ -2,7 +2,7 @@
 rlpr_test(lab_tests SOURCES ablations_test.cpp agreement_test.cpp auto_landmarks_census_test.cpp config_test.cpp data_dir_test.cpp grid_world_test.cpp session_test.cpp transfer_test.cpp DEPS lab)
 # Experiment statistics, verdicts and reports.
 rlpr_test(lab_experiment_tests SOURCES stats_test.cpp report_test.cpp DEPS lab)
-rlpr_test(lab_learning_tests SOURCES learning_test.cpp DEPS lab LABELS slow)
+rlpr_test(lab_learning_tests SOURCES building_learning_test.cpp learning_test.cpp DEPS lab LABELS slow)
 rlpr_test(cli_tests SOURCES cli_test.cpp grid_cli_test.cpp map_import_cli_test.cpp resume_test.cpp DEPS lab LABELS cli)
 add_dependencies(cli_tests rlpr-lab)
 target_compile_definitions(cli_tests PRIVATE RLPR_CLI="$<TARGET_FILE:rlpr-lab>")
