@@ -49,6 +49,7 @@ struct MapArgs {
   engine::BuildingImportOptions building;
   bool autoLandmarks = false;
   engine::AutoLandmarkConfig landmarks;
+  std::vector<std::string> boundaryFlags;  ///< boundary-only flags given on the command line
 };
 
 engine::Map loadOrFail(const std::string& path, bool requireGoal) {
@@ -158,6 +159,9 @@ void runImport(MapArgs& args) {
   if (!args.goal.empty()) goal = parseGoal(args.goal);
   std::optional<engine::Map> map;
   if (args.walls == "centre") {
+    // Never ignore a flag silently.
+    if (!args.boundaryFlags.empty())
+      fail(args.boundaryFlags.front() + ": applies to --walls boundary only");
     map = engine::importRosMap(args.file, error);
     if (!map) fail(error);
   } else {
@@ -357,7 +361,13 @@ void addMapCommands(CLI::App& app) {
   imp->add_option("--overlay-scale", args->overlayScale, "pixels per cell of the overlay")
       ->capture_default_str()
       ->check(CLI::Range(1, 8));
-  imp->callback([args] { runImport(*args); });
+  imp->callback([args, imp] {
+    args->boundaryFlags.clear();
+    for (const char* flag :
+         {"--inside", "--robot-radius", "--tolerance", "--clutter", "--overlay", "--overlay-scale"})
+      if (imp->count(flag) > 0) args->boundaryFlags.push_back(flag);
+    runImport(*args);
+  });
 
   CLI::App* gen = map->add_subcommand("generate", "Generate an office floor from a seed");
   engine::GeneratorConfig& g = args->generator;

@@ -143,6 +143,12 @@ std::optional<Map> cleanOccupancyToMap(const OccupancyGrid& grid, const std::str
     error = "image: empty occupancy grid";
     return std::nullopt;
   }
+  if (static_cast<int64_t>(grid.width) * grid.height > kMaxCleanCells) {
+    error = "image: " + std::to_string(grid.width) + " x " + std::to_string(grid.height) +
+            " cells is more than the cleaning import takes (" + std::to_string(kMaxCleanCells) +
+            "); crop the map, or use --walls centre";
+    return std::nullopt;
+  }
   const Padded pad{grid.width + 2, grid.height + 2};
   const int w = pad.w, h = pad.h, n = w * h;
   std::vector<uint8_t> free(static_cast<size_t>(n), 0), blocked(static_cast<size_t>(n), 1);

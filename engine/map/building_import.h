@@ -27,6 +27,9 @@
 
 namespace engine {
 
+/// Largest grid the cleaning import takes, in cells (about 60 bytes of memory per cell: 1 GB).
+inline constexpr int64_t kMaxCleanCells = int64_t{1} << 24;
+
 /// Settings of the cleaning import (our choices, docs/map-format.md).
 struct BuildingImportOptions {
   double robotRadius = 0.2;  ///< metres, > 0: passages up to 2x this wide are closed

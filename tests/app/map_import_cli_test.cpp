@@ -86,6 +86,10 @@ TEST_F(MapImportCli, ErrorsNameTheFileAndFlagAndKeepTheOutput) {
   r = run("map import --format ros " + yaml() + " --inside 1,x --out " + out);
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.out.find("--inside: expected X,Y in metres, got '1,x'"), std::string::npos) << r.out;
+  r = run("map import --format ros " + yaml() + " --walls centre --tolerance 0.1 --out " + out);
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.out.find("--tolerance: applies to --walls boundary only"), std::string::npos)
+      << r.out;
   { std::ofstream(yaml()) << "image: slam.pgm\norigin: [0, 0, 0]\n"; }
   r = run("map import --format ros " + yaml() + " --out " + out);
   EXPECT_NE(r.code, 0);

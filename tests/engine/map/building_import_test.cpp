@@ -211,6 +211,13 @@ TEST(BuildingImport, ErrorsNameTheField) {
   o.maxClutterSize = std::nan("");
   EXPECT_FALSE(cleanOccupancyToMap(g, "t", o, report, error));
   EXPECT_EQ(error.rfind("clutter:", 0), 0u) << error;
+  OccupancyGrid huge;
+  huge.width = 5000;
+  huge.height = 4000;
+  huge.cells.assign(static_cast<size_t>(huge.width) * huge.height, Occupancy::kUnknown);
+  EXPECT_FALSE(cleanOccupancyToMap(huge, "t", {}, report, error));
+  EXPECT_EQ(error.rfind("image: 5000 x 4000 cells is more than the cleaning import takes", 0), 0u)
+      << error;
   o = {};
   o.robotRadius = 2.0;  // nothing fits a 4 m robot in a 2 m room
   EXPECT_FALSE(cleanOccupancyToMap(g, "t", o, report, error));
