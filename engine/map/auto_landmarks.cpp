@@ -226,19 +226,39 @@ void Colourer::findPlaces() {
   places_.assign(static_cast<size_t>(places), AutoPlace{});
   std::vector<double> widest(static_cast<size_t>(places), 0.0);
   std::vector<int> count(static_cast<size_t>(places), 0);
+  // The ridge of a place: cells whose clearance no neighbour exceeds (the centre line of a
+  // corridor, the middle of a room); its median clearance is the place's typical half width,
+  // which crossings (wider) do not change.
+  std::vector<std::vector<double>> ridge(static_cast<size_t>(places));
   for (int c : fs_->freeCells()) {
     const int p = placeOf_[c];
     if (p < 0) continue;
     ++count[p];
     places_[p].centre += fs_->cellCenter(c);
     widest[p] = std::max(widest[p], clearance2_[c]);
+    const int x = c % w, y = c / w;
+    bool top = true;
+    for (int dy = -1; dy <= 1 && top; ++dy) {
+      for (int dx = -1; dx <= 1 && top; ++dx) {
+        const int nx = x + dx, ny = y + dy;
+        if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+        top = clearance2_[nx + ny * w] <= clearance2_[c];
+      }
+    }
+    if (top) ridge[p].push_back(clearance2_[c]);
   }
   for (int p = 0; p < places; ++p) {
     AutoPlace& pl = places_[p];
     pl.area = count[p] * cell * cell;
     pl.centre /= std::max(count[p], 1);
-    pl.width = 2.0 * (std::sqrt(widest[p]) - 0.5) * cell;
-    // A corridor: no wider than corridorWidth and at least 2.5 times as long as wide.
+    std::vector<double>& r = ridge[p];
+    double typical = widest[p];
+    if (!r.empty()) {
+      std::nth_element(r.begin(), r.begin() + static_cast<long>(r.size() / 2), r.end());
+      typical = r[r.size() / 2];
+    }
+    pl.width = 2.0 * (std::sqrt(typical) - 0.5) * cell;
+    // A corridor: typically no wider than corridorWidth and at least 2.5 times as long as wide.
     pl.corridor = pl.width <= c_.corridorWidth && pl.area >= 2.5 * pl.width * pl.width;
   }
 }

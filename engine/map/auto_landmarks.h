@@ -35,7 +35,7 @@ struct AutoLandmarkConfig {
 struct AutoPlace {
   bool corridor = false;       ///< elongated and narrow
   double area = 0.0;           ///< m²
-  double width = 0.0;          ///< diameter of the largest disc inside, m
+  double width = 0.0;          ///< typical width: twice the median clearance of its ridge, m
   Vec2 centre = Vec2::Zero();  ///< mean of its cells, metres
   int doors = 0;               ///< doorways to other places
   int backColor = 0;           ///< colour of its back wall, 0 if none (corridors)

@@ -133,6 +133,30 @@ TEST(AutoLandmarks, ShippedOfficeIsRecoloured) {
   EXPECT_EQ(r.corridorEnds, 3);
 }
 
+// The other shipped floors: a corridor system with crossings and wide openings (real-office's
+// open plan joins its corridors) is still one corridor, and its doors get jambs.
+TEST(AutoLandmarks, ShippedFloorsFindTheirCorridors) {
+  for (const char* name : {"office-unseen.json", "real-office.json"}) {
+    SCOPED_TRACE(name);
+    std::string error;
+    std::optional<Map> in = loadMap(std::string(RLPR_SOURCE_DIR "/maps/") + name, error);
+    ASSERT_TRUE(in) << error;
+    const AutoLandmarkResult r = autoLandmarks(*in, {});
+    EXPECT_TRUE(noErrors(checkMap(r.map)));
+    int corridors = 0;
+    for (const AutoPlace& p : r.places) {
+      corridors += p.corridor ? 1 : 0;
+      if (!p.corridor) {
+        EXPECT_NE(p.backColor, 0) << p.centre.transpose();
+      }
+    }
+    EXPECT_EQ(corridors, 1);
+    EXPECT_GE(r.jambPairs, 5);
+    EXPECT_GE(r.corridorEnds, 1);
+    expectTouchingPiecesDiffer(r.map);
+  }
+}
+
 TEST(AutoLandmarks, SameSeedSameMapOtherSeedOtherColours) {
   const Map in = plainOffice(2);
   AutoLandmarkConfig c;
