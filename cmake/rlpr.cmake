@@ -8,6 +8,24 @@ if(RLPR_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# Programs the sanitizer build runs under Xvfb (GLX) start with LD_PRELOAD=${RLPR_X_TEST_PRELOAD}
+# (RLPR_X_TEST_ENV: the `env` command that does so). GLX loads
+# Mesa's driver with dlopen and unloads it when the window closes, before LeakSanitizer looks;
+# what the driver still holds then has no module name scripts/lsan.supp could match, only
+# "<unknown module>". Preloaded (after the ASan runtime, which must come first), the driver stays
+# mapped to the end and its memory stays reachable. Empty in other builds.
+set(RLPR_X_TEST_PRELOAD "")
+set(RLPR_X_TEST_ENV "")
+if(RLPR_SANITIZE)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+    OUTPUT_VARIABLE rlpr_asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+  find_file(RLPR_GL_DRIVER swrast_dri.so PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/dri
+    /usr/lib64/dri /usr/lib/dri NO_DEFAULT_PATH)
+  if(RLPR_GL_DRIVER AND EXISTS "${rlpr_asan_runtime}")
+    set(RLPR_X_TEST_PRELOAD "${rlpr_asan_runtime} ${RLPR_GL_DRIVER}")
+    set(RLPR_X_TEST_ENV env "LD_PRELOAD=${RLPR_X_TEST_PRELOAD}")
+  endif()
+endif()
 if(RLPR_SANITIZE_THREAD)
   add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
   add_link_options(-fsanitize=thread)

@@ -30,7 +30,8 @@ step build-ci build ci
 step test-ci ctest --preset ci -j "$jobs"
 if [ "${RLPR_SKIP_ASAN:-0}" != "1" ]; then
   step build-asan build asan
-  # Every suite runs here, the GL and GUI ones included; RLPR_ASAN_EXCLUDE=REGEX leaves suites
+  # Every suite runs here, the GL and GUI ones included, with LeakSanitizer on (the preset's
+  # LSAN_OPTIONS: scripts/lsan.supp, Mesa frames only); RLPR_ASAN_EXCLUDE=REGEX leaves suites
   # out by hand.
   step test-asan ctest --preset asan -j "$jobs" ${RLPR_ASAN_EXCLUDE:+-E "$RLPR_ASAN_EXCLUDE"}
 fi

@@ -9,4 +9,5 @@ rlpr_test(gui_app_tests
   DEPS gui)
 rlpr_test(gui_window_tests SOURCES window_test.cpp DEPS gui LABELS xvfb)
 add_dependencies(gui_window_tests rlpr-lab)
-target_compile_definitions(gui_window_tests PRIVATE RLPR_CLI="$<TARGET_FILE:rlpr-lab>")
+target_compile_definitions(gui_window_tests PRIVATE RLPR_CLI="$<TARGET_FILE:rlpr-lab>"
+  RLPR_X_TEST_PRELOAD="${RLPR_X_TEST_PRELOAD}")

@@ -31,9 +31,13 @@ int run(const std::string& cmd, std::string& out) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+// rlpr-lab under Xvfb; the sanitizer build preloads what RLPR_X_TEST_PRELOAD names for
+// rlpr-lab alone, not for Xvfb (cmake/rlpr.cmake says why).
 std::string xvfb(const std::string& args) {
+  const std::string preload = RLPR_X_TEST_PRELOAD;
   return "cd " + std::string(RLPR_SOURCE_DIR) + " && xvfb-run -a -s \"-screen 0 1280x800x24\" " +
-         RLPR_CLI + " " + args + " 2>&1";
+         (preload.empty() ? "" : "env LD_PRELOAD='" + preload + "' ") + RLPR_CLI + " " + args +
+         " 2>&1";
 }
 
 TEST(GuiWindow, ScreenshotUnderXvfbShowsTheMap) {

@@ -20,7 +20,7 @@ target_link_libraries(engine_render_window_tests PRIVATE engine_render glfw Open
 find_program(RLPR_XVFB_RUN xvfb-run)
 if(RLPR_XVFB_RUN)
   add_test(NAME engine_render_window_tests COMMAND ${RLPR_XVFB_RUN} -a -s "-screen 0 640x480x24"
-    $<TARGET_FILE:engine_render_window_tests>)
+    ${RLPR_X_TEST_ENV} $<TARGET_FILE:engine_render_window_tests>)
 else()
   add_test(NAME engine_render_window_tests COMMAND engine_render_window_tests)
 endif()
