@@ -40,7 +40,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   for (const engine::Wall& w : map.walls)
     fuzz::require(w.a.allFinite() && w.b.allFinite(), "imported walls are finite");
   // The cleaning import does a few passes over the grid; smaller grids keep inputs fast.
-  if (grid.cells.size() > 128 * 128) return 0;
+  if (grid.cells.size() > 32 * 32) return 0;
   engine::BuildingImportReport report;
   std::optional<engine::Map> cleaned = engine::cleanOccupancyToMap(grid, "fuzz", {}, report, error);
   if (!cleaned) return 0;

@@ -227,10 +227,9 @@ std::optional<Map> cleanOccupancyToMap(const OccupancyGrid& grid, const std::str
       if (!region[c] || toBlocked[c] >= 4.0 * reach2) continue;
       const int cx = c % w, cy = c / w;
       owners.clear();
-      for (int dy = -span; dy <= span; ++dy) {
-        for (int dx = -span; dx <= span; ++dx) {
+      for (int dy = std::max(-span, -cy); dy <= std::min(span, h - 1 - cy); ++dy) {
+        for (int dx = std::max(-span, -cx); dx <= std::min(span, w - 1 - cx); ++dx) {
           const int x = cx + dx, y = cy + dy;
-          if (x < 0 || y < 0 || x >= w || y >= h) continue;
           if (centres[x + y * w] && dx * dx + dy * dy < reach2) owners.push_back(x + y * w);
         }
       }
