@@ -60,8 +60,11 @@ const std::vector<Preset>& presets() {
     metric.name = "le-rlpr-vs-metric";
     metric.title = "le-RLPR vs metric (x, y, θ)";
     metric.description =
-        "The book's first claim: le-RLPR (left) against the metric tile-coded baseline "
-        "(right), both learning at full speed.";
+        "The book's first claim, le-RLPR + TSTC (left) against the metric tile-coded "
+        "baseline (right), both learning at full speed. Measured on this office "
+        "(docs/results.md): both reach 80 % at about the same number of episodes and the "
+        "metric policy takes shorter paths, so in a short demo the metric side often leads; "
+        "le-RLPR's strength is what it carries to an office it has never seen.";
     metric.compare = true;
     metric.compareRepr = "metric";
     metric.views = {true, true, false, false, false, false, false};
@@ -72,7 +75,9 @@ const std::vector<Preset>& presets() {
     tstc.title = "TSTC vs plain le-RLPR";
     tstc.description =
         "Two runs side by side on the same map, learning at full speed: le-RLPR with TSTC "
-        "(left) against plain le-RLPR (right). Watch the success curves.";
+        "(left) against plain le-RLPR (right). Measured on this office (docs/results.md): "
+        "TSTC above 90 % success within 20 000 episodes, plain le-RLPR near 5 %, still "
+        "learning not to hit walls in each of its observations. Watch the success curves.";
     tstc.method = "tstc";
     tstc.compare = true;
     tstc.compareRepr = "le-rlpr";
