@@ -92,9 +92,9 @@ void runDemo(const std::string& mapPath, const std::string& out, int episodes, l
       "  le-rlpr-explained.png  the RLPR regions and colour views at one pose\n"
       "  q-field.png            the learned Q-values projected onto the map\n"
       "  decision-states.png    decision / non-decision states\n"
-      "  greedy-episodes.mp4    %d greedy episodes that reach the goal (at most 60 s; the\n"
+      "  greedy-episodes.mp4    %d greedy episode%s that reach%s the goal (at most 60 s; the\n"
       "                         test starts shown are printed above)\n",
-      out.c_str(), videoEpisodes);
+      out.c_str(), videoEpisodes, videoEpisodes == 1 ? "" : "s", videoEpisodes == 1 ? "es" : "");
 }
 
 void addDemoCommand(CLI::App& app) {

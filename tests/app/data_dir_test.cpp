@@ -1,6 +1,7 @@
 // The data folder lookup (RLPR_DATA_DIR, the build tree's pointer file, the installed layout)
 // and the resolution of shipped names against it.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -14,9 +15,11 @@ namespace {
 class DataDirTest : public ::testing::Test {
  protected:
   void SetUp() override {
+    // The process id keeps two test runs at once (two checkouts) out of each other's folders.
     root_ = fs::temp_directory_path() /
             ("rlpr_data_dir_" +
-             std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+             std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
+             std::to_string(::getpid()));
     fs::remove_all(root_);
     fs::create_directories(root_ / "bin");
   }
