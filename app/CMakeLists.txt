@@ -1,6 +1,7 @@
 # app: lab (sessions, experiments, views), cli (headless commands), gui (editor, live view).
 set(LAB_SOURCES
   app/lab/agreement.cpp
+  app/lab/aliasing.cpp
   app/lab/checkpoint.cpp
   app/lab/version.cpp
   app/lab/compare_video.cpp

@@ -1,4 +1,5 @@
 // rlpr-lab observe: what the robot perceives and observes at one pose ("what does it see").
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -7,6 +8,7 @@
 #include "app/cli/common.h"
 #include "app/lab/ablations.h"
 #include "app/lab/agreement.h"
+#include "app/lab/aliasing.h"
 #include "app/lab/session.h"
 #include "app/lab/training.h"
 #include "rl/rlpr.h"
@@ -25,6 +27,9 @@ struct ObserveFlags {
   bool json = false;
   bool census = false;
   bool agreement = false;
+  bool aliasing = false;
+  int starts = 300;
+  lab::AliasingConfig aliasingConfig;
   double cell = 0.05;
   int headings = 72;
   bool cellGiven = false, headingsGiven = false;
@@ -63,10 +68,11 @@ void runAgreement(const ObserveFlags& f, lab::TrainConfig c, const engine::Map& 
     std::printf("%s\n", j.dump(2).c_str());
     return;
   }
-  std::printf("RLPR from the laser (%d beams, range noise %.3g m) against ground truth on %s, "
-              "%zu poses (%.3g m cells x %d headings): all bits equal at %.1f %%\n",
-              c.sensors.laserBeams, c.sensors.laserRangeNoise, c.map.c_str(), a.poses, cell,
-              headings, 100.0 * a.allEqualShare);
+  std::printf(
+      "RLPR from the laser (%d beams, range noise %.3g m) against ground truth on %s, "
+      "%zu poses (%.3g m cells x %d headings): all bits equal at %.1f %%\n",
+      c.sensors.laserBeams, c.sensors.laserRangeNoise, c.map.c_str(), a.poses, cell, headings,
+      100.0 * a.allEqualShare);
   std::printf("%-6s %8s %11s %11s\n", "region", "equal", "laser only", "truth only");
   for (size_t i = 0; i < a.names.size(); ++i)
     std::printf("%-6s %7.1f%% %11zu %11zu\n", a.names[i].c_str(), 100.0 * a.bitShare[i],
@@ -79,9 +85,9 @@ void runCensus(const ObserveFlags& f, const lab::TrainConfig& c, const lab::Sess
   lab::ObservationCensus census;
   std::string error;
   if (!lab::observationCensus(session, f.cell, f.headings, census, error)) fail(error);
-  const double perObs = census.distinct > 0 ? static_cast<double>(census.poses) /
-                                                  static_cast<double>(census.distinct)
-                                            : 0.0;
+  const double perObs =
+      census.distinct > 0 ? static_cast<double>(census.poses) / static_cast<double>(census.distinct)
+                          : 0.0;
   if (f.json) {
     nlohmann::ordered_json j;
     j["map"] = c.map;
@@ -97,11 +103,63 @@ void runCensus(const ObserveFlags& f, const lab::TrainConfig& c, const lab::Sess
     std::printf("%s\n", j.dump(2).c_str());
     return;
   }
-  std::printf("%s on %s, %zu poses (%.3g m cells x %d headings): %zu distinct observations "
-              "(%.1f poses each, %zu seen at one pose only), %zu task-space parts, %zu "
-              "structure-space parts\n",
-              c.repr.c_str(), c.map.c_str(), census.poses, f.cell, f.headings, census.distinct,
-              perObs, census.singletons, census.distinctTask, census.distinctStructure);
+  std::printf(
+      "%s on %s, %zu poses (%.3g m cells x %d headings): %zu distinct observations "
+      "(%.1f poses each, %zu seen at one pose only), %zu task-space parts, %zu "
+      "structure-space parts\n",
+      c.repr.c_str(), c.map.c_str(), census.poses, f.cell, f.headings, census.distinct, perObs,
+      census.singletons, census.distinctTask, census.distinctStructure);
+}
+
+// --aliasing: how short greedy paths on this representation can be at all: a shortest-path
+// oracle on the true pose against each observation's most frequent oracle action.
+void runAliasing(const ObserveFlags& f, const lab::TrainConfig& c, const lab::Session& session) {
+  lab::AliasingConfig config = f.aliasingConfig;
+  config.seed = static_cast<uint64_t>(f.seed);
+  lab::AliasingBound b;
+  std::string error;
+  if (!lab::aliasingBound(session, config, b, error)) fail(error);
+  auto ratio = [](const lab::EvalRecord& e) {
+    return e.meanPathRatio ? nlohmann::ordered_json(*e.meanPathRatio) : nlohmann::ordered_json();
+  };
+  if (f.json) {
+    nlohmann::ordered_json j;
+    j["map"] = c.map;
+    j["repr"] = c.repr;
+    j["rounds"] = f.aliasingConfig.rounds;
+    j["round_starts"] = f.aliasingConfig.starts;
+    j["clearance"] = f.aliasingConfig.clearance;
+    j["seed"] = f.seed;
+    j["labels"] = b.labels;
+    j["distinct"] = b.distinct;
+    j["agreement"] = b.agreement;
+    j["starts"] = b.oracle.starts;
+    j["oracle"] = {{"success", b.oracle.successRate},
+                   {"collisions", b.oracle.collisionRate},
+                   {"path_ratio", ratio(b.oracle)}};
+    j["imitation"] = {{"success", b.imitation.successRate},
+                      {"collisions", b.imitation.collisionRate},
+                      {"path_ratio", ratio(b.imitation)},
+                      {"unseen_decisions", b.unseen}};
+    std::printf("%s\n", j.dump(2).c_str());
+    return;
+  }
+  std::printf(
+      "%s on %s: %d rounds x %d starts, %zu oracle labels in %zu distinct "
+      "observations, %.1f %% of them equal to their observation's majority\n",
+      c.repr.c_str(), c.map.c_str(), f.aliasingConfig.rounds, f.aliasingConfig.starts, b.labels,
+      b.distinct, 100.0 * b.agreement);
+  std::printf("from %d test starts   success  collisions  path ratio\n", b.oracle.starts);
+  auto row = [](const char* name, const lab::EvalRecord& e) {
+    std::printf("%-20s %7.1f %%  %8.1f %%  %10.2f\n", name, 100.0 * e.successRate,
+                100.0 * e.collisionRate, e.meanPathRatio.value_or(NAN));
+  };
+  row("oracle on the pose", b.oracle);
+  row("oracle imitated", b.imitation);
+  std::printf(
+      "(%zu of the imitation's test decisions in observations never labelled: the "
+      "majority of their structure part)\n",
+      b.unseen);
 }
 
 void runObserve(const ObserveFlags& f) {
@@ -113,19 +171,23 @@ void runObserve(const ObserveFlags& f) {
   if (!f.map.empty()) c.map = f.map;
   if (!f.repr.empty()) c.repr = f.repr;
   c.episodes = 0;
-  c.eval.starts = 1;
-  c.sensors.visibility = f.visibility == "all" ? engine::Visibility::kAll : engine::Visibility::kVisible;
+  c.eval.starts = f.aliasing ? f.starts : 1;
+  c.sensors.visibility =
+      f.visibility == "all" ? engine::Visibility::kAll : engine::Visibility::kVisible;
   if (f.laser) c.sensors.source = engine::SensorSource::kLaser;
   for (const std::string& s : f.sets)
     if (!lab::setConfigField(c, s, error)) fail(error);
-  if ((f.census ? 1 : 0) + (f.agreement ? 1 : 0) + (f.pose.empty() ? 0 : 1) != 1)
-    fail("observe: give exactly one of --pose, --census and --agreement");
+  if ((f.census ? 1 : 0) + (f.agreement ? 1 : 0) + (f.aliasing ? 1 : 0) +
+          (f.pose.empty() ? 0 : 1) !=
+      1)
+    fail("observe: give exactly one of --pose, --census, --agreement and --aliasing");
   engine::Map map;
   if (!lab::loadConfigMap(c.map, map, error)) fail(error);
   if (f.agreement) return runAgreement(f, c, map);
   auto session = lab::Session::create(map, c, error);
   if (!session) fail(error);
   if (f.census) return runCensus(f, c, *session);
+  if (f.aliasing) return runAliasing(f, c, *session);
   double x, y, thetaDeg;
   parsePose(f.pose, "--pose", x, y, thetaDeg);
   engine::Pose pose{x, y, engine::degToRad(thetaDeg)};
@@ -153,12 +215,16 @@ void runObserve(const ObserveFlags& f) {
   j["state_id"] = obs.key();
   nlohmann::ordered_json segs = nlohmann::ordered_json::array();
   for (const auto& s : percept.segments)
-    segs.push_back({{"a", {s.a.x(), s.a.y()}}, {"b", {s.b.x(), s.b.y()}}, {"color", s.color},
+    segs.push_back({{"a", {s.a.x(), s.a.y()}},
+                    {"b", {s.b.x(), s.b.y()}},
+                    {"color", s.color},
                     {"wall", s.wall}});
   j["segments"] = segs;
   nlohmann::ordered_json lms = nlohmann::ordered_json::array();
   for (const auto& l : percept.landmarks)
-    lms.push_back({{"id", l.id}, {"color", l.color}, {"bearing_deg", engine::radToDeg(l.bearing)},
+    lms.push_back({{"id", l.id},
+                   {"color", l.color},
+                   {"bearing_deg", engine::radToDeg(l.bearing)},
                    {"distance", l.distance}});
   j["landmarks"] = lms;
   if (f.json) {
@@ -190,6 +256,20 @@ void addObserveCommand(CLI::App& app) {
                 "count distinct observations over the map's free space instead of one pose");
   cmd->add_flag("--agreement", f->agreement,
                 "share of poses whose RLPR bits from the laser scan equal the ground truth's");
+  cmd->add_flag("--aliasing", f->aliasing,
+                "how short paths on this representation can be: a shortest-path oracle on the "
+                "true pose, and the oracle imitated on the observations alone");
+  cmd->add_option("--starts", f->starts, "aliasing: test starts evaluated (default 300)")
+      ->check(CLI::Range(1, 100000));
+  cmd->add_option("--rounds", f->aliasingConfig.rounds,
+                  "aliasing: imitation rounds, the first following the oracle (default 6)")
+      ->check(CLI::Range(1, 1000));
+  cmd->add_option("--round-starts", f->aliasingConfig.starts,
+                  "aliasing: random training starts per round (default 300)")
+      ->check(CLI::Range(1, 1000000));
+  cmd->add_option("--clearance", f->aliasingConfig.clearance,
+                  "aliasing: metres the oracle keeps from walls beyond the radius (default 0.1)")
+      ->check(CLI::Range(0.0, 10.0));
   auto* cell = cmd->add_option("--cell", f->cell,
                                "census / agreement grid cell, metres (default 0.05 / 0.25)")
                    ->check(CLI::PositiveNumber);
@@ -199,7 +279,9 @@ void addObserveCommand(CLI::App& app) {
   cmd->add_option("--laser-noise", f->laserNoise,
                   "agreement: laser range noise std dev, metres (default 0)")
       ->check(CLI::Range(0.0, 10.0));
-  cmd->add_option("--seed", f->seed, "agreement: seed of the laser noise (default 1)")
+  cmd->add_option(
+         "--seed", f->seed,
+         "agreement: seed of the laser noise; aliasing: of the training starts (default 1)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--repr", f->repr, "representation (default le-rlpr)")
       ->check(CLI::IsMember(rl::observerNames()));
