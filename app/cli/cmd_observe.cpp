@@ -112,7 +112,7 @@ void runCensus(const ObserveFlags& f, const lab::TrainConfig& c, const lab::Sess
 }
 
 // --aliasing: how short greedy paths on this representation can be at all: a shortest-path
-// oracle on the true pose against each observation's most frequent oracle action.
+// oracle on the true pose, and the oracle imitated on the observations alone (lab::aliasingBound).
 void runAliasing(const ObserveFlags& f, const lab::TrainConfig& c, const lab::Session& session) {
   lab::AliasingConfig config = f.aliasingConfig;
   config.seed = static_cast<uint64_t>(f.seed);
