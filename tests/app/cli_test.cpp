@@ -189,8 +189,31 @@ TEST_F(Cli, ObserveCensusCountsTheRoomsObservations) {
       << m.out;
   CmdResult both = run("observe --map tests/app/data/small_room.json --census --pose 1,1,0");
   EXPECT_NE(both.code, 0);
-  EXPECT_NE(both.out.find("give exactly one of --pose, --census and --agreement"), std::string::npos)
+  EXPECT_NE(both.out.find("give exactly one of --pose, --census, --agreement and --aliasing"),
+            std::string::npos)
       << both.out;
+}
+
+TEST_F(Cli, ObserveAliasingRunsTheOracleAndItsImitation) {
+  CmdResult r = run("observe --map tests/app/data/small_room.json --aliasing --starts 30 "
+                    "--rounds 2 --round-starts 60 --seed 3 --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["rounds"], 2);
+  EXPECT_EQ(j["round_starts"], 60);
+  EXPECT_EQ(j["seed"], 3);
+  EXPECT_EQ(j["starts"], 30);
+  EXPECT_GE(j["oracle"]["success"].get<double>(), 0.9);
+  EXPECT_GE(j["oracle"]["path_ratio"].get<double>(), 1.0);
+  EXPECT_GT(j["labels"].get<size_t>(), j["distinct"].get<size_t>());
+  EXPECT_TRUE(j["imitation"].contains("unseen_decisions"));
+  CmdResult text = run("observe --map tests/app/data/small_room.json --aliasing --starts 10 "
+                       "--rounds 1 --round-starts 20");
+  ASSERT_EQ(text.code, 0) << text.out;
+  EXPECT_NE(text.out.find("oracle imitated"), std::string::npos) << text.out;
+  CmdResult metric = run("observe --map tests/app/data/small_room.json --aliasing --repr metric");
+  EXPECT_NE(metric.code, 0);
+  EXPECT_NE(metric.out.find("aliasing: representation metric"), std::string::npos) << metric.out;
 }
 
 // An evaluation without a successful episode has no mean steps and no path ratio: empty cells in
