@@ -75,6 +75,9 @@ std::string validateAgentConfig(const AgentConfig& c, const Schema& schema, int 
   if (!inUnit(c.epsilon)) return "agent.epsilon: must lie in [0, 1]";
   if (!std::isfinite(c.q0)) return "agent.q0: must be finite";
   if (!(c.traceCutoff > 0.0 && c.traceCutoff < 1.0)) return "agent.traceCutoff: must lie in (0, 1)";
+  if (!(c.advantage >= 0.0 && c.advantage < 1.0)) return "agent.advantage: must lie in [0, 1)";
+  if (!(c.structureStep > 0.0 && c.structureStep <= 1.0))
+    return "agent.structure_step: must lie in (0, 1]";
   if (std::string e = validateSchedule(c.epsilonSchedule); !e.empty()) return "agent." + e;
   if (schema.maxValues.size() != schema.names.size() || schema.names.size() > kMaxDims)
     return "schema: names and maxValues differ in size or exceed " + std::to_string(kMaxDims);
@@ -111,7 +114,8 @@ Agent::Agent(const Schema& schema, int numActions, const AgentConfig& config)
           0.0}),
       learner_(learnerOf(config),
                LearnerParams{config.alpha, config.gamma, config.lambda, config.traceCutoff,
-                             methodOf(config) == Method::kAcmac}),
+                             UpdateRule{methodOf(config) == Method::kAcmac, config.advantage,
+                                        config.structureStep}}),
       encoder_(methodOf(config), schema, config.tiles),
       epsilon_(config.epsilon) {
   assert(validateAgentConfig(config, schema, numActions).empty());

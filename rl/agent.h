@@ -29,6 +29,8 @@ struct AgentConfig {
   double epsilon = 0.15;             ///< exploration rate at episode 0, [0, 1]
   double q0 = 0.0;                   ///< initial Q value of unseen observations
   double traceCutoff = 0.01;         ///< eligibility traces below this are dropped
+  double advantage = 0.0;            ///< advantage learning's gap factor, [0, 1); 0 = off
+  double structureStep = 1.0;        ///< step of theta_S relative to theta_F, (0, 1]
   EpsilonSchedule epsilonSchedule;   ///< how epsilon changes over episodes
   TileConfig tiles;                  ///< tile coding (tiles, acmac); cell sizes (grid)
 };

@@ -63,6 +63,13 @@ double TraceList::trace(uint32_t f, int a) const {
   return en.action == a ? en.e : 0.0;
 }
 
+double advantageCorrection(const LinearQ& q, const FeatureVec& s, int a, double advantage) {
+  if (advantage == 0.0) return 0.0;
+  double values[kMaxActions];
+  q.values(s, values);
+  return advantage * (*std::max_element(values, values + q.numActions()) - values[a]);
+}
+
 Learner::Learner(LearnerKind kind, const LearnerParams& params) : kind_(kind), params_(params) {}
 
 double Learner::update(LinearQ& q, const FeatureVec& s, int a, double r, const double* nextQ,
@@ -70,7 +77,7 @@ double Learner::update(LinearQ& q, const FeatureVec& s, int a, double r, const d
   assert(duration >= 1);
   const double gamma = duration == 1 ? params_.gamma : std::pow(params_.gamma, duration);
   if (kind_ == LearnerKind::kQ)
-    return qLearningUpdate(q, s, a, r, nextQ, params_.alpha, gamma, params_.averager);
+    return qLearningUpdate(q, s, a, r, nextQ, params_.alpha, gamma, params_.rule);
   assert(s.count > 0);
   const int n = q.numActions();
   // Target: r + gamma max_b Q(s', b) (Watkins) or r + gamma Q(s', a') (SARSA); r if terminal.
@@ -85,19 +92,23 @@ double Learner::update(LinearQ& q, const FeatureVec& s, int a, double r, const d
       keepTraces = nextQ[nextAction] == best;  // Watkins: cut after an exploratory action
     }
   }
+  const UpdateRule& rule = params_.rule;
   const double value = q.value(s, a);
-  const double delta = target - value;
+  const double delta = target - value - advantageCorrection(q, s, a, rule.advantage);
   // A-CMAC: target - w_i = delta + (Q - w_i); the traces carry alpha * e * delta (e = 1 on s),
   // and s's own tiles also get alpha (Q - w_i), read before any weight changes.
   std::array<double, kMaxActiveFeatures> pull{};
-  if (params_.averager)
+  if (rule.averager)
     for (int k = 0; k < s.count; ++k)
       pull[static_cast<size_t>(k)] =
           params_.alpha * (value - q.row(s.id[static_cast<size_t>(k)])[a]);
   traces_.replace(s, a);
-  const double step = (params_.averager ? params_.alpha : params_.alpha / s.count) * delta;
-  for (const TraceList::Entry& en : traces_.entries()) q.row(en.feature)[en.action] += step * en.e;
-  if (params_.averager)
+  const double step = (rule.averager ? params_.alpha : params_.alpha / s.count) * delta;
+  // The structure block (TSTC's theta_S) may learn with a smaller step than the task block.
+  const double steps[2] = {step, rule.averager ? step : step * rule.structureStep};
+  for (const TraceList::Entry& en : traces_.entries())
+    q.row(en.feature)[en.action] += steps[featureBlock(en.feature)] * en.e;
+  if (rule.averager)
     for (int k = 0; k < s.count; ++k)
       q.row(s.id[static_cast<size_t>(k)])[a] += pull[static_cast<size_t>(k)];
   if (keepTraces) {
@@ -109,12 +120,13 @@ double Learner::update(LinearQ& q, const FeatureVec& s, int a, double r, const d
 }
 
 double qLearningUpdate(LinearQ& q, const FeatureVec& s, int a, double r, const double* nextQ,
-                       double alpha, double gamma, bool averager) {
+                       double alpha, double gamma, const UpdateRule& rule) {
   assert(s.count > 0);
   double target = r;
   if (nextQ) target += gamma * *std::max_element(nextQ, nextQ + q.numActions());
+  target -= advantageCorrection(q, s, a, rule.advantage);
   const double delta = target - q.value(s, a);
-  if (averager) {
+  if (rule.averager) {
     for (int k = 0; k < s.count; ++k) {
       double& w = q.row(s.id[static_cast<size_t>(k)])[a];
       w += alpha * (target - w);
@@ -122,7 +134,11 @@ double qLearningUpdate(LinearQ& q, const FeatureVec& s, int a, double r, const d
     return delta;
   }
   const double step = alpha / s.count * delta;
-  for (int k = 0; k < s.count; ++k) q.row(s.id[static_cast<size_t>(k)])[a] += step;
+  const double steps[2] = {step, step * rule.structureStep};
+  for (int k = 0; k < s.count; ++k) {
+    const uint32_t f = s.id[static_cast<size_t>(k)];
+    q.row(f)[a] += steps[featureBlock(f)];
+  }
   return delta;
 }
 

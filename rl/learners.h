@@ -21,15 +21,26 @@ namespace rl {
 /// Which TD control algorithm a Learner runs.
 enum class LearnerKind { kQLambda, kQ, kSarsaLambda };
 
+/// How an update shapes its TD error and shares it among the active features.
+struct UpdateRule {
+  /// A-CMAC: each active tile of s moves towards the target by alpha (Q is their mean), and
+  /// traced earlier features by alpha * e * delta; false: the shared step alpha / count.
+  bool averager = false;
+  /// Advantage learning (Baird 1999; Bellemare et al. 2016), [0, 1): the TD error of (s, a) is
+  /// lowered by advantage * (max_b Q(s, b) - Q(s, a)), widening the action gap; 0 = Bellman.
+  double advantage = 0.0;
+  /// Step of the structure block's features (block 1, TSTC's theta_S) relative to the others,
+  /// (0, 1]: 1 = the same alpha / (active features). Not used by the averager.
+  double structureStep = 1.0;
+};
+
 /// Learning parameters (defaults of docs/method.md).
 struct LearnerParams {
   double alpha = 0.1;         ///< step size, (0, 1]
   double gamma = 0.98;        ///< discount, [0, 1]
   double lambda = 0.9;        ///< trace decay, [0, 1]
   double traceCutoff = 0.01;  ///< traces below this are dropped
-  /// A-CMAC: each active tile of s moves towards the target by alpha (Q is their mean), and
-  /// traced earlier features by alpha * e * delta; false: the shared step alpha / count.
-  bool averager = false;
+  UpdateRule rule{};          ///< how the TD error is shaped and shared (defaults: plain)
 };
 
 /// Sparse replacing eligibility traces over (feature, action). Replacing clears the other
@@ -88,10 +99,16 @@ class Learner {
   TraceList traces_;
 };
 
+/// Advantage learning's correction of the TD error of (s, a): advantage * (max_b Q(s, b) -
+/// Q(s, a)), >= 0; 0 without reading Q when advantage is 0.
+double advantageCorrection(const LinearQ& q, const FeatureVec& s, int a, double advantage);
+
 /// One-step Q-learning: Q(s,a) += alpha (r + gamma max_b Q(s',b) - Q(s,a)); nextQ nullptr if
-/// terminal. averager: each active weight moves by alpha (target - w) instead. Returns delta.
+/// terminal. rule: the averager moves each active weight by alpha (target - w) instead;
+/// advantage lowers the TD error by its correction; block-1 features take structureStep times
+/// the step. Returns delta (with the correction).
 double qLearningUpdate(LinearQ& q, const FeatureVec& s, int a, double r, const double* nextQ,
-                       double alpha, double gamma, bool averager = false);
+                       double alpha, double gamma, const UpdateRule& rule = {});
 
 /// TD(0) state values in column 0 of v: V(s) += alpha (r + gamma V(s') - V(s)); next nullptr if
 /// terminal. Returns delta.

@@ -80,6 +80,8 @@ void writeConfig(ByteWriter& w, const AgentConfig& c) {
   w.str(c.method);
   w.str(c.learner);
   for (double x : {c.alpha, c.gamma, c.lambda, c.epsilon, c.q0, c.traceCutoff}) w.f64(x);
+  w.f64(c.advantage);
+  w.f64(c.structureStep);
   w.str(c.epsilonSchedule.kind);
   w.f64(c.epsilonSchedule.floor);
   w.i32(c.epsilonSchedule.episodes);
@@ -90,12 +92,16 @@ void writeConfig(ByteWriter& w, const AgentConfig& c) {
   w.i32(c.tiles.log2Size);
 }
 
-AgentConfig readConfig(ByteReader& r) {
+AgentConfig readConfig(ByteReader& r, uint32_t format) {
   AgentConfig c;
   c.method = r.str("method");
   c.learner = r.str("learner");
   for (double* x : {&c.alpha, &c.gamma, &c.lambda, &c.epsilon, &c.q0, &c.traceCutoff})
     *x = r.f64("learning parameters");
+  if (format >= 2) {
+    c.advantage = r.f64("advantage");
+    c.structureStep = r.f64("structure step");
+  }
   c.epsilonSchedule.kind = r.str("epsilon schedule");
   c.epsilonSchedule.floor = r.f64("epsilon schedule");
   c.epsilonSchedule.episodes = r.i32("epsilon schedule");
@@ -123,7 +129,7 @@ bool readWholeFile(const std::string& path, std::string& out, std::string& error
 }
 
 // Checks magic, format version, size and checksum; on success r covers the checked payload.
-bool checkEnvelope(const std::string& bytes, ByteReader& r) {
+bool checkEnvelope(const std::string& bytes, ByteReader& r, uint32_t& format) {
   if (bytes.size() < sizeof(kMagic) || std::memcmp(bytes.data(), kMagic, sizeof(kMagic)) != 0) {
     const bool prefix = !bytes.empty() && bytes.size() < sizeof(kMagic) &&
                         std::memcmp(bytes.data(), kMagic, bytes.size()) == 0;
@@ -137,10 +143,10 @@ bool checkEnvelope(const std::string& bytes, ByteReader& r) {
     r.error = "truncated: " + std::to_string(bytes.size()) + " bytes, no complete header";
     return false;
   }
-  const uint32_t format = r.u32("format version");
-  if (format != kTableFormatVersion) {
-    r.error = "unsupported table format version " + std::to_string(format) + " (this build reads " +
-              std::to_string(kTableFormatVersion) + ")";
+  format = r.u32("format version");
+  if (format < 1 || format > kTableFormatVersion) {
+    r.error = "unsupported table format version " + std::to_string(format) +
+              " (this build reads 1 to " + std::to_string(kTableFormatVersion) + ")";
     return false;
   }
   const uint64_t size = r.u64("file size");
@@ -319,10 +325,11 @@ std::unique_ptr<Agent> parseAgent(const std::string& bytes, const std::string& s
     error = source + ": " + what;
     return nullptr;
   };
-  if (!checkEnvelope(bytes, r)) return failed(r.error);
+  uint32_t format = 0;
+  if (!checkEnvelope(bytes, r, format)) return failed(r.error);
   const std::string version = r.str("rlpr-lab version");
   const Schema schema = readSchema(r);
-  const AgentConfig config = readConfig(r);
+  const AgentConfig config = readConfig(r, format);
   const int numActions = r.i32("numActions");
   const int episodes = r.i32("episodes");
   if (!r.error.empty()) return failed(r.error);

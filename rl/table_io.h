@@ -15,8 +15,9 @@
 
 namespace rl {
 
-/// Version of the binary table layout this build writes and reads.
-inline constexpr uint32_t kTableFormatVersion = 1;
+/// Version of the binary table layout this build writes; it reads every version from 1 on
+/// (version 1 has no agent.advantage and agent.structure_step: they read as off).
+inline constexpr uint32_t kTableFormatVersion = 2;
 
 /// Writes agent to `path` atomically (temp file in the same folder, then rename), recording
 /// the rlpr-lab `version`. False with `error` naming the file on failure.

@@ -114,6 +114,8 @@ void visitConfig(TrainConfig& c, ConfigVisitor& v) {
     v.number("epsilon", a.epsilon, 0.0, 1.0);
     v.number("q0", a.q0, -1e9, 1e9);
     v.number("trace_cutoff", a.traceCutoff, 0.0, 1.0);
+    v.number("advantage", a.advantage, 0.0, 0.999);
+    v.number("structure_step", a.structureStep, 1e-6, 1.0);
     v.section("epsilon_schedule", [&] {
       v.choice("kind", a.epsilonSchedule.kind, {"constant", "linear", "exponential"});
       v.number("floor", a.epsilonSchedule.floor, 0.0, 1.0);

@@ -205,7 +205,7 @@ TEST(Acmac, EachTileMovesTowardsTheTarget) {
   // and Q(s_b) = (9 + 8) / 2 = 8.5 stays between the two targets.
   for (LearnerKind kind : {LearnerKind::kQ, LearnerKind::kQLambda, LearnerKind::kSarsaLambda}) {
     LinearQ q = table(3, 2);
-    Learner learner(kind, {0.5, 0.9, 0.8, 0.01, true});
+    Learner learner(kind, {0.5, 0.9, 0.8, 0.01, {.averager = true}});
     EXPECT_DOUBLE_EQ(learner.update(q, mean(1, 2), 0, 16.0, nullptr, 0), 16.0);
     EXPECT_DOUBLE_EQ(q.value(mean(1, 2), 0), 8.0);
     learner.beginEpisode();
@@ -230,7 +230,7 @@ TEST(Acmac, EachTileMovesTowardsTheTarget) {
 TEST(Acmac, RepeatedTransitionHandComputed) {
   // s -> s with r = 10: each tile 0 + 0.5 (10 - 0) = 5, then 5 + 0.5 (10 + 0.9 * 5 - 5) = 9.75.
   LinearQ q = table(2, 2);
-  Learner learner(LearnerKind::kQLambda, {0.5, 0.9, 0.8, 0.01, true});
+  Learner learner(LearnerKind::kQLambda, {0.5, 0.9, 0.8, 0.01, {.averager = true}});
   double next[2];
   for (double expected : {5.0, 9.75}) {
     q.values(mean(0, 1), next);
@@ -246,7 +246,7 @@ TEST(Acmac, TracesCarryDeltaToEarlierTiles) {
   // Step 1: delta = 0. Step 2: delta = 10; s1's tiles 0.5 (10 - 0) = 5, s0's tiles (trace
   // 0.72) 0.5 * 0.72 * 10 = 3.6 each, so Q(s0) = 3.6 (a pull towards their mean 0 adds nothing).
   LinearQ q = table(4, 2);
-  Learner learner(LearnerKind::kQLambda, {0.5, 0.9, 0.8, 0.01, true});
+  Learner learner(LearnerKind::kQLambda, {0.5, 0.9, 0.8, 0.01, {.averager = true}});
   double next[2];
   q.values(mean(2, 3), next);
   EXPECT_DOUBLE_EQ(learner.update(q, mean(0, 1), 0, 0.0, next, 0), 0.0);
@@ -254,6 +254,62 @@ TEST(Acmac, TracesCarryDeltaToEarlierTiles) {
   EXPECT_DOUBLE_EQ(q.value(mean(2, 3), 0), 5.0);
   EXPECT_DOUBLE_EQ(q.row(featureId(0, 0))[0], 3.6);
   EXPECT_DOUBLE_EQ(q.value(mean(0, 1), 0), 3.6);
+}
+
+TEST(AdvantageLearning, LowersOnlyTheNonGreedyActionsTarget) {
+  // Q(s) = (4, 10), r 0, s' terminal-free with max 20, gamma 0.5, alpha 0.5, advantage 0.5:
+  // greedy action 1: delta = 0 + 10 - 10 - 0.5 (10 - 10) = 0;
+  // action 0: delta = 0 + 10 - 4 - 0.5 (10 - 4) = 3, so Q(s, 0) = 4 + 1.5 = 5.5.
+  for (LearnerKind kind : {LearnerKind::kQ, LearnerKind::kQLambda}) {
+    LinearQ q = table(1, 2);
+    const FeatureVec s = tabular(0);
+    q.row(featureId(0, 0))[0] = 4.0;
+    q.row(featureId(0, 0))[1] = 10.0;
+    Learner learner(kind, {0.5, 0.5, 0.9, 0.01, {.advantage = 0.5}});
+    const double next[2] = {20.0, 0.0};
+    EXPECT_DOUBLE_EQ(learner.update(q, s, 1, 0.0, next, 0), 0.0);
+    EXPECT_DOUBLE_EQ(learner.update(q, s, 0, 0.0, next, 0), 3.0);
+    EXPECT_DOUBLE_EQ(q.value(s, 0), 5.5);
+    EXPECT_DOUBLE_EQ(q.value(s, 1), 10.0);
+  }
+  // Advantage 0 is the Bellman target: delta = 10 - 4 = 6.
+  LinearQ q = table(1, 2);
+  q.row(featureId(0, 0))[0] = 4.0;
+  q.row(featureId(0, 0))[1] = 10.0;
+  const double next[2] = {20.0, 0.0};
+  EXPECT_DOUBLE_EQ(qLearningUpdate(q, tabular(0), 0, 0.0, next, 0.5, 0.5), 6.0);
+}
+
+TEST(AdvantageLearning, WidensTheActionGapByOneOverOneMinusAdvantage) {
+  // Terminal rewards 10 and 9 for actions 0 and 1: Bellman converges to (10, 9), advantage 0.5
+  // to (10, 8): the non-greedy fixed point is Q1 = 9 - 0.5 (10 - Q1) = 8, the gap 1 becomes 2.
+  LinearQ q = table(1, 2);
+  const FeatureVec s = tabular(0);
+  Learner learner(LearnerKind::kQ, {0.5, 0.0, 0.0, 0.01, {.advantage = 0.5}});
+  for (int i = 0; i < 200; ++i) {
+    learner.update(q, s, 0, 10.0, nullptr, 0);
+    learner.update(q, s, 1, 9.0, nullptr, 0);
+  }
+  EXPECT_NEAR(q.value(s, 0), 10.0, 1e-9);
+  EXPECT_NEAR(q.value(s, 1), 8.0, 1e-9);
+}
+
+TEST(StructureStep, ScalesOnlyTheStructureBlocksStep) {
+  // TSTC features: exact row in block 0, structure row in block 1; alpha 0.5 over 2 features,
+  // delta 10 (terminal r 10): block 0 gets 0.25 * 10 = 2.5, block 1 with step 0.2 gets 0.5.
+  for (LearnerKind kind : {LearnerKind::kQ, LearnerKind::kQLambda}) {
+    LinearQ q(2);
+    q.addRow(0);
+    q.addRow(1);
+    FeatureVec s;
+    s.push(featureId(0, 0));
+    s.push(featureId(1, 0));
+    Learner learner(kind, {0.5, 0.9, 0.9, 0.01, {.structureStep = 0.2}});
+    EXPECT_DOUBLE_EQ(learner.update(q, s, 1, 10.0, nullptr, 0), 10.0);
+    EXPECT_DOUBLE_EQ(q.row(featureId(0, 0))[1], 2.5);
+    EXPECT_DOUBLE_EQ(q.row(featureId(1, 0))[1], 0.5);
+    EXPECT_DOUBLE_EQ(q.row(featureId(1, 0))[0], 0.0);
+  }
 }
 
 TEST(TraceList, DecayDropsBelowCutoff) {

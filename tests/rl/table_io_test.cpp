@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -28,9 +29,11 @@ Observation sample(int i) {
 }
 
 // An agent that has learned something on a synthetic stream.
-Agent trained(const std::string& method) {
+Agent trained(const std::string& method, double advantage = 0.0, double structureStep = 1.0) {
   AgentConfig c;
   c.method = method;
+  c.advantage = advantage;
+  c.structureStep = structureStep;
   c.q0 = 0.25;
   c.epsilonSchedule = {"exponential", 0.02, 1, 0.99};
   c.tiles.log2Size = 10;
@@ -128,6 +131,71 @@ TEST_F(TableIoTest, LoadedAgentKeepsLearning) {
   EXPECT_EQ(qa[0] + qa[1] + qa[2], qb[0] + qb[1] + qb[2]);
 }
 
+TEST_F(TableIoTest, UpdateRuleIsStoredAndKeepsLearningTheSame) {
+  // A loaded agent with advantage learning and a smaller structure step learns on exactly as
+  // the original; with the defaults in their place the values would part at the first step.
+  const Agent agent = trained("tstc", 0.5, 0.25);
+  const std::string p = path("rule.bin");
+  std::string error;
+  ASSERT_TRUE(saveAgent(agent, p, "0.1.0", error)) << error;
+  auto loaded = loadAgent(p, schema(), "0.1.0", error);
+  ASSERT_NE(loaded, nullptr) << error;
+  EXPECT_EQ(loaded->config().advantage, 0.5);
+  EXPECT_EQ(loaded->config().structureStep, 0.25);
+  Agent original = trained("tstc", 0.5, 0.25);
+  std::mt19937_64 r1(5), r2(5);
+  for (int t = 0; t < 20; ++t) {
+    const bool first = t == 0;
+    const int a = first ? original.beginEpisode(sample(t), r1)
+                        : original.step(0.5, sample(t), t == 19, r1);
+    const int b = first ? loaded->beginEpisode(sample(t), r2)
+                        : loaded->step(0.5, sample(t), t == 19, r2);
+    EXPECT_EQ(a, b) << "step " << t;
+  }
+  for (int i = 0; i < 20; ++i) {
+    double qa[3], qb[3];
+    original.qValues(sample(i), qa);
+    loaded->qValues(sample(i), qb);
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(qa[k], qb[k]) << "sample " << i;
+  }
+}
+
+TEST_F(TableIoTest, FormatVersionOneReadsWithTheRuleOff) {
+  // A version-1 file is a version-2 file without the two doubles after the trace cutoff.
+  const Agent agent = trained("tstc");
+  const std::string p = path("v2.bin");
+  std::string error;
+  ASSERT_TRUE(saveAgent(agent, p, "0.1.0", error)) << error;
+  std::string bytes = read(p);
+  // The doubles 0.0 and 1.0 follow the six learning parameters after the method and learner.
+  const std::string ruleBytes = [] {
+    std::string b(16, '\0');
+    const double one = 1.0;
+    std::memcpy(b.data() + 8, &one, 8);
+    return b;
+  }();
+  const size_t at = bytes.find(ruleBytes);
+  ASSERT_NE(at, std::string::npos);
+  bytes.erase(at, 16);
+  bytes.resize(bytes.size() - 8);  // the old checksum
+  const uint32_t one = 1;
+  std::memcpy(bytes.data() + 8, &one, 4);
+  const uint64_t size = bytes.size() + 8;
+  std::memcpy(bytes.data() + 12, &size, 8);
+  uint64_t h = 0xcbf29ce484222325ull;
+  for (char c : bytes) {
+    h ^= static_cast<uint8_t>(c);
+    h *= 0x100000001b3ull;
+  }
+  bytes.append(reinterpret_cast<const char*>(&h), 8);
+  write(path("v1.bin"), bytes);
+  auto loaded = loadAgent(path("v1.bin"), schema(), "0.1.0", error);
+  ASSERT_NE(loaded, nullptr) << error;
+  EXPECT_EQ(loaded->config().advantage, 0.0);
+  EXPECT_EQ(loaded->config().structureStep, 1.0);
+  expectSameAgent(agent, *loaded);
+}
+
 TEST_F(TableIoTest, MissingFile) {
   const std::string p = path("nothing.bin");
   EXPECT_EQ(loadError(p), p + ": no such file");
@@ -175,7 +243,7 @@ TEST_F(TableIoTest, OtherFormatVersion) {
   std::string bytes = read(p);
   bytes[8] = 7;  // first byte of the format version
   write(p, bytes);
-  EXPECT_EQ(loadError(p), p + ": unsupported table format version 7 (this build reads 1)");
+  EXPECT_EQ(loadError(p), p + ": unsupported table format version 7 (this build reads 1 to 2)");
 }
 
 TEST_F(TableIoTest, OtherSchemaSaysWhatDiffers) {
