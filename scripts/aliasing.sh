@@ -18,19 +18,18 @@ for map in office office-modified office-unseen; do
 done
 python3 - "$out" <<'PY'
 import json, math, statistics, sys
-t9 = 2.262  # t quantile 0.975, 9 degrees of freedom
-def ci(xs):
-    m = statistics.mean(xs)
-    h = t9 * statistics.stdev(xs) / math.sqrt(len(xs)) if len(xs) > 1 else float("nan")
-    return f"{m:.2f} ± {h:.2f}"
-def pct(xs):
-    return ci([100 * x for x in xs]).replace(" ±", " % ±") + " %"
-print("| map | oracle: success, path ratio | imitation on le-RLPR: success, collisions, path ratio | labels agreeing with their observation's majority |")
+T9 = 2.262  # t quantile 0.975, 9 degrees of freedom
+def ci(xs, scale=1.0, digits=2):
+    xs = [scale * x for x in xs]
+    h = T9 * statistics.stdev(xs) / math.sqrt(len(xs))
+    return f"{statistics.mean(xs):.{digits}f} ± {h:.{digits}f}"
+print("| map | oracle (the same every seed): success, path ratio | imitation on le-RLPR: "
+      "success %, collisions %, path ratio | labels equal to their observation's majority, % |")
 print("|---|---|---|---|")
 for m in ["office", "office-modified", "office-unseen"]:
     runs = [json.load(open(f"{sys.argv[1]}/{m}-{s}.json")) for s in range(1, 11)]
-    o = [r["oracle"] for r in runs]; i = [r["imitation"] for r in runs]
-    print(f"| {m} | {pct([x['success'] for x in o])}, {ci([x['path_ratio'] for x in o])} "
-          f"| {pct([x['success'] for x in i])}, {pct([x['collisions'] for x in i])}, "
-          f"{ci([x['path_ratio'] for x in i])} | {pct([r['agreement'] for r in runs])} |")
+    o, i = runs[0]["oracle"], [r["imitation"] for r in runs]
+    print(f"| {m} | {100 * o['success']:.1f} %, {o['path_ratio']:.2f} "
+          f"| {ci([x['success'] for x in i], 100, 1)}, {ci([x['collisions'] for x in i], 100, 1)}, "
+          f"{ci([x['path_ratio'] for x in i])} | {ci([r['agreement'] for r in runs], 100, 1)} |")
 PY
