@@ -18,14 +18,9 @@ namespace fs = std::filesystem;
 namespace {
 
 using clitest::CmdResult;
+using clitest::readAll;
 using clitest::run;
 
-std::string readAll(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 class Cli : public ::testing::Test {
  protected:

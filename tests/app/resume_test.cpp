@@ -27,12 +27,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string readAll(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using clitest::readAll;
 
 // Starts `rlpr-lab ARGS` (split at spaces) in the source tree; returns its pid.
 pid_t spawnCli(const std::string& args) {
