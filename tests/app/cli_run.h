@@ -1,6 +1,7 @@
 // Runs the rlpr-lab binary (RLPR_CLI, set by the test target) and captures what it printed.
 #pragma once
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <array>
@@ -9,6 +10,8 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+
+#include "rlpr_paths.h"
 
 namespace clitest {
 
@@ -41,6 +44,15 @@ inline std::string readAll(const std::filesystem::path& p) {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+/// An empty folder for the running test: RLPR_BINARY_DIR/`group`/TEST_NAME, emptied first.
+inline std::filesystem::path freshTestDir(const std::filesystem::path& group) {
+  const std::filesystem::path dir = std::filesystem::path(RLPR_BINARY_DIR) / group /
+                                    ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
 }
 
 }  // namespace clitest

@@ -25,10 +25,7 @@ using clitest::run;
 class Cli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::path(RLPR_BINARY_DIR) / "test-cli" /
-           ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = clitest::freshTestDir("test-cli");
   }
   std::string trainSmall(const std::string& name, const std::string& extra = "") {
     std::string out = (dir_ / name).string();

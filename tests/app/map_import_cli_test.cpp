@@ -23,10 +23,7 @@ using clitest::run;
 class MapImportCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::path(RLPR_BINARY_DIR) / "test-cli" /
-           ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = clitest::freshTestDir("test-cli");
     const engine::test::SlamGrid s = engine::test::makeSlamGrid({});
     std::string error;
     ASSERT_TRUE(engine::test::writeSlamGrid(s.grid, yaml(), error)) << error;

@@ -71,10 +71,7 @@ std::vector<std::string> listing(const fs::path& d) {
 class Resume : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::path(RLPR_BINARY_DIR) / "test-resume" /
-           ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = clitest::freshTestDir("test-resume");
   }
   // A small run with frequent evaluations; `extra` adds flags.
   std::string trainArgs(const std::string& out, const std::string& extra,

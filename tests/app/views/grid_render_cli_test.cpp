@@ -18,10 +18,7 @@ using clitest::run;
 class GridRenderCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::path(RLPR_BINARY_DIR) / "test-output" / "grid-cli" /
-           ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = clitest::freshTestDir(fs::path("test-output") / "grid-cli");
   }
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
   fs::path dir_;

@@ -34,10 +34,7 @@ std::string readFile(const fs::path& p) {
 class RenderCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::path(RLPR_BINARY_DIR) / "test-output" / "views-cli" /
-           ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = clitest::freshTestDir(fs::path("test-output") / "views-cli");
     map_ = (dir_ / "office.json").string();
     std::string error;
     ASSERT_TRUE(engine::saveMap(lab::views::test::smallOffice(), map_, error)) << error;
