@@ -22,16 +22,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 }  // namespace
 
-struct PathOracle::Paths {
-  engine::ShortestPaths paths;
-};
-
 PathOracle::PathOracle(const Session& session, double clearance)
-    : session_(session),
-      paths_(std::make_unique<Paths>(
-          Paths{engine::ShortestPaths(session.map(), session.map().robot.radius + clearance)})) {}
-
-PathOracle::~PathOracle() = default;
+    : session_(session), paths_(session.map(), session.map().robot.radius + clearance) {}
 
 // Remaining cost of a pose in actions: forward steps along the shortest path plus the turns
 // that point the heading along it. The direction is measured by how much the path shortens one
@@ -39,7 +31,7 @@ PathOracle::~PathOracle() = default;
 double PathOracle::cost(const engine::Vec2& p, double heading, bool withClearance) const {
   const engine::MotionConfig& m = session_.config().motion;
   auto toGoal = [&](const engine::Vec2& q) {
-    return withClearance ? paths_->paths.toGoal(q)
+    return withClearance ? paths_.toGoal(q)
                          : session_.shortestPathToGoal(engine::Pose{q.x(), q.y(), heading});
   };
   const double here = toGoal(p);
@@ -145,7 +137,8 @@ bool aliasingBound(const Session& session, const AliasingConfig& config, Aliasin
       return round == 0 ? oracle.action(tracker.current) : imitate(o, r);
     };
     const EvalStepFn label = [&](const EvalStep& s) {
-      const auto a = static_cast<size_t>(oracle.action(s.before));
+      // Round 0 took the oracle's action at this very pose already.
+      const auto a = static_cast<size_t>(round == 0 ? s.action : oracle.action(s.before));
       ++votes[s.observation->key()][a];
       ++structureVotes[structureKey(*s.observation)][a];
       tracker.after(s);

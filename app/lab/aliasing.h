@@ -6,11 +6,11 @@
 #pragma once
 
 #include <cstddef>
-#include <memory>
 #include <string>
 
 #include "app/lab/session.h"
 #include "engine/geom/geometry.h"
+#include "engine/map/shortest_path.h"
 
 namespace lab {
 
@@ -46,15 +46,13 @@ class PathOracle {
  public:
   /// Paths for the robot radius plus `clearance` metres.
   PathOracle(const Session& session, double clearance);
-  ~PathOracle();
   /// The oracle's action at `pose`, 0..engine::kNumActions-1.
   int action(const engine::Pose& pose) const;
 
  private:
   double cost(const engine::Vec2& p, double heading, bool withClearance) const;
   const Session& session_;
-  struct Paths;
-  std::unique_ptr<Paths> paths_;
+  engine::ShortestPaths paths_;  // for the robot radius plus the clearance
 };
 
 /// Runs the oracle and its imitation on `session` (rounds of `config`) and evaluates both from
