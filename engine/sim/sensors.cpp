@@ -46,23 +46,41 @@ bool keepNonNegative(double c0, double c1, double& lo, double& hi) {
   return lo < hi;
 }
 
-// The parameter interval [lo, hi] of segment p0->p1 hidden behind segment q0-q1 (origin = eye).
-bool hiddenPart(const Vec2& p0, const Vec2& p1, Vec2 q0, Vec2 q1, double& lo, double& hi) {
-  double c = cross(q0, q1);
+// An occluder as hiddenPart reads it, prepared once per wall: its ends in counter-clockwise
+// order as seen from the eye, its direction, the slack for "behind" and its nearest distance.
+struct Occluder {
+  Vec2 q0, q1, e;
+  double slack, near;
+  bool edgeOn;  // seen edge-on: hides nothing
+};
+
+Occluder occluderOf(const SeenSegment& s) {
+  Occluder o;
+  o.q0 = s.a;
+  o.q1 = s.b;
+  double c = cross(o.q0, o.q1);
   if (c < 0.0) {
-    std::swap(q0, q1);
+    std::swap(o.q0, o.q1);
     c = -c;
   }
-  // An occluder seen edge-on hides nothing.
-  if (c <= 1e-12 * q0.norm() * q1.norm()) return false;
-  Vec2 d = p1 - p0, e = q1 - q0;
+  o.edgeOn = c <= 1e-12 * o.q0.norm() * o.q1.norm();
+  o.e = o.q1 - o.q0;
+  o.slack = kBehindSlack * o.e.norm();
+  o.near = distancePointSegment(Vec2::Zero(), s.a, s.b);
+  return o;
+}
+
+// The parameter interval [lo, hi] of segment p0->p1 hidden behind occluder q (origin = eye).
+bool hiddenPart(const Vec2& p0, const Vec2& p1, const Occluder& q, double& lo, double& hi) {
+  if (q.edgeOn) return false;
+  const Vec2 d = p1 - p0;
   lo = 0.0;
   hi = 1.0;
   // Inside the wedge: cross(q0, p) >= 0 and cross(p, q1) >= 0.
-  if (!keepNonNegative(cross(q0, p0), cross(q0, d), lo, hi)) return false;
-  if (!keepNonNegative(cross(p0, q1), cross(d, q1), lo, hi)) return false;
+  if (!keepNonNegative(cross(q.q0, p0), cross(q.q0, d), lo, hi)) return false;
+  if (!keepNonNegative(cross(p0, q.q1), cross(d, q.q1), lo, hi)) return false;
   // Beyond the occluder's line (the origin side has cross(e, p - q0) > 0).
-  return keepNonNegative(-cross(e, p0 - q0) - kBehindSlack * e.norm(), -cross(e, d), lo, hi);
+  return keepNonNegative(-cross(q.e, p0 - q.q0) - q.slack, -cross(q.e, d), lo, hi);
 }
 
 // Replaces the m clipped walls at the front of `segs` by their visible pieces. Pieces are built
@@ -70,13 +88,12 @@ bool hiddenPart(const Vec2& p0, const Vec2& p1, Vec2 q0, Vec2 q1, double& lo, do
 void keepVisible(std::vector<SeenSegment>& segs, double minLength) {
   const size_t m = segs.size();
   // An occluder wholly farther from the eye than every point of a wall hides nothing of it: a
-  // hidden point lies beyond the occluder's point on the same sight line. The nearest distance
-  // of each wall is kept for the first kCached walls (no allocation); others compute it.
+  // hidden point lies beyond the occluder's point on the same sight line. Each wall's occluder
+  // data is prepared once for the first kCached walls (no allocation); others prepare it per use.
   constexpr size_t kCached = 64;
-  std::array<double, kCached> nearest{};
-  const Vec2 eye = Vec2::Zero();
-  for (size_t o = 0; o < std::min(m, kCached); ++o)
-    nearest[o] = distancePointSegment(eye, segs[o].a, segs[o].b);
+  std::array<Occluder, kCached> cached;
+  for (size_t o = 0; o < std::min(m, kCached); ++o) cached[o] = occluderOf(segs[o]);
+  Occluder uncached{};
   for (size_t i = 0; i < m; ++i) {
     const size_t first = segs.size();
     SeenSegment whole = segs[i];
@@ -84,13 +101,12 @@ void keepVisible(std::vector<SeenSegment>& segs, double minLength) {
     segs.push_back(whole);
     for (size_t o = 0; o < m && segs.size() > first; ++o) {
       if (o == i) continue;
-      const double near =
-          o < kCached ? nearest[o] : distancePointSegment(eye, segs[o].a, segs[o].b);
-      if (near > farthest) continue;
-      const Vec2 q0 = segs[o].a, q1 = segs[o].b;
+      if (o >= kCached) uncached = occluderOf(segs[o]);
+      const Occluder& q = o < kCached ? cached[o] : uncached;
+      if (q.near > farthest || q.edgeOn) continue;
       for (size_t k = first; k < segs.size();) {
         double lo = 0.0, hi = 0.0;
-        if (!hiddenPart(segs[k].a, segs[k].b, q0, q1, lo, hi)) {
+        if (!hiddenPart(segs[k].a, segs[k].b, q, lo, hi)) {
           ++k;
           continue;
         }
@@ -120,11 +136,11 @@ void keepVisible(std::vector<SeenSegment>& segs, double minLength) {
 }
 
 // Map walls within the segment range, in the robot frame, clipped to the range disc.
-void groundTruthSegments(const World& world, const Pose& pose, const SensorConfig& config,
-                         std::vector<SeenSegment>& out) {
+// c, s: cosine and sine of the heading.
+void groundTruthSegments(const World& world, const Pose& pose, double c, double s,
+                         const SensorConfig& config, std::vector<SeenSegment>& out) {
   const Map& map = world.map();
   const double r = config.segmentRange;
-  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
   const Vec2 p(pose.x, pose.y);
   auto toRobot = [&](const Vec2& w) {
     Vec2 d = w - p;
@@ -242,7 +258,8 @@ void senseAt(const World& world, const Pose& pose, const SensorConfig& config,
 
   // Wall segments.
   const bool truth = config.source == SensorSource::kGroundTruth;
-  if (truth) groundTruthSegments(world, pose, config, out.segments);
+  const double ct = std::cos(pose.theta), st = std::sin(pose.theta);
+  if (truth) groundTruthSegments(world, pose, ct, st, config, out.segments);
   else laserSegments(world, pose, config, rng, out);
 
   // Colour views: the landmark colour of the first wall on each ray within d_max. With ground
@@ -250,7 +267,6 @@ void senseAt(const World& world, const Pose& pose, const SensorConfig& config,
   // only rays that meet none of them are cast, from the segment range on.
   const double near = truth ? std::min(config.segmentRange, config.range) : 0.0;
   out.colors.resize(static_cast<size_t>(std::max(config.numColorRays, 0)));
-  const double ct = std::cos(pose.theta), st = std::sin(pose.theta);
   // The views are evenly spaced: each one's direction is the previous one's turned by the step.
   const double first = colorRayAngle(config, 0);
   const double step = config.numColorRays > 1 ? colorRayAngle(config, 1) - first : 0.0;
