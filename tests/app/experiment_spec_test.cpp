@@ -723,12 +723,14 @@ TEST(ExperimentCellIndex, RoundTripsThroughCellsJson) {
 
 namespace {
 
-// Every shipped experiment (experiments/*.json) parses and expands, with and without --quick.
+// Every shipped experiment (experiments/*.json, and the benchmark's in bench/) parses and
+// expands, with and without --quick.
 TEST(ShippedExperiments, ParseAndExpand) {
   std::vector<std::filesystem::path> files;
-  for (const auto& e : std::filesystem::directory_iterator("experiments"))
-    if (e.path().extension() == ".json") files.push_back(e.path());
-  ASSERT_GE(files.size(), 7u);
+  for (const char* dir : {"experiments", "bench"})
+    for (const auto& e : std::filesystem::directory_iterator(dir))
+      if (e.path().extension() == ".json") files.push_back(e.path());
+  ASSERT_GE(files.size(), 8u);
   for (const auto& f : files) {
     std::string error;
     auto text = engine::readFile(f.string(), error);
