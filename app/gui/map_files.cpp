@@ -187,13 +187,12 @@ void MapFiles::browseImport(const std::string& kind) {
     r.title = "Import mesh floor plan";
     r.extensions = {".glb", ".gltf", ".obj", ".stl", ".ply", ".fbx", ".dae", ".3ds"};
   } else {
-    r.title = "Import ROS map";
+    r.title = kind == "ros" ? "Import ROS map (robot map, cleaned)" : "Import ROS map (centre lines)";
     r.extensions = {".yaml", ".yml"};
   }
   r.done = [this, kind](const std::string& p) {
-    std::string error;
-    std::optional<engine::Map> m = kind == "mesh" ? engine::importMeshSlice(p, meshImport_, error)
-                                                  : engine::importRosMap(p, error);
+    std::string summary, error;
+    std::optional<engine::Map> m = importFile(kind, p, summary, error);
     if (!m) {
       events_.notify("import failed: " + error);
       return;
@@ -205,9 +204,36 @@ void MapFiles::browseImport(const std::string& kind) {
       return !walls.empty();
     });
     events_.mapReplaced();
-    events_.notify("imported " + std::to_string(walls.size()) + " walls from " + p);
+    events_.notify("imported " + std::to_string(walls.size()) + " walls from " + p + summary);
   };
   browser_.open(r);
+}
+
+std::optional<engine::Map> MapFiles::importFile(const std::string& kind, const std::string& path,
+                                                std::string& summary, std::string& error) const {
+  if (kind == "mesh") return engine::importMeshSlice(path, meshImport_, error);
+  if (kind == "ros-centre") return engine::importRosMap(path, error);
+  const std::optional<engine::OccupancyGrid> grid = engine::loadRosMap(path, error);
+  if (!grid) return std::nullopt;
+  // The building is where the goal is, if the map has one (else its largest free area).
+  engine::BuildingImportOptions o = buildingImport_;
+  if (!doc_.map().goals.empty()) {
+    o.inside = doc_.map().goals.front().center;
+    o.insideRadius = doc_.map().goals.front().radius;
+  }
+  engine::BuildingImportReport report;
+  std::optional<engine::Map> m =
+      engine::cleanOccupancyToMap(*grid, fs::path(path).stem().string(), o, report, error);
+  if (!m) {
+    error = path + ": " + error;
+    return std::nullopt;
+  }
+  summary = " (cleaned: " + std::to_string(report.gapsClosed) + " gaps closed, " +
+            std::to_string(report.spikesDropped) + " spikes and " +
+            std::to_string(report.clutterDropped) + " clutter pieces dropped, " +
+            std::to_string(report.wallsBefore) + " boundary runs simplified to " +
+            std::to_string(report.wallsAfter) + " walls)";
+  return m;
 }
 
 void MapFiles::browseExport(const std::string& kind) {

@@ -11,6 +11,7 @@
 #include "app/gui/file_browser.h"
 #include "app/gui/map_edit.h"
 #include "app/gui/recent_files.h"
+#include "engine/map/building_import.h"
 #include "engine/map/mesh_io.h"
 
 namespace gui {
@@ -42,7 +43,8 @@ class MapFiles {
   void guard(Pending action, const std::string& path = "");
   /// Saves to the document's file, or asks for one (always if `as`).
   void save(bool as);
-  /// Asks for a file to import: "mesh" (a floor plan slice) or "ros" (a ROS map).
+  /// Asks for a file to import: "mesh" (a floor plan slice), "ros" (a robot's ROS map,
+  /// cleaned: engine/map/building_import.h) or "ros-centre" (a clean drawing: centre lines).
   void browseImport(const std::string& kind);
   /// Asks for a file to export: "gltf", "glb", "obj", "ros" or "svg".
   void browseExport(const std::string& kind);
@@ -61,6 +63,8 @@ class MapFiles {
   const RecentFiles& recent() const { return recent_; }
   /// Mesh import options (slice height, up axis).
   engine::MeshImportOptions& meshImport() { return meshImport_; }
+  /// Cleaning of imported ROS maps (robot radius, tolerance, clutter size).
+  engine::BuildingImportOptions& buildingImport() { return buildingImport_; }
   /// Mesh export options (wall height and thickness).
   engine::MeshExportOptions& meshExport() { return meshExport_; }
 
@@ -71,6 +75,8 @@ class MapFiles {
   void browseOpen();
   void saveTo(const std::string& path);
   void exportTo(const std::string& kind, const std::string& path);
+  std::optional<engine::Map> importFile(const std::string& kind, const std::string& path,
+                                        std::string& summary, std::string& error) const;
   void addRecent(const std::string& path);
 
   Document& doc_;
@@ -80,6 +86,7 @@ class MapFiles {
   RecentFiles recent_;
   FileBrowser browser_;
   engine::MeshImportOptions meshImport_;
+  engine::BuildingImportOptions buildingImport_;
   engine::MeshExportOptions meshExport_;
   double rosResolution_ = 0.05;  ///< metres per pixel of ROS map exports (map_server's usual)
   Pending pending_ = Pending::kNone;

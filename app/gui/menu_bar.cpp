@@ -58,8 +58,23 @@ void MenuBar::importMenu(PanelContext& ctx) {
   if (ImGui::Checkbox("model is Z-up", &zUp)) o.up = zUp ? engine::UpAxis::kZ : engine::UpAxis::kY;
   if (ImGui::MenuItem("Mesh floor plan (slice)…")) ctx.files.browseImport("mesh");
   ctx.items.remember("menu:Import mesh");
-  if (ImGui::MenuItem("ROS map (YAML)…")) ctx.files.browseImport("ros");
+  ImGui::Separator();
+  // A robot's map is cleaned (gaps, laser rays, clutter: docs/buildings.md); a clean drawing
+  // keeps the centre lines of its occupied cells.
+  engine::BuildingImportOptions& b = ctx.files.buildingImport();
+  float tol = static_cast<float>(b.tolerance);
+  if (ImGui::SliderFloat("tolerance (m)", &tol, 0.0f, 0.5f, "%.2f"))
+    b.tolerance = static_cast<double>(tol);
+  float clutter = static_cast<float>(b.maxClutterSize);
+  if (ImGui::SliderFloat("clutter up to (m)", &clutter, 0.0f, 3.0f, "%.2f"))
+    b.maxClutterSize = static_cast<double>(clutter);
+  float radius = static_cast<float>(b.robotRadius);
+  if (ImGui::SliderFloat("robot radius (m)", &radius, 0.05f, 1.0f, "%.2f"))
+    b.robotRadius = static_cast<double>(radius);
+  if (ImGui::MenuItem("ROS map, robot's (cleaned)…")) ctx.files.browseImport("ros");
   ctx.items.remember("menu:Import ROS");
+  if (ImGui::MenuItem("ROS map, drawing (centre lines)…")) ctx.files.browseImport("ros-centre");
+  ctx.items.remember("menu:Import ROS centre");
   ImGui::EndMenu();
 }
 

@@ -8,9 +8,12 @@
 #include <sstream>
 
 #include "app/gui/input_state.h"
+#include "engine/map/building_import.h"
 #include "engine/map/mesh_io.h"
+#include "engine/map/ros_map.h"
 #include "engine/render/image.h"
 #include "gui_driver.h"
+#include "tests/engine/map/slam_grid.h"
 
 namespace gui::test {
 namespace {
@@ -77,6 +80,41 @@ TEST_F(FilesTest, ExportGlbThenImportTheSliceAsOneUndoableEdit) {
   EXPECT_EQ(blue, 4);
   g.key(keys::kZ, true);
   EXPECT_TRUE(g.app().document().map().walls.empty());
+}
+
+// A robot's occupancy grid (laser rays, holes, clutter, an open border) imported through the
+// menu is cleaned as `map import --format ros` cleans it, and is one undoable edit; the other
+// menu item imports the same file by the centre lines of its occupied cells.
+TEST_F(FilesTest, RosImportOfARobotMapIsCleanedAndUndoable) {
+  GuiDriver& g = *gui_;
+  const engine::test::SlamGrid s = engine::test::makeSlamGrid({});
+  const std::string yaml = dir_ + "/slam.yaml";
+  std::string error;
+  ASSERT_TRUE(engine::test::writeSlamGrid(s.grid, yaml, error)) << error;
+  engine::BuildingImportReport report;
+  const std::optional<engine::Map> direct =
+      engine::cleanOccupancyToMap(s.grid, "slam", {}, report, error);
+  ASSERT_TRUE(direct) << error;
+  ASSERT_GT(report.gapsClosed + report.spikesDropped, 0);
+
+  g.key(keys::kN, true);
+  menu("Import", "Import ROS");
+  g.app().fileBrowser().choose(yaml);
+  g.frames(2);
+  EXPECT_EQ(g.app().document().map().walls.size(), direct->walls.size()) << g.app().notice();
+  EXPECT_NE(g.app().notice().find(std::to_string(report.gapsClosed) + " gaps closed"),
+            std::string::npos)
+      << g.app().notice();
+  g.key(keys::kZ, true);
+  EXPECT_TRUE(g.app().document().map().walls.empty());
+
+  menu("Import", "Import ROS centre");
+  g.app().fileBrowser().choose(yaml);
+  g.frames(2);
+  const std::optional<engine::Map> centre = engine::importRosMap(yaml, error);
+  ASSERT_TRUE(centre) << error;
+  EXPECT_EQ(g.app().document().map().walls.size(), centre->walls.size()) << g.app().notice();
+  EXPECT_NE(centre->walls.size(), direct->walls.size());
 }
 
 TEST_F(FilesTest, SvgObjAndRosExports) {
