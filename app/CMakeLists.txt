@@ -77,7 +77,7 @@ set_target_properties(rlpr-lab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BIN
 
 # gui: the ImGui editor and live view (the only code that includes ImGui or GLFW).
 set(GUI_SOURCES
-  auto_landmarks_edit.cpp background_image.cpp document.cpp edit_history.cpp editor_app.cpp editor_live.cpp
+  auto_landmarks_edit.cpp autosave.cpp background_image.cpp document.cpp edit_history.cpp editor_app.cpp editor_live.cpp
   editor_panes.cpp file_browser.cpp glfw_input.cpp grid_live.cpp gui_command.cpp gui_main.cpp headless_host.cpp
   imgui_layer.cpp lecture.cpp live_panel.cpp live_plots.cpp live_run.cpp live_trainer.cpp map_edit.cpp
   map_files.cpp map_pane.cpp map_viewport.cpp menu_bar.cpp observation_panel.cpp

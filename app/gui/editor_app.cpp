@@ -23,7 +23,8 @@ EditorApp::EditorApp(const EditorConfig& config)
                   [this](const std::string& name) {
                     std::string error;
                     if (!applyPreset(name, error)) alert(error);
-                  }}),
+                  }},
+             config.autosave),
       panes_{MapPane(config.viewport), MapPane(config.viewport)},
       livePanel_(config.plots),
       lecturePanel_([&config] {
@@ -57,6 +58,7 @@ void EditorApp::openConfigured() {
   if (!config_.mapPath.empty() && !files_.open(config_.mapPath, error))
     alert("cannot open the map: " + error);
   if (!config_.preset.empty() && !applyPreset(config_.preset, error)) alert(error);
+  files_.offerRecovery();
   const char* panels[] = {"live", "observation", "problems", "views"};
   for (int k = 0; k < 4; ++k)
     if (config_.panel == panels[k]) showPanel(static_cast<SidePanel>(k));
@@ -156,6 +158,7 @@ void EditorApp::frame(const InputState& in) {
   });
   live_.sync(doc_, views_.q || views_.decision);
   live_.tick(time_);
+  files_.tick(time_);
   syncGrid();
   problems_.update(doc_, selection_);
   shortcuts(in);

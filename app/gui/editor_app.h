@@ -55,6 +55,7 @@ struct EditorConfig {
   double problemMarkerPx = 9.0;        ///< radius of the red problem markers, pixels
   double noticeSeconds = 6.0;          ///< how long a notice stays in the status bar
   double fastRedrawHz = 30.0;          ///< map redraws per second while training at full speed
+  AutosaveConfig autosave;             ///< autosave of the open map (in configDir/autosave)
 };
 
 /// The panels of the right-hand side.
@@ -147,6 +148,8 @@ class EditorApp : public EditorCommands {
   void requestScreenshot(const std::string& path) override;
   /// The last screenshot written ("" if none).
   const std::string& lastScreenshot() const { return lastScreenshot_; }
+  /// The files: recent files, autosave, dialogs.
+  const MapFiles& files() const { return files_; }
   /// The file dialog (automation: FileBrowser::choose confirms a path).
   FileBrowser& fileBrowser() { return files_.browser(); }
   /// The background image.

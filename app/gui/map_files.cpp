@@ -31,12 +31,14 @@ std::string withExtension(const std::string& path, const std::string& ext) {
 }  // namespace
 
 MapFiles::MapFiles(Document& doc, Selection& selection, BackgroundImage& background,
-                   const std::string& configDir, MapFilesEvents events)
+                   const std::string& configDir, MapFilesEvents events,
+                   const AutosaveConfig& autosave)
     : doc_(doc),
       selection_(selection),
       background_(background),
       events_(std::move(events)),
-      recent_(configDir) {}
+      recent_(configDir),
+      autosave_(configDir, autosave) {}
 
 bool MapFiles::open(const std::string& path, std::string& error) {
   // Maps being edited may lack a goal: checkMap reports that in the Problems panel instead.
@@ -47,7 +49,25 @@ bool MapFiles::open(const std::string& path, std::string& error) {
   events_.mapReplaced();
   addRecent(path);
   events_.notify("opened " + path);
+  offerRecoveryOf(path);
   return true;
+}
+
+void MapFiles::offerRecovery() {
+  if (!recover_ && !doc_.dirty()) offerRecoveryOf("");
+}
+
+bool MapFiles::offerRecoveryOf(const std::string& path) {
+  std::string error;
+  recover_ = autosave_.find(path, doc_.map(), error);
+  if (!error.empty()) events_.notify("autosave not read: " + error);
+  recoverPath_ = path;
+  return recover_.has_value();
+}
+
+void MapFiles::tick(double now) {
+  std::string error;
+  if (!autosave_.tick(doc_, now, error)) events_.notify(error);
 }
 
 void MapFiles::addRecent(const std::string& path) {
@@ -87,6 +107,51 @@ void MapFiles::runPending() {
 void MapFiles::draw(ItemRects& items) {
   browser_.draw();
   drawUnsaved(items);
+  drawRecover(items);
+}
+
+void MapFiles::drawRecover(ItemRects& items) {
+  const char* title = "Recover unsaved edits";
+  if (!recover_ || browser_.isOpen() || unsavedOpen_) return;
+  if (!ImGui::IsPopupOpen(title)) ImGui::OpenPopup(title);
+  const ImGuiIO& io = ImGui::GetIO();
+  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.5f),
+                          ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+  if (!ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  if (recoverPath_.empty())
+    ImGui::Text("An untitled map with edits that were never saved was autosaved at %s.",
+                recover_->when.c_str());
+  else
+    ImGui::Text("%s has edits that were never saved, autosaved at %s.",
+                fs::path(recoverPath_).filename().string().c_str(), recover_->when.c_str());
+  ImGui::TextUnformatted("Recover them? Ctrl+Z undoes the recovery.");
+  ImGui::TextDisabled("autosave: %s", recover_->file.c_str());
+  const float w = ImGui::GetFontSize() * 6.0f;
+  if (ImGui::Button("Recover", ImVec2(w, 0))) {
+    ImGui::CloseCurrentPopup();
+    // One undoable edit over the file's map (an untitled map: over an empty one).
+    if (recoverPath_ != doc_.path()) {
+      doc_.reset(engine::Map{}, recoverPath_);
+      selection_.clear();
+    }
+    const engine::Map recovered = recover_->map;
+    doc_.edit("recover autosave", [&](engine::Map& m) {
+      m = recovered;
+      return true;
+    });
+    events_.mapReplaced();
+    events_.notify("recovered the autosave of " + doc_.displayName() + " (not saved yet)");
+    recover_.reset();
+  }
+  items.remember("recover:Recover");
+  ImGui::SameLine();
+  if (ImGui::Button("Discard", ImVec2(w, 0))) {
+    ImGui::CloseCurrentPopup();
+    autosave_.discard(recoverPath_);
+    recover_.reset();
+  }
+  items.remember("recover:Discard");
+  ImGui::EndPopup();
 }
 
 void MapFiles::drawUnsaved(ItemRects& items) {
@@ -123,6 +188,7 @@ void MapFiles::drawUnsaved(ItemRects& items) {
   ImGui::SameLine();
   if (ImGui::Button("Discard", ImVec2(w, 0))) {
     ImGui::CloseCurrentPopup();
+    autosave_.discard(doc_.path());  // the edits are dropped on purpose: so is their autosave
     runPending();
   }
   items.remember("unsaved:Discard");

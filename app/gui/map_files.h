@@ -6,6 +6,7 @@
 #include <functional>
 #include <string>
 
+#include "app/gui/autosave.h"
 #include "app/gui/background_image.h"
 #include "app/gui/document.h"
 #include "app/gui/file_browser.h"
@@ -31,14 +32,22 @@ struct MapFilesEvents {
 /// Files of one document.
 class MapFiles {
  public:
-  /// `configDir`: where the recent files live.
+  /// `configDir`: where the recent files and the autosaves live.
   MapFiles(Document& doc, Selection& selection, BackgroundImage& background,
-           const std::string& configDir, MapFilesEvents events);
+           const std::string& configDir, MapFilesEvents events,
+           const AutosaveConfig& autosave = {});
 
   /// Loads the recent files; false with a message if their file is broken.
   bool loadRecent(std::string& error) { return recent_.load(error); }
-  /// Opens a map without asking about unsaved edits; false with a message.
+  /// Opens a map without asking about unsaved edits; false with a message. Offers to recover
+  /// the map's autosave if it has one with edits never saved.
   bool open(const std::string& path, std::string& error);
+  /// At start: offers to recover the open map's autosave, else an untitled map's.
+  void offerRecovery();
+  /// Once per frame at time `now` (seconds): the autosave.
+  void tick(double now);
+  /// The autosave files.
+  const Autosave& autosave() const { return autosave_; }
   /// Runs `action` (with a path or preset name) now, or after asking if edits would be lost.
   void guard(Pending action, const std::string& path = "");
   /// Saves to the document's file, or asks for one (always if `as`).
@@ -54,7 +63,7 @@ class MapFiles {
   void draw(ItemRects& items);
 
   /// True while a dialog wants the keyboard.
-  bool modal() const { return unsavedOpen_ || browser_.isOpen(); }
+  bool modal() const { return unsavedOpen_ || recover_.has_value() || browser_.isOpen(); }
   /// True once quitting is confirmed.
   bool quitConfirmed() const { return quit_; }
   /// The file dialog.
@@ -71,6 +80,8 @@ class MapFiles {
  private:
   void runPending();
   void drawUnsaved(ItemRects& items);
+  bool offerRecoveryOf(const std::string& path);
+  void drawRecover(ItemRects& items);
   void newMap();
   void browseOpen();
   void saveTo(const std::string& path);
@@ -84,6 +95,9 @@ class MapFiles {
   BackgroundImage& background_;
   MapFilesEvents events_;
   RecentFiles recent_;
+  Autosave autosave_;
+  std::optional<AutosaveFound> recover_;  // an autosave offered for recovery
+  std::string recoverPath_;               // the map path it belongs to ("" = untitled)
   FileBrowser browser_;
   engine::MeshImportOptions meshImport_;
   engine::BuildingImportOptions buildingImport_;

@@ -1,7 +1,7 @@
 # GUI tests: the editor driven headless (EGL + ImGui opengl3 backend), its pure parts and the
 # window under Xvfb.
 rlpr_test(gui_unit_tests
-  SOURCES auto_landmarks_edit_test.cpp edit_history_test.cpp map_edit_test.cpp snapping_test.cpp recent_files_test.cpp
+  SOURCES auto_landmarks_edit_test.cpp autosave_test.cpp edit_history_test.cpp map_edit_test.cpp snapping_test.cpp recent_files_test.cpp
     live_trainer_test.cpp
   DEPS gui)
 rlpr_test(gui_app_tests

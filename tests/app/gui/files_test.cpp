@@ -117,6 +117,45 @@ TEST_F(FilesTest, RosImportOfARobotMapIsCleanedAndUndoable) {
   EXPECT_NE(centre->walls.size(), direct->walls.size());
 }
 
+// The editor dies with unsaved edits (no quit): the next editor on the same map offers their
+// autosave; Recover brings them back as one undoable, unsaved edit. Discard removes it.
+TEST_F(FilesTest, AutosaveOfAnEditorThatDiedIsOfferedAndRecovered) {
+  EditorConfig c = testConfig(dir_);
+  c.mapPath = path_;
+  c.autosave.seconds = 0.05;
+  std::string autosaveFile;
+  {
+    GuiDriver crashed(c);
+    ASSERT_EQ(crashed.error(), "");
+    crashed.app().document().edit("wall", [](engine::Map& m) {
+      m.walls.push_back({{2, 2}, {3, 2}, 0});
+      return true;
+    });
+    crashed.frames(6);
+    autosaveFile = crashed.app().files().autosave().fileFor(path_);
+    ASSERT_TRUE(fs::exists(autosaveFile));
+  }  // destroyed without saving or quitting, as a crash leaves it
+  for (const char* answer : {"recover:Recover", "recover:Discard"}) {
+    GuiDriver again(c);
+    ASSERT_EQ(again.error(), "");
+    EXPECT_EQ(again.app().document().map().walls.size(), 4u);  // the file as saved
+    ASSERT_TRUE(again.clickItem(answer)) << answer;
+    again.frames(2);
+    if (std::string(answer) == "recover:Recover") {
+      EXPECT_EQ(again.app().document().map().walls.size(), 5u) << again.app().notice();
+      EXPECT_TRUE(again.app().document().dirty());
+      EXPECT_TRUE(fs::exists(autosaveFile));  // kept until saved or discarded
+      again.key(keys::kZ, true);
+      EXPECT_EQ(again.app().document().map().walls.size(), 4u);
+      again.key(keys::kY, true);
+      again.frames(3);  // unsaved again: autosaved again
+    } else {
+      EXPECT_EQ(again.app().document().map().walls.size(), 4u);
+      EXPECT_FALSE(fs::exists(autosaveFile));
+    }
+  }
+}
+
 TEST_F(FilesTest, SvgObjAndRosExports) {
   GuiDriver& g = *gui_;
   menu("Export", "Export svg");
