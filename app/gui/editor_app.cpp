@@ -7,9 +7,21 @@
 
 #include "app/gui/panel_flags.h"
 #include "app/gui/tool_common.h"
+#include "app/lab/data_dir.h"
 #include "imgui.h"
 
 namespace gui {
+
+namespace {
+
+// The folder whose maps Save never overwrites: the configured one, else the installed data.
+std::string readOnlyFolder(const EditorConfig& config) {
+  if (!config.readOnlyDir.empty()) return config.readOnlyDir;
+  const lab::DataDir& d = lab::dataDir();
+  return d.source == "installed" ? d.path : "";
+}
+
+}  // namespace
 
 EditorApp::EditorApp(const EditorConfig& config)
     : config_(config),
@@ -24,7 +36,7 @@ EditorApp::EditorApp(const EditorConfig& config)
                     std::string error;
                     if (!applyPreset(name, error)) alert(error);
                   }},
-             config.autosave),
+             config.autosave, readOnlyFolder(config)),
       panes_{MapPane(config.viewport), MapPane(config.viewport)},
       livePanel_(config.plots),
       lecturePanel_([&config] {

@@ -56,6 +56,9 @@ struct EditorConfig {
   double noticeSeconds = 6.0;          ///< how long a notice stays in the status bar
   double fastRedrawHz = 30.0;          ///< map redraws per second while training at full speed
   AutosaveConfig autosave;             ///< autosave of the open map (in configDir/autosave)
+  /// Maps in this folder are never overwritten: Save asks for another file ("" = the installed
+  /// data folder, when the program runs from an installation).
+  std::string readOnlyDir;
 };
 
 /// The panels of the right-hand side.

@@ -5,6 +5,7 @@
 
 #include "app/gui/input_state.h"
 #include "app/gui/panel_context.h"
+#include "app/lab/data_dir.h"
 #include "engine/map/map_io.h"
 #include "engine/map/ros_map.h"
 #include "engine/map/svg_export.h"
@@ -32,13 +33,18 @@ std::string withExtension(const std::string& path, const std::string& ext) {
 
 MapFiles::MapFiles(Document& doc, Selection& selection, BackgroundImage& background,
                    const std::string& configDir, MapFilesEvents events,
-                   const AutosaveConfig& autosave)
+                   const AutosaveConfig& autosave, const std::string& readOnlyDir)
     : doc_(doc),
       selection_(selection),
       background_(background),
       events_(std::move(events)),
       recent_(configDir),
-      autosave_(configDir, autosave) {}
+      autosave_(configDir, autosave),
+      readOnlyDir_(readOnlyDir) {}
+
+bool MapFiles::readOnly(const std::string& path) const {
+  return lab::isInsideFolder(path, readOnlyDir_);
+}
 
 bool MapFiles::open(const std::string& path, std::string& error) {
   // Maps being edited may lack a goal: checkMap reports that in the Problems panel instead.
@@ -173,7 +179,7 @@ void MapFiles::drawUnsaved(ItemRects& items) {
       saveTo(p);
       if (!doc_.dirty()) runPending();
     };
-    if (doc_.path().empty()) {
+    if (doc_.path().empty() || readOnly(doc_.path())) {
       BrowseRequest r;
       r.title = "Save map as";
       r.mode = BrowseMode::kSave;
@@ -223,7 +229,8 @@ void MapFiles::browseOpen() {
 }
 
 void MapFiles::save(bool as) {
-  if (!as && !doc_.path().empty()) {
+  const bool shipped = readOnly(doc_.path());
+  if (!as && !doc_.path().empty() && !shipped) {
     saveTo(doc_.path());
     return;
   }
@@ -231,6 +238,13 @@ void MapFiles::save(bool as) {
   r.title = "Save map as";
   r.mode = BrowseMode::kSave;
   r.folder = folderOf(doc_.path());
+  if (shipped) {
+    // The installed maps stay as shipped: the copy goes to the working folder.
+    std::error_code ec;
+    r.folder = fs::current_path(ec).string();
+    events_.notify(doc_.displayName() + " is a shipped map (in " + readOnlyDir_ +
+                   "): save your copy in another folder");
+  }
   r.fileName = doc_.displayName();
   r.done = [this](const std::string& p) { saveTo(withExtension(p, ".json")); };
   browser_.open(r);
@@ -238,6 +252,11 @@ void MapFiles::save(bool as) {
 
 void MapFiles::saveTo(const std::string& path) {
   std::string error;
+  if (readOnly(path)) {
+    events_.notify("not saved: " + path + " is in the installed data folder " + readOnlyDir_ +
+                   ": choose another folder");
+    return;
+  }
   if (!doc_.save(path, error)) {
     events_.notify("not saved: " + error);
     return;

@@ -35,7 +35,7 @@ class MapFiles {
   /// `configDir`: where the recent files and the autosaves live.
   MapFiles(Document& doc, Selection& selection, BackgroundImage& background,
            const std::string& configDir, MapFilesEvents events,
-           const AutosaveConfig& autosave = {});
+           const AutosaveConfig& autosave = {}, const std::string& readOnlyDir = "");
 
   /// Loads the recent files; false with a message if their file is broken.
   bool loadRecent(std::string& error) { return recent_.load(error); }
@@ -89,6 +89,7 @@ class MapFiles {
   std::optional<engine::Map> importFile(const std::string& kind, const std::string& path,
                                         std::string& summary, std::string& error) const;
   void addRecent(const std::string& path);
+  bool readOnly(const std::string& path) const;
 
   Document& doc_;
   Selection& selection_;
@@ -98,6 +99,7 @@ class MapFiles {
   Autosave autosave_;
   std::optional<AutosaveFound> recover_;  // an autosave offered for recovery
   std::string recoverPath_;               // the map path it belongs to ("" = untitled)
+  std::string readOnlyDir_;  // maps in here are never overwritten: Save asks for another file
   FileBrowser browser_;
   engine::MeshImportOptions meshImport_;
   engine::BuildingImportOptions buildingImport_;

@@ -93,4 +93,19 @@ std::string dataPathNote(const std::string& path) {
   return " (not in the working folder; no data folder found: set RLPR_DATA_DIR)";
 }
 
+bool isInsideFolder(const std::string& path, const std::string& folder) {
+  if (folder.empty() || path.empty()) return false;
+  std::error_code ec;
+  const fs::path p = fs::weakly_canonical(fs::absolute(path, ec), ec);
+  const fs::path f = fs::weakly_canonical(fs::absolute(folder, ec), ec);
+  if (ec) return false;
+  // Component by component: /a/bc is not inside /a/b.
+  auto pi = p.begin();
+  for (auto fi = f.begin(); fi != f.end(); ++fi, ++pi) {
+    if (fi->empty()) continue;  // a trailing separator
+    if (pi == p.end() || *pi != *fi) return false;
+  }
+  return true;
+}
+
 }  // namespace lab

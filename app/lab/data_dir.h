@@ -29,6 +29,10 @@ std::string resolveDataPath(const std::string& path);
 /// resolveDataPath against an explicit data folder (for tests).
 std::string resolveDataPath(const std::string& path, const DataDir& data);
 
+/// True if `path` lies inside `folder` (both made absolute and normal; "" folder: false). The
+/// editor uses it for the installed data folder, whose shipped maps are not to be overwritten.
+bool isInsideFolder(const std::string& path, const std::string& folder);
+
 /// For an error about a relative `path` that was not found: where else it was looked for
 /// (" (not in the working folder, nor in the data folder D found by SOURCE)"); "" if `path` is
 /// absolute or exists.

@@ -91,4 +91,15 @@ TEST_F(DataDirTest, LocalFilesWinShippedNamesResolve) {
   fs::current_path(cwd);
 }
 
+// Inside means below the folder, component by component, whatever the spelling of the path.
+TEST(InsideFolder, ComponentsNotPrefixes) {
+  const std::string d = (fs::temp_directory_path() / "rlpr_inside").string();
+  EXPECT_TRUE(lab::isInsideFolder(d + "/maps/office.json", d));
+  EXPECT_TRUE(lab::isInsideFolder(d + "/maps/../maps/office.json", d + "/"));
+  EXPECT_FALSE(lab::isInsideFolder(d + "x/maps/office.json", d));
+  EXPECT_FALSE(lab::isInsideFolder(d + "/../office.json", d));
+  EXPECT_FALSE(lab::isInsideFolder(d + "/office.json", ""));
+  EXPECT_FALSE(lab::isInsideFolder("", d));
+}
+
 }  // namespace

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "app/gui/input_state.h"
+#include "engine/map/atomic_file.h"
 #include "engine/map/building_import.h"
 #include "engine/map/mesh_io.h"
 #include "engine/map/ros_map.h"
@@ -154,6 +155,45 @@ TEST_F(FilesTest, AutosaveOfAnEditorThatDiedIsOfferedAndRecovered) {
       EXPECT_FALSE(fs::exists(autosaveFile));
     }
   }
+}
+
+// A map of the installed data folder is never overwritten: Save asks for another file, and a
+// file chosen inside that folder is refused; elsewhere it is saved and becomes the document.
+TEST_F(FilesTest, ShippedMapsAreSavedAsACopyElsewhere) {
+  EditorConfig c = testConfig(dir_);
+  c.mapPath = path_;
+  c.readOnlyDir = dir_;
+  GuiDriver g(c);
+  ASSERT_EQ(g.error(), "");
+  auto text = [](const std::string& path) {
+    std::string error;
+    return engine::readFile(path, error).value_or("missing: " + error);
+  };
+  const std::string before = text(path_);
+  g.app().document().edit("wall", [](engine::Map& m) {
+    m.walls.push_back({{2, 2}, {3, 2}, 0});
+    return true;
+  });
+  g.key(keys::kS, true);
+  g.frames(2);
+  ASSERT_TRUE(g.app().fileBrowser().isOpen());
+  EXPECT_NE(g.app().notice().find("shipped map"), std::string::npos) << g.app().notice();
+  g.app().fileBrowser().choose(path_);
+  g.frames(2);
+  EXPECT_EQ(text(path_), before);
+  EXPECT_NE(g.app().notice().find("not saved"), std::string::npos) << g.app().notice();
+  EXPECT_TRUE(g.app().document().dirty());
+
+  const std::string copy = dir_ + "-copy.json";
+  g.key(keys::kS, true);
+  g.frames(2);
+  g.app().fileBrowser().choose(copy);
+  g.frames(2);
+  EXPECT_EQ(text(path_), before);
+  ASSERT_TRUE(fs::exists(copy)) << g.app().notice();
+  EXPECT_EQ(g.app().document().path(), copy);
+  EXPECT_FALSE(g.app().document().dirty());
+  fs::remove(copy);
 }
 
 TEST_F(FilesTest, SvgObjAndRosExports) {
