@@ -26,6 +26,10 @@ set(LAB_SOURCES
   app/lab/grid_census.cpp
   app/lab/grid_video.cpp
   app/lab/grid_world.cpp
+  app/lab/decision.cpp
+  app/lab/evaluator.cpp
+  app/lab/open_run.cpp
+  app/lab/perception.cpp
   app/lab/session.cpp
   app/lab/sha256.cpp
   app/lab/stats.cpp

@@ -50,7 +50,7 @@ struct Office {
       for (double x = lo.x() + 0.125; x < hi.x(); x += 0.25)
         for (int h = 0; h < 12; ++h) {
           double theta = 2.0 * engine::kPi * h / 12;
-          session->observeAt(engine::Pose{x, y, theta}, percept, obs);
+          session->perception().observeAt(engine::Pose{x, y, theta}, percept, obs);
           double bearing = std::atan2(goal.y() - y, goal.x() - x);
           double q[3];
           for (int a = 0; a < 3; ++a) {
@@ -115,7 +115,7 @@ void BM_AllViewsFrame(benchmark::State& state) {
   content.trail = &trail;
   content.field = &field;
   ViewStyle style;
-  captureScene(*o.session, pose, scene);
+  captureScene(o.session->perception(), pose, scene);
   engine::Camera camera = frameCamera(content, views, kW, kH, style);
   engine::DrawList list;
   std::vector<uint8_t> rgba;
@@ -124,7 +124,7 @@ void BM_AllViewsFrame(benchmark::State& state) {
   for (auto _ : state) {
     engine::Pose p{pose.x + 0.3 * std::sin(t), pose.y, pose.theta + t};
     t += 0.05;
-    captureScene(*o.session, p, scene);
+    captureScene(o.session->perception(), p, scene);
     composeFrame(content, views, FrameConfig{}, style, camera, list);
     screen.render(list, camera, style.background);
     screen.read(rgba);

@@ -7,7 +7,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/common.h"
-#include "app/lab/training.h"
+#include "app/lab/open_run.h"
 
 namespace fs = std::filesystem;
 
@@ -63,10 +63,8 @@ void runDemo(const std::string& mapPath, const std::string& out, int episodes, l
              (dir / (std::string("curve-") + metric + ".png")).string()});
 
   // A pose to explain le-RLPR at: the first test start of the run.
-  lab::LoadedRun loaded;
   std::string error;
-  if (!lab::loadRunFolder(run, loaded, error)) fail(error);
-  auto session = lab::Session::create(loaded.map, loaded.config, error);
+  auto session = lab::openRun(run, {}, error);
   if (!session) fail(error);
   const engine::Pose& p = session->testStarts().front();
   char pose[96];

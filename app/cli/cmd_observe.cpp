@@ -9,7 +9,8 @@
 #include "app/lab/ablations.h"
 #include "app/lab/agreement.h"
 #include "app/lab/aliasing.h"
-#include "app/lab/session.h"
+#include "app/lab/evaluator.h"
+#include "app/lab/perception.h"
 #include "app/lab/training.h"
 #include "rl/rlpr.h"
 
@@ -81,10 +82,10 @@ void runAgreement(const ObserveFlags& f, lab::TrainConfig c, const engine::Map& 
 
 // --census: how finely the representation partitions the map (distinct observations on a grid
 // of poses), the number behind "how much does this abstraction generalise here".
-void runCensus(const ObserveFlags& f, const lab::TrainConfig& c, const lab::Session& session) {
+void runCensus(const ObserveFlags& f, const lab::TrainConfig& c, const lab::Perception& perception) {
   lab::ObservationCensus census;
   std::string error;
-  if (!lab::observationCensus(session, f.cell, f.headings, census, error)) fail(error);
+  if (!lab::observationCensus(perception, f.cell, f.headings, census, error)) fail(error);
   const double perObs =
       census.distinct > 0 ? static_cast<double>(census.poses) / static_cast<double>(census.distinct)
                           : 0.0;
@@ -113,12 +114,12 @@ void runCensus(const ObserveFlags& f, const lab::TrainConfig& c, const lab::Sess
 
 // --aliasing: how short greedy paths on this representation can be at all: a shortest-path
 // oracle on the true pose, and the oracle imitated on the observations alone (lab::aliasingBound).
-void runAliasing(const ObserveFlags& f, const lab::TrainConfig& c, const lab::Session& session) {
+void runAliasing(const ObserveFlags& f, const lab::TrainConfig& c, const lab::Evaluator& evaluator) {
   lab::AliasingConfig config = f.aliasingConfig;
   config.seed = static_cast<uint64_t>(f.seed);
   lab::AliasingBound b;
   std::string error;
-  if (!lab::aliasingBound(session, config, b, error)) fail(error);
+  if (!lab::aliasingBound(evaluator, config, b, error)) fail(error);
   auto ratio = [](const lab::EvalRecord& e) {
     return e.meanPathRatio ? nlohmann::ordered_json(*e.meanPathRatio) : nlohmann::ordered_json();
   };
@@ -170,8 +171,7 @@ void runObserve(const ObserveFlags& f) {
     if (!lab::applyAblation(c, a, error)) fail("--ablation: " + error);
   if (!f.map.empty()) c.map = f.map;
   if (!f.repr.empty()) c.repr = f.repr;
-  c.episodes = 0;
-  c.eval.starts = f.aliasing ? f.starts : 1;
+  if (f.aliasing) c.eval.starts = f.starts;
   c.sensors.visibility =
       f.visibility == "all" ? engine::Visibility::kAll : engine::Visibility::kVisible;
   if (f.laser) c.sensors.source = engine::SensorSource::kLaser;
@@ -184,22 +184,26 @@ void runObserve(const ObserveFlags& f) {
   engine::Map map;
   if (!lab::loadConfigMap(c.map, map, error)) fail(error);
   if (f.agreement) return runAgreement(f, c, map);
-  auto session = lab::Session::create(map, c, error);
-  if (!session) fail(error);
-  if (f.census) return runCensus(f, c, *session);
-  if (f.aliasing) return runAliasing(f, c, *session);
+  std::shared_ptr<const lab::Perception> perception = lab::Perception::create(map, c, error);
+  if (!perception) fail(error);
+  if (f.census) return runCensus(f, c, *perception);
+  if (f.aliasing) {
+    auto evaluator = lab::Evaluator::create(perception, error);
+    if (!evaluator) fail(error);
+    return runAliasing(f, c, *evaluator);
+  }
   double x, y, thetaDeg;
   parsePose(f.pose, "--pose", x, y, thetaDeg);
   engine::Pose pose{x, y, engine::degToRad(thetaDeg)};
   engine::Percept percept;
   rl::Observation obs;
-  session->observeAt(pose, percept, obs);
+  perception->observeAt(pose, percept, obs);
   // The RLPR bits are shown for every representation (the structure the robot is in).
   rl::Percept rp;
   lab::toRlPercept(percept, pose, rp);
   rl::Observation bits;
   rl::computeRlpr(c.observer.rlpr, rp.segments, bits);
-  const rl::Schema& schema = session->observer().schema();
+  const rl::Schema& schema = perception->observer().schema();
 
   nlohmann::ordered_json j;
   j["map"] = c.map;

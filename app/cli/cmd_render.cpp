@@ -12,6 +12,8 @@
 #include "app/cli/grid_options.h"
 #include "app/lab/compare_video.h"
 #include "app/lab/grid_video.h"
+#include "app/lab/open_run.h"
+#include "app/lab/perception.h"
 #include "app/lab/session.h"
 #include "app/lab/training.h"
 #include "app/lab/video_export.h"
@@ -59,35 +61,30 @@ void prepareOutput(const std::string& path) {
   }
 }
 
-// A session for a run folder (config + agent), optionally on another map, or a fresh one.
-std::unique_ptr<lab::Session> openSession(const std::string& runDir, const std::string& mapPath,
-                                          const uint64_t* seed) {
-  lab::TrainConfig config;
-  std::unique_ptr<rl::Agent> agent;
+// The session of a run folder (config + learned table), optionally on another map or seed.
+std::unique_ptr<lab::Session> openRunOrFail(const std::string& runDir, const std::string& mapPath,
+                                            const uint64_t* seed) {
+  lab::RunOverrides overrides;
+  overrides.map = mapPath;
+  if (seed) overrides.seed = *seed;
   std::string error;
-  engine::Map map;
-  bool haveMap = false;
-  if (!runDir.empty()) {
-    lab::LoadedRun run;
-    if (!lab::loadRunFolder(runDir, run, error)) fail(error);
-    config = run.config;
-    agent = std::move(run.agent);
-    map = std::move(run.map);  // the run folder's own copy
-    haveMap = true;
-  } else {
-    config.episodes = 0;
-    config.eval.starts = 1;
-  }
-  if (!mapPath.empty()) {
-    config.map = mapPath;
-    haveMap = false;
-  }
-  if (seed) config.seed = *seed;
-  if (!haveMap && !lab::loadConfigMap(config.map, map, error)) fail(error);
-  auto session = lab::Session::create(map, config, error);
+  auto session = lab::openRun(runDir, overrides, error);
   if (!session) fail(error);
-  if (agent) session->setAgent(std::move(agent));
   return session;
+}
+
+// What the default configuration perceives on a map (pictures without a run folder).
+std::unique_ptr<lab::Perception> defaultPerception(const std::string& mapPath,
+                                                   const uint64_t* seed) {
+  lab::TrainConfig config;
+  if (!mapPath.empty()) config.map = mapPath;
+  if (seed) config.seed = *seed;
+  engine::Map map;
+  std::string error;
+  if (!lab::loadConfigMap(config.map, map, error)) fail(error);
+  auto perception = lab::Perception::create(map, config, error);
+  if (!perception) fail(error);
+  return perception;
 }
 
 // --heading DEG|best into the Q-field configuration.
@@ -178,17 +175,22 @@ void runRender(const RenderFlags& f) {
   parseSize(f.picture.size, w, h);
   views::QFieldConfig fieldConfig;
   parseHeading(f.heading, fieldConfig);
-  auto session = openSession(f.run, f.map, f.seedGiven ? &f.seed : nullptr);
+  const uint64_t* seed = f.seedGiven ? &f.seed : nullptr;
+  std::unique_ptr<lab::Session> session;
+  std::unique_ptr<lab::Perception> own;
+  if (!f.run.empty()) session = openRunOrFail(f.run, f.map, seed);
+  else own = defaultPerception(f.map, seed);
+  const lab::Perception& perception = session ? session->perception() : *own;
 
   views::ViewStyle style;
   style.scale = f.picture.scale;
   views::Scene scene;
   views::FrameContent content;
-  content.map = &session->map();
+  content.map = &perception.map();
   if (!f.pose.empty()) {
     double x, y, thetaDeg;
     parsePose(f.pose, "--pose", x, y, thetaDeg);
-    views::captureScene(*session, engine::Pose{x, y, engine::degToRad(thetaDeg)}, scene);
+    views::captureScene(perception, engine::Pose{x, y, engine::degToRad(thetaDeg)}, scene);
     content.scene = &scene;
   }
   views::QFieldCache cache;
@@ -407,7 +409,7 @@ void runVideo(const VideoFlags& f) {
   vc.goalOnly = f.goalOnly;
   vc.fitSeconds = f.fit;
   vc.style.scale = f.picture.scale;
-  auto session = openSession(f.run, f.map, f.seedGiven ? &f.seed : nullptr);
+  auto session = openRunOrFail(f.run, f.map, f.seedGiven ? &f.seed : nullptr);
   prepareOutput(f.picture.out);
   lab::VideoExportResult result;
   auto progress = [&](const lab::VideoEpisode& e) {

@@ -15,6 +15,7 @@
 #include "app/lab/ablations.h"
 #include "app/lab/checkpoint.h"
 #include "app/lab/eval_json.h"
+#include "app/lab/open_run.h"
 #include "app/lab/trace.h"
 #include "app/lab/training.h"
 #include "app/lab/transfer.h"
@@ -141,14 +142,11 @@ void runResume(const ConfigFlags& flags, const CheckpointFlags& ck, bool quiet) 
       !flags.method.empty() || !flags.sets.empty() || flags.seed >= 0 || flags.episodes >= 0)
     fail("--resume DIR continues the run as its config.json says: give no configuration flags");
   if (lab::runFolderComplete(dir)) fail(dir + ": the run is complete (summary.json exists)");
-  lab::TrainConfig c;
-  engine::Map map;
   std::string error;
-  if (!lab::loadRunStart(dir, c, map, error)) fail(error);
-  auto session = lab::Session::create(map, c, error);
-  if (!session) fail(error);
   lab::TrainResult from;
-  if (lab::hasCheckpoint(dir) && !lab::restoreCheckpoint(dir, *session, from, error)) fail(error);
+  auto session = lab::openInterruptedRun(dir, from, error);
+  if (!session) fail(error);
+  const lab::TrainConfig& c = session->config();
   // Checkpoints continue as the run started them unless flags say otherwise.
   lab::CheckpointOptions options = ck.options(dir);
   if (!ck.given() && !lab::readCheckpointOptions(dir, options, error)) fail(error);
@@ -276,18 +274,14 @@ void printTrace(const char* what, const lab::TraceCounts& c) {
 
 void runEval(const std::string& runDir, const std::string& mapPath, int starts, long long seed,
              bool json, bool quiet, const std::string& tracePath) {
-  lab::LoadedRun run;
+  lab::RunOverrides overrides;
+  overrides.map = mapPath;
+  if (starts > 0) overrides.evalStarts = starts;
+  if (seed >= 0) overrides.evalSeed = static_cast<uint64_t>(seed);
   std::string error;
-  if (!lab::loadRunFolder(runDir, run, error)) fail(error);
-  lab::TrainConfig c = run.config;
-  if (!mapPath.empty()) c.map = mapPath;
-  if (starts > 0) c.eval.starts = starts;
-  if (seed >= 0) c.eval.seed = static_cast<uint64_t>(seed);
-  // The run's own map copy unless another map is asked for.
-  engine::Map map = mapPath.empty() ? run.map : loadMapOrFail(c.map);
-  auto session = lab::Session::create(map, c, error);
+  auto session = lab::openRun(runDir, overrides, error);
   if (!session) fail(error);
-  session->setAgent(std::move(run.agent));
+  const lab::TrainConfig& c = session->config();
   std::ostringstream csv;
   lab::Tracer tracer(*session, &csv);
   lab::EvalRecord e = session->evaluate(session->testStarts(), {},

@@ -352,7 +352,7 @@ void LiveTrainer::explainNext(Work& w) {
   // The scene and Q-values where the next action is chosen (Session::pose() is that state).
   const lab::Session& s = *w.session;
   LiveDecision& d = w.decision;
-  lab::views::captureScene(s, s.pose(), d.scene);
+  lab::views::captureScene(s.perception(), s.pose(), d.scene);
   s.agent().qValues(d.scene.observation, d.q.data());
   d.known = s.agent().known(d.scene.observation);
   d.greedy = 0;
@@ -448,7 +448,7 @@ void LiveTrainer::describeSession(const Work& w, LiveSnapshot& s) {
   s.statesSeen = ses.agent().distinctObservations();
   s.epsilon = ses.agent().epsilon();
   s.schema = ses.observer().schema();
-  lab::views::captureScene(ses, w.probe ? w.probePose : ses.pose(), s.scene);
+  lab::views::captureScene(ses.perception(), w.probe ? w.probePose : ses.pose(), s.scene);
   ses.agent().qValues(s.scene.observation, s.q.data());
   s.known = ses.agent().known(s.scene.observation);
   s.greedyAction = 0;

@@ -22,17 +22,18 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 }  // namespace
 
-PathOracle::PathOracle(const Session& session, double clearance)
-    : session_(session), paths_(session.map(), session.map().robot.radius + clearance) {}
+PathOracle::PathOracle(const Evaluator& evaluator, double clearance)
+    : evaluator_(evaluator),
+      paths_(evaluator.perception().map(), evaluator.perception().map().robot.radius + clearance) {}
 
 // Remaining cost of a pose in actions: forward steps along the shortest path plus the turns
 // that point the heading along it. The direction is measured by how much the path shortens one
 // probe step ahead (the cosine of the heading error); a probe into a wall counts as facing away.
 double PathOracle::cost(const engine::Vec2& p, double heading, bool withClearance) const {
-  const engine::MotionConfig& m = session_.config().motion;
+  const engine::MotionConfig& m = evaluator_.perception().config().motion;
   auto toGoal = [&](const engine::Vec2& q) {
     return withClearance ? paths_.toGoal(q)
-                         : session_.shortestPathToGoal(engine::Pose{q.x(), q.y(), heading});
+                         : evaluator_.shortestPathToGoal(engine::Pose{q.x(), q.y(), heading});
   };
   const double here = toGoal(p);
   if (!std::isfinite(here)) return kInf;
@@ -44,7 +45,7 @@ double PathOracle::cost(const engine::Vec2& p, double heading, bool withClearanc
 }
 
 int PathOracle::action(const engine::Pose& pose) const {
-  const engine::MotionConfig& m = session_.config().motion;
+  const engine::MotionConfig& m = evaluator_.perception().config().motion;
   const double turn = engine::degToRad(m.turnDeg);
   int best = engine::kActionForward;
   double bestCost = kInf;
@@ -78,7 +79,7 @@ int majority(const std::array<size_t, engine::kNumActions>& n) {
 }
 
 // Tells a policy on the true pose where each decision left the robot: the step callback of
-// Session::evaluate, which hands over to the next start when an episode ends.
+// Evaluator::evaluate, which hands over to the next start when an episode ends.
 struct PoseTracker {
   const std::vector<engine::Pose>& starts;
   engine::Pose current;
@@ -94,11 +95,11 @@ struct PoseTracker {
 
 }  // namespace
 
-bool aliasingBound(const Session& session, const AliasingConfig& config, AliasingBound& out,
+bool aliasingBound(const Evaluator& evaluator, const AliasingConfig& config, AliasingBound& out,
                    std::string& error) {
   out = AliasingBound{};
-  if (session.observer().schema().names.empty()) {
-    error = "aliasing: representation " + session.config().repr +
+  if (evaluator.perception().observer().schema().names.empty()) {
+    error = "aliasing: representation " + evaluator.perception().config().repr +
             " has no discrete observations to imitate on";
     return false;
   }
@@ -106,14 +107,14 @@ bool aliasingBound(const Session& session, const AliasingConfig& config, Aliasin
     error = "aliasing: rounds and starts must be >= 1 and clearance >= 0";
     return false;
   }
-  auto sampler = engine::StartSampler::create(session.map(), error);
+  auto sampler = engine::StartSampler::create(evaluator.perception().map(), error);
   if (!sampler) return false;
-  sampler->exclude(session.testStarts(), session.config().eval.holdoutRadius);
-  const PathOracle oracle(session, config.clearance);
+  sampler->exclude(evaluator.testStarts(), evaluator.perception().config().eval.holdoutRadius);
+  const PathOracle oracle(evaluator, config.clearance);
 
   // Votes per observation, and per structure part ssd(omega) for observations never labelled
   // (the imitation's counterpart of TSTC's generalisation over the task space).
-  const std::vector<int>& structureDims = session.observer().schema().structureDims;
+  const std::vector<int>& structureDims = evaluator.perception().observer().schema().structureDims;
   auto structureKey = [&](const rl::Observation& o) {
     return rl::projectDims(o, structureDims).key();
   };
@@ -143,7 +144,7 @@ bool aliasingBound(const Session& session, const AliasingConfig& config, Aliasin
       ++structureVotes[structureKey(*s.observation)][a];
       tracker.after(s);
     };
-    session.evaluate(starts, act, label);
+    evaluator.evaluate(EvaluatedPolicy{nullptr, act, nullptr}, starts, label);
     for (const auto& [key, n] : votes) policy[key] = majority(n);
     for (const auto& [key, n] : structureVotes) structurePolicy[key] = majority(n);
   }
@@ -157,13 +158,16 @@ bool aliasingBound(const Session& session, const AliasingConfig& config, Aliasin
   out.agreement =
       out.labels > 0 ? static_cast<double>(agreeing) / static_cast<double>(out.labels) : 0.0;
 
-  PoseTracker tracker(session.testStarts());
-  out.oracle = session.evaluate(
-      session.testStarts(),
-      [&](const rl::Observation&, std::mt19937_64&) { return oracle.action(tracker.current); },
-      [&](const EvalStep& s) { tracker.after(s); });
+  PoseTracker tracker(evaluator.testStarts());
+  const PolicyFn followOracle = [&](const rl::Observation&, std::mt19937_64&) {
+    return oracle.action(tracker.current);
+  };
+  out.oracle =
+      evaluator.evaluate(EvaluatedPolicy{nullptr, followOracle, nullptr}, evaluator.testStarts(),
+                         [&](const EvalStep& s) { tracker.after(s); });
   out.unseen = 0;
-  out.imitation = session.evaluate(session.testStarts(), imitate);
+  out.imitation =
+      evaluator.evaluate(EvaluatedPolicy{nullptr, imitate, nullptr}, evaluator.testStarts());
   return true;
 }
 

@@ -8,7 +8,7 @@
 #include <cstddef>
 #include <string>
 
-#include "app/lab/session.h"
+#include "app/lab/evaluator.h"
 #include "engine/geom/geometry.h"
 #include "engine/map/shortest_path.h"
 
@@ -24,7 +24,7 @@ struct AliasingConfig {
   double clearance = 0.1;
 };
 
-/// What the oracle and its imitation reach from the session's test starts.
+/// What the oracle and its imitation reach from the evaluator's test starts.
 struct AliasingBound {
   EvalRecord oracle;     ///< the oracle acting on the true pose
   EvalRecord imitation;  ///< the imitating policy on observations, after the last round
@@ -38,27 +38,27 @@ struct AliasingBound {
   size_t unseen = 0;
 };
 
-/// A shortest-path oracle for one session's map: at a pose, the action whose noise-free
+/// A shortest-path oracle for one evaluator's map: at a pose, the action whose noise-free
 /// successor minimises the remaining path in forward steps plus the heading error to the
 /// path's direction in turns, on paths that keep the clearance (without it where no successor
 /// keeps it; forward if none has a path at all).
 class PathOracle {
  public:
   /// Paths for the robot radius plus `clearance` metres.
-  PathOracle(const Session& session, double clearance);
+  PathOracle(const Evaluator& evaluator, double clearance);
   /// The oracle's action at `pose`, 0..engine::kNumActions-1.
   int action(const engine::Pose& pose) const;
 
  private:
   double cost(const engine::Vec2& p, double heading, bool withClearance) const;
-  const Session& session_;
+  const Evaluator& evaluator_;
   engine::ShortestPaths paths_;  // for the robot radius plus the clearance
 };
 
-/// Runs the oracle and its imitation on `session` (rounds of `config`) and evaluates both from
-/// the session's test starts. Fails (false, message) for a representation without discrete
+/// Runs the oracle and its imitation on `evaluator`'s map (rounds of `config`) and evaluates
+/// both from its test starts. Fails (false, message) for a representation without discrete
 /// observations or bad settings.
-bool aliasingBound(const Session& session, const AliasingConfig& config, AliasingBound& out,
+bool aliasingBound(const Evaluator& evaluator, const AliasingConfig& config, AliasingBound& out,
                    std::string& error);
 
 }  // namespace lab

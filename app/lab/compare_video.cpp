@@ -113,7 +113,7 @@ struct Composer {
   void panel(int i, const Learner& l) {
     const views::ViewStyle& st = config.style;
     screen.resize(panelW, panelH);
-    views::captureScene(*l.session, l.last, scene);
+    views::captureScene(l.session->perception(), l.last, scene);
     views::FrameContent content;
     content.map = &l.session->map();
     content.scene = &scene;

@@ -4,7 +4,7 @@
 #include <array>
 #include <unordered_set>
 
-#include "app/lab/session.h"
+#include "app/lab/perception.h"
 #include "engine/map/free_space.h"
 #include "rl/tile_coding.h"
 
@@ -12,14 +12,12 @@ namespace lab {
 
 namespace {
 
-// A session of representation repr on map (no training, one test start).
-std::unique_ptr<Session> censusSession(const engine::Map& map, const std::string& repr,
-                                       std::string& error) {
+// The perception of representation repr (default settings otherwise) on map.
+std::unique_ptr<Perception> censusPerception(const engine::Map& map, const std::string& repr,
+                                             std::string& error) {
   TrainConfig c;
   c.repr = repr;
-  c.episodes = 0;
-  c.eval.starts = 1;
-  return Session::create(map, c, error);
+  return Perception::create(map, c, error);
 }
 
 // 64-bit hash of a set of tile ids (in tiling order, so equal sets hash equal).
@@ -40,7 +38,7 @@ bool stateCensus(const engine::Map& map, const GridWorld& world, double cell, in
   out.cell = cell;
   out.headings = headings;
   out.gridCells = static_cast<size_t>(world.mdp.cells());
-  auto leRlpr = censusSession(map, "le-rlpr", error);
+  auto leRlpr = censusPerception(map, "le-rlpr", error);
   if (!leRlpr) return false;
   ObservationCensus census;
   if (!observationCensus(*leRlpr, cell, headings, census, error)) return false;
@@ -49,7 +47,7 @@ bool stateCensus(const engine::Map& map, const GridWorld& world, double cell, in
   out.leRlprTask = census.distinctTask;
   out.leRlprStructure = census.distinctStructure;
   // The metric baseline at the same poses (observationCensus visits the same free cells).
-  auto metric = censusSession(map, "metric", error);
+  auto metric = censusPerception(map, "metric", error);
   if (!metric) return false;
   const rl::TileConfig& tiles = metric->config().agent.tiles;
   out.tilings = tiles.numTilings;

@@ -95,7 +95,7 @@ void Tracer::onStep(const EvalStep& s) {
   if (s.step == 0) {
     episode_ = TraceCounts{};
     cells_.clear();
-    shortest_ = session_.shortestPathToGoal(s.before);
+    shortest_ = session_.evaluator().shortestPathToGoal(s.before);
     travelled_ = 0.0;
   }
   travelled_ += s.travelled;

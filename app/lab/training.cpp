@@ -304,9 +304,10 @@ bool loadRunFolder(const std::string& dir, LoadedRun& run, std::string& error) {
     return false;
   }
   fs::path d(dir);
-  auto session = Session::create(map, cfg, error);
-  if (!session) return false;
-  auto agent = rl::loadAgent((d / "agent.bin").string(), session->observer().schema(),
+  // The observer's schema is all the table needs to be read against.
+  auto perception = Perception::create(map, cfg, error);
+  if (!perception) return false;
+  auto agent = rl::loadAgent((d / "agent.bin").string(), perception->observer().schema(),
                              version(), error);
   if (!agent) return false;
   run.config = cfg;

@@ -188,7 +188,7 @@ struct Exporter {
   // Composes the scene at pose (plus an optional card on top), renders it and queues it.
   bool frame(const engine::Pose& pose, const std::vector<std::string>* card, const Color& accent,
              CardPlace place, std::string& error) {
-    views::captureScene(session, pose, scene);
+    views::captureScene(session.perception(), pose, scene);
     views::FrameContent content;
     content.map = &session.map();
     content.scene = &scene;
@@ -393,7 +393,7 @@ bool exportVideo(Session& session, const VideoExportConfig& config, const std::s
     content.scene = &ex.scene;
     content.trail = &ex.trail;
     content.field = ex.field;
-    views::captureScene(session, starts[0], ex.scene);
+    views::captureScene(session.perception(), starts[0], ex.scene);
     ex.camera = views::frameCamera(content, c.views, c.width, c.height, c.style);
   }
   if (!ex.pipe.open(path, c.width, c.height, c.fps, error, c.video)) return false;

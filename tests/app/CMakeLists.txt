@@ -1,5 +1,5 @@
 # app tests: configuration, sessions and training (lab), and the command line end to end.
-rlpr_test(lab_tests SOURCES ablations_test.cpp agreement_test.cpp aliasing_test.cpp auto_landmarks_census_test.cpp config_test.cpp data_dir_test.cpp grid_world_test.cpp session_test.cpp transfer_test.cpp DEPS lab)
+rlpr_test(lab_tests SOURCES ablations_test.cpp agreement_test.cpp aliasing_test.cpp auto_landmarks_census_test.cpp config_test.cpp data_dir_test.cpp grid_world_test.cpp open_run_test.cpp session_test.cpp transfer_test.cpp DEPS lab)
 # Experiment statistics, verdicts and reports.
 rlpr_test(lab_experiment_tests SOURCES stats_test.cpp report_test.cpp DEPS lab)
 rlpr_test(lab_learning_tests SOURCES building_learning_test.cpp learning_test.cpp DEPS lab LABELS slow)

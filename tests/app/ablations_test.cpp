@@ -72,7 +72,7 @@ TEST(Ablations, CensusTellsThemApart) {
     auto s = sessionWith(name);
     lab::ObservationCensus census;
     std::string error;
-    ASSERT_TRUE(lab::observationCensus(*s, 0.25, 12, census, error)) << error;
+    ASSERT_TRUE(lab::observationCensus(s->perception(), 0.25, 12, census, error)) << error;
     distinct.insert(census.distinct);
     if (std::string(name) == "structure-only") {
       EXPECT_EQ(census.distinctTask, 1u);

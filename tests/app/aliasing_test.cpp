@@ -29,7 +29,7 @@ struct Room {
 
 TEST(PathOracle, GoesStraightAtTheGoalAndTurnsTowardsIt) {
   Room room;
-  const lab::PathOracle oracle(*room.session, 0.1);
+  const lab::PathOracle oracle(room.session->evaluator(), 0.1);
   // (4.2, 1.0) sees the goal at (5, 1) straight ahead (heading 0): forward.
   EXPECT_EQ(oracle.action({4.2, 1.0, 0.0}), engine::kActionForward);
   // Facing north (+90°) with the goal to the east: turn right; facing south: turn left.
@@ -47,7 +47,7 @@ TEST(AliasingBound, OracleIsShortAndItsImitationLearnsFromIt) {
   config.starts = 100;
   lab::AliasingBound b;
   std::string error;
-  ASSERT_TRUE(lab::aliasingBound(*room.session, config, b, error)) << error;
+  ASSERT_TRUE(lab::aliasingBound(room.session->evaluator(), config, b, error)) << error;
   // The oracle from the 40 test starts: nearly always there, close to the shortest path (on
   // paths of 1-4 m the turns on the spot, 0.1 m each, weigh more than on an office floor).
   EXPECT_GE(b.oracle.successRate, 0.9);
@@ -62,7 +62,7 @@ TEST(AliasingBound, OracleIsShortAndItsImitationLearnsFromIt) {
   EXPECT_GE(b.imitation.successRate, 0.5);
   // Deterministic per seed.
   lab::AliasingBound again;
-  ASSERT_TRUE(lab::aliasingBound(*room.session, config, again, error)) << error;
+  ASSERT_TRUE(lab::aliasingBound(room.session->evaluator(), config, again, error)) << error;
   EXPECT_EQ(again.labels, b.labels);
   EXPECT_EQ(again.imitation.successRate, b.imitation.successRate);
 }
@@ -71,12 +71,12 @@ TEST(AliasingBound, RefusesARepresentationWithoutObservationsAndBadSettings) {
   Room metric("metric");
   lab::AliasingBound b;
   std::string error;
-  EXPECT_FALSE(lab::aliasingBound(*metric.session, {}, b, error));
+  EXPECT_FALSE(lab::aliasingBound(metric.session->evaluator(), {}, b, error));
   EXPECT_NE(error.find("representation metric"), std::string::npos) << error;
   Room room;
   lab::AliasingConfig bad;
   bad.rounds = 0;
-  EXPECT_FALSE(lab::aliasingBound(*room.session, bad, b, error));
+  EXPECT_FALSE(lab::aliasingBound(room.session->evaluator(), bad, b, error));
   EXPECT_NE(error.find("rounds"), std::string::npos) << error;
 }
 

@@ -20,7 +20,7 @@ lab::ObservationCensus censusOf(const engine::Map& map) {
   EXPECT_TRUE(s) << error;
   lab::ObservationCensus census;
   if (s) {
-    EXPECT_TRUE(lab::observationCensus(*s, 0.5, 8, census, error)) << error;
+    EXPECT_TRUE(lab::observationCensus(s->perception(), 0.5, 8, census, error)) << error;
   }
   return census;
 }

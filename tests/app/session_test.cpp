@@ -148,9 +148,9 @@ TEST(Session, SensesOnlyWhatTheObserverReads) {
     std::string error;
     auto s = lab::Session::create(map, c, error);
     ASSERT_TRUE(s) << error;
-    EXPECT_DOUBLE_EQ(s->sensing().segmentRange, e.segmentRange);
-    EXPECT_EQ(s->sensing().numColorRays, e.colorViews);
-    EXPECT_EQ(s->sensing().pointLandmarks, e.landmarks);
+    EXPECT_DOUBLE_EQ(s->perception().sensing().segmentRange, e.segmentRange);
+    EXPECT_EQ(s->perception().sensing().numColorRays, e.colorViews);
+    EXPECT_EQ(s->perception().sensing().pointLandmarks, e.landmarks);
 
     engine::SensorConfig full = c.sensors;
     engine::World world(map, c.motion);
@@ -159,7 +159,7 @@ TEST(Session, SensesOnlyWhatTheObserverReads) {
     rl::Percept rt, ra;
     rl::Observation ot, oa;
     for (const engine::Pose& pose : s->testStarts()) {
-      s->observeAt(pose, trimmed, ot);
+      s->perception().observeAt(pose, trimmed, ot);
       engine::senseAt(world, pose, full, rng, all);
       lab::toRlPercept(all, pose, ra);
       s->observer().observe(ra, oa);
@@ -196,7 +196,7 @@ TEST(Session, PathRatioIsOneOnTheStraightPathAndTheYardstickGoesAroundWalls) {
   ASSERT_TRUE(s) << error;
   // From (4.0, 2.4) the goal disc (5, 1, r 0.6) lies straight ahead at -54.5 degrees.
   const engine::Pose start{4.0, 2.4, std::atan2(1.0 - 2.4, 5.0 - 4.0)};
-  const double shortest = s->shortestPathToGoal(start);
+  const double shortest = s->evaluator().shortestPathToGoal(start);
   EXPECT_NEAR(shortest, std::hypot(1.0, 1.4) - 0.6, 0.02);
   lab::EvalRecord straight =
       s->evaluate({start}, [](const rl::Observation&, std::mt19937_64&) { return 0; });
@@ -206,7 +206,7 @@ TEST(Session, PathRatioIsOneOnTheStraightPathAndTheYardstickGoesAroundWalls) {
   EXPECT_LE(*straight.meanPathRatio, 1.0 + 0.275 / shortest);
   // A start behind the partition wall: the shortest path goes around its end at (3, 1.8).
   const engine::Pose behind{1.0, 0.6, 0.0};
-  EXPECT_GT(s->shortestPathToGoal(behind), std::hypot(4.0, 0.4) - 0.6 + 0.5);
+  EXPECT_GT(s->evaluator().shortestPathToGoal(behind), std::hypot(4.0, 0.4) - 0.6 + 0.5);
   // Ratio of a trained agent: a valid ratio (>= 1 up to the 2 % bound) whenever it succeeds.
   lab::train(*s);
   lab::EvalRecord e = s->evaluate(s->testStarts());
@@ -228,7 +228,7 @@ TEST(Session, NoSuccessMeansNoStepsAndNoPathRatio) {
   // From starts more than 0.3 m from the goal one step cannot reach it.
   std::vector<engine::Pose> far;
   for (const engine::Pose& p : s->testStarts())
-    if (s->shortestPathToGoal(p) > 0.3) far.push_back(p);
+    if (s->evaluator().shortestPathToGoal(p) > 0.3) far.push_back(p);
   ASSERT_GE(far.size(), 10u);
   lab::EvalRecord none = s->evaluate(far, [](const rl::Observation&, std::mt19937_64&) {
     return engine::kActionLeft;
@@ -333,16 +333,16 @@ TEST(Session, ObservationCensusIsRepeatableAndGrowsWithHeadings) {
   auto s = lab::Session::create(map, smallConfig(), error);
   ASSERT_TRUE(s) << error;
   lab::ObservationCensus a, b, c;
-  ASSERT_TRUE(lab::observationCensus(*s, 0.25, 12, a, error)) << error;
-  ASSERT_TRUE(lab::observationCensus(*s, 0.25, 12, b, error)) << error;
-  ASSERT_TRUE(lab::observationCensus(*s, 0.25, 24, c, error)) << error;  // a superset of headings
+  ASSERT_TRUE(lab::observationCensus(s->perception(), 0.25, 12, a, error)) << error;
+  ASSERT_TRUE(lab::observationCensus(s->perception(), 0.25, 12, b, error)) << error;
+  ASSERT_TRUE(lab::observationCensus(s->perception(), 0.25, 24, c, error)) << error;  // a superset of headings
   EXPECT_EQ(a.poses, b.poses);
   EXPECT_EQ(a.distinct, b.distinct);
   EXPECT_EQ(a.singletons, b.singletons);
   EXPECT_EQ(c.poses, 2 * a.poses);
   EXPECT_GE(c.distinct, a.distinct);
   EXPECT_GE(c.distinctTask, a.distinctTask);
-  EXPECT_FALSE(lab::observationCensus(*s, 0.0, 12, a, error));
+  EXPECT_FALSE(lab::observationCensus(s->perception(), 0.0, 12, a, error));
   EXPECT_EQ(error, "census: cell must be > 0 m and headings >= 1");
 }
 

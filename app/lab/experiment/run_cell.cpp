@@ -148,11 +148,11 @@ bool runCensusCell(const Cell& cell, const std::string& partDir, const CellProgr
                    std::string& error) {
   engine::Map map;
   if (!loadMap(cell, map, error)) return false;
-  auto session = Session::create(map, cell.config, error);
-  if (!session) return false;
+  auto perception = Perception::create(map, cell.config, error);
+  if (!perception) return false;
   if (progress) progress(0, 1);
   ObservationCensus c;
-  if (!observationCensus(*session, cell.cell, cell.headings, c, error)) return false;
+  if (!observationCensus(*perception, cell.cell, cell.headings, c, error)) return false;
   ordered_json j;
   j["poses"] = c.poses;
   j["distinct"] = c.distinct;

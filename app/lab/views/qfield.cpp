@@ -61,7 +61,7 @@ void sampleCell(const Session& session, const QFieldConfig& config,
   for (int h = 0; h < headings; ++h) {
     double theta = config.bestHeading ? 2.0 * engine::kPi * h / headings
                                       : engine::degToRad(config.headingDeg);
-    session.observeAt(engine::Pose{p.x(), p.y(), theta}, percept, obs);
+    session.perception().observeAt(engine::Pose{p.x(), p.y(), theta}, percept, obs);
     if (h == 0) {
       chosen = obs;
       c.heading = engine::wrapAngle(theta);

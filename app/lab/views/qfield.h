@@ -1,5 +1,5 @@
 // The learned abstract Q-values projected back onto the continuous map: poses on a grid (for a
-// fixed heading or the best of several), each mapped to its observation by Session::observeAt,
+// fixed heading or the best of several), each mapped to its observation by Perception::observeAt,
 // with max Q, the greedy action, whether the observation was ever visited, and the APSST
 // decision certainty of its structure (book 5.4, 5.6). Sampling is the expensive part of the
 // Q and decision views, so it is done once and cached (QFieldCache).

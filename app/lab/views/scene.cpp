@@ -29,22 +29,22 @@ double castMapRay(const engine::Map& map, const Vec2& origin, double angle, doub
   return best;
 }
 
-void captureScene(const Session& session, const engine::Pose& pose, Scene& scene) {
-  const engine::SensorConfig& sensing = session.sensing();
+void captureScene(const Perception& perception, const engine::Pose& pose, Scene& scene) {
+  const engine::SensorConfig& sensing = perception.sensing();
   scene.pose = pose;
-  scene.radius = session.map().robot.radius;
+  scene.radius = perception.map().robot.radius;
   scene.laser = sensing.source == engine::SensorSource::kLaser;
   scene.range = sensing.range;
-  scene.rlprCounts = session.config().observer.rlpr.counts;
-  session.observeAt(pose, scene.percept, scene.observation);
+  scene.rlprCounts = perception.config().observer.rlpr.counts;
+  perception.observeAt(pose, scene.percept, scene.observation);
 
   rl::Percept rp;
   toRlPercept(scene.percept, pose, rp);
-  session.observer().geometry(rp, scene.geometry);
+  perception.observer().geometry(rp, scene.geometry);
   // Observers without a structure space (task space, metric) still get the RLPR picture: it
   // shows the structure the robot is in, as `rlpr-lab observe` prints it.
   if (scene.geometry.regions.empty()) {
-    rl::RlprObserver rlpr(session.config().observer.rlpr);
+    rl::RlprObserver rlpr(perception.config().observer.rlpr);
     rl::ObserverGeometry g;
     rlpr.geometry(rp, g);
     scene.geometry.regions = std::move(g.regions);
@@ -58,7 +58,7 @@ void captureScene(const Session& session, const engine::Pose& pose, Scene& scene
     r.angle = engine::colorRayAngle(sensing, static_cast<int>(i));
     r.color = scene.percept.colors[i];
     int wall = -1;
-    double dist = castMapRay(session.map(), origin, pose.theta + r.angle, sensing.range, wall);
+    double dist = castMapRay(perception.map(), origin, pose.theta + r.angle, sensing.range, wall);
     r.hit = wall >= 0;
     r.end = origin + dist * Vec2(std::cos(pose.theta + r.angle), std::sin(pose.theta + r.angle));
     scene.rays.push_back(r);

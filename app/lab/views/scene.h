@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "app/lab/session.h"
+#include "app/lab/perception.h"
 #include "engine/geom/geometry.h"
 #include "engine/map/map.h"
 #include "engine/sim/percept.h"
@@ -27,7 +27,7 @@ struct Scene {
   engine::Pose pose;
   double radius = 0.2;               ///< robot radius, metres
   engine::Percept percept;           ///< robot frame
-  rl::Observation observation;       ///< ψ of the session's observer
+  rl::Observation observation;       ///< ψ of the perception's observer
   rl::ObserverGeometry geometry;     ///< regions always filled (RLPR of the config if needed)
   std::vector<SceneRay> rays;        ///< the colour views
   bool laser = false;                ///< segments come from the laser (laser mode)
@@ -40,7 +40,7 @@ struct Scene {
 double castMapRay(const engine::Map& map, const engine::Vec2& origin, double angle, double range,
                   int& wall);
 
-/// Senses and observes at `pose` through the session (Session::observeAt) into scene.
-void captureScene(const Session& session, const engine::Pose& pose, Scene& scene);
+/// Senses and observes at `pose` (Perception::observeAt) into scene.
+void captureScene(const Perception& perception, const engine::Pose& pose, Scene& scene);
 
 }  // namespace lab::views

@@ -66,7 +66,7 @@ TEST(ViewGolden, Map) {
 TEST(ViewGolden, RobotWithFadingTrails) {
   auto session = test::makeSession();
   Scene scene;
-  captureScene(*session, kPose, scene);
+  captureScene(session->perception(), kPose, scene);
   Trail trail;
   // Three earlier episodes and the current one, as lines of poses.
   for (int e = 0; e < 4; ++e) {
@@ -84,7 +84,7 @@ TEST(ViewGolden, RobotWithFadingTrails) {
 TEST(ViewGolden, PerceptionGroundTruth) {
   auto session = test::makeSession();
   Scene scene;
-  captureScene(*session, kPose, scene);
+  captureScene(session->perception(), kPose, scene);
   ASSERT_EQ(scene.rays.size(), 7u);
   FrameContent c;
   c.map = &session->map();
@@ -99,7 +99,7 @@ TEST(ViewGolden, PerceptionLaser) {
   config.sensors.source = engine::SensorSource::kLaser;
   auto session = test::makeSession(config);
   Scene scene;
-  captureScene(*session, kPose, scene);
+  captureScene(session->perception(), kPose, scene);
   ASSERT_TRUE(scene.laser);
   ASSERT_FALSE(scene.percept.laserPoints.empty());
   FrameContent c;
@@ -113,7 +113,7 @@ TEST(ViewGolden, PerceptionLaser) {
 TEST(ViewGolden, RlprOverlayZoomedInWithLabels) {
   auto session = test::makeSession();
   Scene scene;
-  captureScene(*session, kPose, scene);
+  captureScene(session->perception(), kPose, scene);
   ASSERT_EQ(scene.geometry.regions.size(), 13u);
   FrameContent c;
   c.map = &session->map();
@@ -163,7 +163,7 @@ TEST(ViewGolden, AllViewsTogether) {
   QField field;
   sampleQField(*session, QFieldConfig{}, field);
   Scene scene;
-  captureScene(*session, kPose, scene);
+  captureScene(session->perception(), kPose, scene);
   Trail trail;
   trail.beginEpisode(Vec2(1.0, 1.0));
   trail.add(Vec2(1.8, 1.4));

@@ -61,7 +61,7 @@ TEST(QField, OneVisitedObservationMakesItsCellKnown) {
   engine::Pose pose{2.125, 1.125, engine::degToRad(90.0)};
   engine::Percept percept;
   rl::Observation obs;
-  session->observeAt(pose, percept, obs);
+  session->perception().observeAt(pose, percept, obs);
   const double q[3] = {1.0, 4.0, -2.0};
   ASSERT_TRUE(session->agent().setQValues(obs, q, 3));
   QField field;
@@ -81,7 +81,7 @@ TEST(QField, OneVisitedObservationMakesItsCellKnown) {
       ++known;
       Vec2 p = field.center(i, j);
       rl::Observation o;
-      session->observeAt(engine::Pose{p.x(), p.y(), pose.theta}, percept, o);
+      session->perception().observeAt(engine::Pose{p.x(), p.y(), pose.theta}, percept, o);
       EXPECT_EQ(o, obs) << i << "," << j;
     }
   EXPECT_EQ(known, field.known);
@@ -108,7 +108,7 @@ TEST(QField, GreedyActionAndMaxQMatchTheAgentAtTheBestHeading) {
       const QCell& c = field.at(i, j);
       if (c.kind != CellKind::kKnown) continue;
       Vec2 p = field.center(i, j);
-      session->observeAt(engine::Pose{p.x(), p.y(), c.heading}, percept, obs);
+      session->perception().observeAt(engine::Pose{p.x(), p.y(), c.heading}, percept, obs);
       ASSERT_TRUE(agent.known(obs));
       agent.qValues(obs, q.data());
       EXPECT_DOUBLE_EQ(c.maxQ, std::max({q[0], q[1], q[2]}));
@@ -119,7 +119,7 @@ TEST(QField, GreedyActionAndMaxQMatchTheAgentAtTheBestHeading) {
       // No other known heading has a higher max Q.
       for (int h = 0; h < 12; ++h) {
         rl::Observation o;
-        session->observeAt(engine::Pose{p.x(), p.y(), 2.0 * engine::kPi * h / 12}, percept, o);
+        session->perception().observeAt(engine::Pose{p.x(), p.y(), 2.0 * engine::kPi * h / 12}, percept, o);
         if (!agent.known(o)) continue;
         agent.qValues(o, q.data());
         EXPECT_LE(std::max({q[0], q[1], q[2]}), c.maxQ);
@@ -149,7 +149,7 @@ TEST(QField, CellsCarryTheApsstCertaintyOfTheirStructure) {
       const QCell& c = field.at(i, j);
       if (c.kind != CellKind::kKnown && c.kind != CellKind::kUnknown) continue;
       Vec2 p = field.center(i, j);
-      session->observeAt(engine::Pose{p.x(), p.y(), 0.0}, percept, obs);
+      session->perception().observeAt(engine::Pose{p.x(), p.y(), 0.0}, percept, obs);
       const rl::StructureStats* s = apsst.lookup(obs);
       ASSERT_EQ(c.structureKnown, s != nullptr);
       if (!s) continue;

@@ -72,7 +72,7 @@ void fillAgentByHand(Session& session) {
       double dist = (goal - Vec2(x, y)).norm();
       for (int h = 0; h < 12; ++h) {
         double theta = 2.0 * engine::kPi * h / 12;
-        session.observeAt(engine::Pose{x, y, theta}, percept, obs);
+        session.perception().observeAt(engine::Pose{x, y, theta}, percept, obs);
         const double dirs[3] = {theta, theta + turn, theta - turn};
         double q[3];
         for (int a = 0; a < 3; ++a) {
