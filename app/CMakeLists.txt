@@ -72,6 +72,7 @@ set(CLI_SOURCES
   app/cli/cmd_render.cpp
   app/cli/cmd_grid.cpp
   app/cli/grid_options.cpp
+  app/cli/requests.cpp
   app/cli/cmd_experiment.cpp
 )
 list(TRANSFORM CLI_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/)

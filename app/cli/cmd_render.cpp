@@ -10,6 +10,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/common.h"
 #include "app/cli/grid_options.h"
+#include "app/cli/requests.h"
 #include "app/lab/compare_video.h"
 #include "app/lab/grid_video.h"
 #include "app/lab/open_run.h"
@@ -26,13 +27,6 @@ namespace {
 
 namespace views = lab::views;
 
-// Flags shared by the picture commands.
-struct PictureFlags {
-  std::string size = "1280x720";
-  std::string out;
-  float scale = 1.0f;
-  bool quiet = false;
-};
 
 // "WxH" in pixels; fails naming the flag.
 void parseSize(const std::string& text, int& w, int& h) {
@@ -107,24 +101,13 @@ void parseHeading(const std::string& text, views::QFieldConfig& field) {
 // ---------------------------------------------------------------------------------------------
 // render
 
-struct RenderFlags {
-  PictureFlags picture;
-  std::string map;
-  std::string run;
-  std::string pose;
-  std::string views = "map";
-  std::string heading = "best";
-  uint64_t seed = 1;
-  bool seedGiven = false;
-  GridOptions grid;
-};
 
 bool hasGridViews(const views::ViewSet& v) {
   return v.gridValues || v.gridQ || v.gridPolicy || v.gridTraces;
 }
 
 // The grid world views: a run of --algo on the map read as a grid, drawn when it has finished.
-void renderGrid(const RenderFlags& f, const views::ViewSet& set, int w, int h) {
+void renderGrid(const RenderRequest& f, const views::ViewSet& set, int w, int h) {
   if (set.robot || set.perception || set.rlpr || set.q || set.decision)
     fail("--views: the grid views combine only with map (grid world mode has no robot)");
   if (!f.run.empty())
@@ -158,7 +141,9 @@ void renderGrid(const RenderFlags& f, const views::ViewSet& set, int w, int h) {
                 views::viewSetToString(set).c_str(), content.title.c_str());
 }
 
-void runRender(const RenderFlags& f) {
+}  // namespace
+
+void runRender(const RenderRequest& f) {
   views::ViewSet set;
   std::string error;
   if (!views::parseViewSet(f.views, set, error)) fail("--views: " + error);
@@ -211,14 +196,7 @@ void runRender(const RenderFlags& f) {
 // ---------------------------------------------------------------------------------------------
 // plot
 
-struct PlotFlags {
-  PictureFlags picture;
-  std::vector<std::string> runs;
-  std::string metric = "success";
-  std::string title;
-};
-
-void runPlot(const PlotFlags& f) {
+void runPlot(const PlotRequest& f) {
   views::PlotMetric metric;
   if (!views::parsePlotMetric(f.metric, metric)) fail("--metric: unknown '" + f.metric + "'");
   int w, h;
@@ -244,30 +222,8 @@ void runPlot(const PlotFlags& f) {
 // ---------------------------------------------------------------------------------------------
 // video
 
-struct VideoFlags {
-  PictureFlags picture;
-  std::string run;
-  std::string map;
-  std::string views = "map,robot,perception,rlpr";
-  std::string heading = "best";
-  int episodes = 1;
-  int firstStart = 0;
-  int fps = 30;
-  int framesPerAction = 4;
-  double titleSeconds = 1.0;
-  int maxSteps = 0;
-  int actionsPerFrame = 1;
-  bool goalOnly = false;
-  double fit = 0.0;
-  uint64_t seed = 1;
-  bool seedGiven = false;
-  GridOptions grid;
-  std::string framePer = "update";
-  bool episodesGiven = false;
-  bool framesGiven = false;
-  std::string versus;     // a second run folder: the two learning side by side
-  double seconds = 30.0;  // ... in this many seconds of video
-};
+namespace {
+
 
 // The run folder's episodes.csv (if there is one) as the episodes its replay must repeat.
 void readEpisodes(const std::string& dir, lab::CompareSide& side) {
@@ -292,7 +248,7 @@ void readEpisodes(const std::string& dir, lab::CompareSide& side) {
 }
 
 // Two run folders learning again side by side, their success curves growing beneath.
-void runCompareVideo(const VideoFlags& f) {
+void runCompareVideo(const VideoRequest& f) {
   if (f.run.empty()) fail("video --versus: --run is required (the left run folder)");
   lab::CompareVideoConfig vc;
   parseSize(f.picture.size, vc.width, vc.height);
@@ -341,7 +297,7 @@ void runCompareVideo(const VideoFlags& f) {
 }
 
 // A grid world run learning: one picture per update or per episode (--frame-per).
-void runGridVideo(const VideoFlags& f, const views::ViewSet& set) {
+void runGridVideo(const VideoRequest& f, const views::ViewSet& set) {
   if (set.robot || set.perception || set.rlpr || set.q || set.decision)
     fail("--views: the grid views combine only with map (grid world mode has no robot)");
   if (!f.run.empty())
@@ -385,7 +341,9 @@ void runGridVideo(const VideoFlags& f, const views::ViewSet& set) {
         last.c_str(), result.seconds > 0 ? result.frames / result.seconds : 0.0);
 }
 
-void runVideo(const VideoFlags& f) {
+}  // namespace
+
+void runVideo(const VideoRequest& f) {
   lab::VideoExportConfig vc;
   std::string error;
   if (!views::parseViewSet(f.views, vc.views, error)) fail("--views: " + error);
@@ -456,7 +414,9 @@ void runVideo(const VideoFlags& f) {
   }
 }
 
-void addPictureFlags(CLI::App* cmd, PictureFlags& p, const char* outHelp) {
+namespace {
+
+void addPictureFlags(CLI::App* cmd, PictureRequest& p, const char* outHelp) {
   cmd->add_option("--out", p.out, outHelp)->required();
   cmd->add_option("--size", p.size, "WIDTHxHEIGHT in pixels (default 1280x720)");
   cmd->add_option("--scale", p.scale, "UI scale of lines and text (e.g. 1.5 for a lecture hall)")
@@ -476,7 +436,7 @@ std::string viewHelp() {
 }  // namespace
 
 void addRenderCommands(CLI::App& app) {
-  auto r = std::make_shared<RenderFlags>();
+  auto r = std::make_shared<RenderRequest>();
   CLI::App* render = app.add_subcommand("render", "draw the views of a map (and run) as PNG");
   addPictureFlags(render, r->picture, "PNG file to write");
   render->add_option("--map", r->map,
@@ -493,7 +453,7 @@ void addRenderCommands(CLI::App& app) {
   addGridOptions(render, r->grid, GridFlagSet::kWithoutSeed);
   render->callback([r] { runRender(*r); });
 
-  auto p = std::make_shared<PlotFlags>();
+  auto p = std::make_shared<PlotRequest>();
   CLI::App* plot = app.add_subcommand("plot", "draw learning curves of run folders as PNG");
   addPictureFlags(plot, p->picture, "PNG file to write");
   plot->add_option("--run", p->runs,
@@ -504,7 +464,7 @@ void addRenderCommands(CLI::App& app) {
   plot->add_option("--title", p->title, "plot title (default: the metric)");
   plot->callback([p] { runPlot(*p); });
 
-  auto v = std::make_shared<VideoFlags>();
+  auto v = std::make_shared<VideoRequest>();
   CLI::App* video = app.add_subcommand(
       "video", "record greedy episodes of a run, or a grid world learning, as H.264 MP4");
   addPictureFlags(video, v->picture, "MP4 file to write");

@@ -12,6 +12,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/common.h"
 #include "app/cli/progress.h"
+#include "app/cli/requests.h"
 #include "app/lab/ablations.h"
 #include "app/lab/checkpoint.h"
 #include "app/lab/eval_json.h"
@@ -26,61 +27,6 @@ namespace fs = std::filesystem;
 namespace cli {
 namespace {
 
-// Flags shared by commands that build a TrainConfig.
-struct ConfigFlags {
-  std::string configFile;
-  std::string map;
-  std::string repr;
-  std::string method;
-  std::vector<std::string> sets;
-  std::vector<std::string> ablations;
-  long long seed = -1;
-  int episodes = -1;
-  bool helpConfig = false;
-
-  void add(CLI::App* cmd) {
-    cmd->add_option("--config", configFile, "JSON file with any configuration fields");
-    cmd->add_option("--map", map, "map file (default maps/office.json)");
-    cmd->add_option("--repr", repr, "representation: le-rlpr, rlpr, task-space, point-landmarks, metric");
-    cmd->add_option("--method", method,
-                    "auto, tstc, plain; on metric tiles, acmac or grid (train: also sitsa)");
-    cmd->add_option("--ablation", ablations, lab::ablationHelp());
-    cmd->add_option("--seed", seed, "seed of the run");
-    cmd->add_option("--episodes", episodes, "training episodes");
-    cmd->add_option("--set", sets, "PATH=VALUE: set any configuration field (repeatable)");
-    cmd->add_flag("--help-config", helpConfig, "list every configuration field and exit");
-  }
-
-  // defaults < --config file < --ablation < flags < --set
-  lab::TrainConfig build() const {
-    lab::TrainConfig c;
-    std::string error;
-    if (!configFile.empty()) {
-      std::ifstream in(configFile);
-      if (!in) fail(configFile + ": cannot open");
-      std::stringstream ss;
-      ss << in.rdbuf();
-      if (!lab::configFromJson(ss.str(), configFile, c, error)) fail(error);
-    }
-    for (const auto& a : ablations)
-      if (!lab::applyAblation(c, a, error)) fail("--ablation: " + error);
-    if (!map.empty()) c.map = map;
-    if (!repr.empty()) c.repr = repr;
-    if (!method.empty()) c.method = method;
-    if (seed >= 0) c.seed = static_cast<uint64_t>(seed);
-    if (episodes >= 0) c.episodes = episodes;
-    for (const auto& s : sets)
-      if (!lab::setConfigField(c, s, error)) fail(error);
-    // Re-validate the values given by flags through the same checks as the file.
-    if (!lab::configFromJson(lab::configToJson(c), "command line", c, error)) fail(error);
-    if (helpConfig) {
-      std::printf("%s", lab::describeConfig(c).c_str());
-      throw CLI::Success();
-    }
-    return c;
-  }
-};
-
 engine::Map loadMapOrFail(const std::string& path) {
   engine::Map m;
   std::string error;
@@ -92,18 +38,10 @@ std::string defaultOut(const lab::TrainConfig& c) {
   return "runs/" + c.repr + "-" + std::to_string(c.seed);
 }
 
-// Checkpoints of single runs and their resumption (docs/training.md, "Interrupted runs"). A run
-// without --checkpoint-* flags writes no checkpoint.
-struct CheckpointFlags {
-  std::string resume;     // run folder to continue
-  int every = -1;         // episodes between checkpoints (0: by time only; -1: flag not given)
-  double minutes = -1.0;  // minutes between checkpoints (0: by episodes only; -1: not given)
-  bool given() const { return every >= 0 || minutes >= 0.0; }
-  // The options for run folder `dir` (a flag not given counts as 0).
-  lab::CheckpointOptions options(const std::string& dir) const {
-    return {dir, std::max(every, 0), 60.0 * std::max(minutes, 0.0)};
-  }
-};
+// The checkpoint options of `request` for run folder `dir` (a flag not given counts as 0).
+lab::CheckpointOptions checkpointOptions(const CheckpointRequest& request, const std::string& dir) {
+  return {dir, std::max(request.every, 0), 60.0 * std::max(request.minutes, 0.0)};
+}
 
 // The training loop of one run with its progress line; checkpoints when `ck` asks for them.
 lab::TrainResult trainWithProgress(lab::Session& session, lab::TrainResult from, bool bar,
@@ -136,7 +74,7 @@ lab::TrainResult trainWithProgress(lab::Session& session, lab::TrainResult from,
 
 // train --resume DIR: continues a killed run from its checkpoint (or from the start if it was
 // killed before the first one) and completes the run folder.
-void runResume(const ConfigFlags& flags, const CheckpointFlags& ck, bool quiet) {
+void runResume(const ConfigRequest& flags, const CheckpointRequest& ck, bool quiet) {
   const std::string& dir = ck.resume;
   if (!flags.configFile.empty() || !flags.map.empty() || !flags.repr.empty() ||
       !flags.method.empty() || !flags.sets.empty() || flags.seed >= 0 || flags.episodes >= 0)
@@ -148,7 +86,7 @@ void runResume(const ConfigFlags& flags, const CheckpointFlags& ck, bool quiet) 
   if (!session) fail(error);
   const lab::TrainConfig& c = session->config();
   // Checkpoints continue as the run started them unless flags say otherwise.
-  lab::CheckpointOptions options = ck.options(dir);
+  lab::CheckpointOptions options = checkpointOptions(ck, dir);
   if (!ck.given() && !lab::readCheckpointOptions(dir, options, error)) fail(error);
   if (!quiet)
     std::printf("resuming %s at episode %zu of %d\n", dir.c_str(), from.episodes.size(),
@@ -161,9 +99,15 @@ void runResume(const ConfigFlags& flags, const CheckpointFlags& ck, bool quiet) 
   if (!quiet) std::printf("%s\n", lab::summaryLine(result, session->config()).c_str());
 }
 
-void runTrain(const ConfigFlags& flags, std::string out, int runs, int threads, bool quiet,
-              bool force, const std::string& init, const std::string& from,
-              const CheckpointFlags& ck) {
+}  // namespace
+
+void runTrain(const TrainRequest& request) {
+  const ConfigRequest& flags = request.config;
+  const CheckpointRequest& ck = request.checkpoint;
+  std::string out = request.out;
+  const int runs = request.runs, threads = request.threads;
+  const bool quiet = request.quiet, force = request.force;
+  const std::string &init = request.init, &from = request.from;
   if (!ck.resume.empty()) {
     if (!out.empty() || runs > 1 || !init.empty() || !from.empty() || force)
       fail("--resume DIR goes without --out, --runs, --init, --from and --force");
@@ -181,7 +125,7 @@ void runTrain(const ConfigFlags& flags, std::string out, int runs, int threads, 
   if (ck.given() && (runs > 1 || reusing))
     fail("--checkpoint-every and --checkpoint-minutes work with a single run that reuses none "
          "(no --runs, no --from)");
-  ConfigFlags own = flags;
+  ConfigRequest own = flags;
   if (reuse.sitsa) own.method.clear();  // SITSA learns with the configured method on Theta(O)
   lab::TrainConfig c = own.build();
   reuse.sitsaConfig = c.sitsa;
@@ -223,7 +167,7 @@ void runTrain(const ConfigFlags& flags, std::string out, int runs, int threads, 
   if (reusing && !lab::applyReuse(*session, reuse, reused, error)) fail(error);
   // A checkpointed run writes config.json, map.json and its checkpoint options first, so that
   // --resume finds them.
-  const lab::CheckpointOptions ckOptions = ck.options(out);
+  const lab::CheckpointOptions ckOptions = checkpointOptions(ck, out);
   if (force || ckOptions.enabled()) lab::removeCheckpoint(out);  // never resume a replaced run
   if (ckOptions.enabled() && (!lab::writeRunStart(out, *session, error) ||
                               !lab::writeCheckpointOptions(ckOptions, error)))
@@ -244,6 +188,8 @@ void runTrain(const ConfigFlags& flags, std::string out, int runs, int threads, 
                 out.c_str());
   }
 }
+
+namespace {
 
 // Shares of a trace's decision counts as JSON (each field over the decisions).
 nlohmann::ordered_json traceJson(const lab::TraceCounts& c) {
@@ -272,8 +218,13 @@ void printTrace(const char* what, const lab::TraceCounts& c) {
               pct(c.revisits));
 }
 
-void runEval(const std::string& runDir, const std::string& mapPath, int starts, long long seed,
-             bool json, bool quiet, const std::string& tracePath) {
+}  // namespace
+
+void runEval(const EvalRequest& request) {
+  const std::string &runDir = request.run, &mapPath = request.map, &tracePath = request.trace;
+  const int starts = request.starts;
+  const long long seed = request.seed;
+  const bool json = request.json, quiet = request.quiet;
   lab::RunOverrides overrides;
   overrides.map = mapPath;
   if (starts > 0) overrides.evalStarts = starts;
@@ -329,59 +280,44 @@ void runEval(const std::string& runDir, const std::string& mapPath, int starts, 
   }
 }
 
-}  // namespace
 
 void addTrainCommands(CLI::App& app) {
-  auto flags = std::make_shared<ConfigFlags>();
-  auto out = std::make_shared<std::string>();
-  auto runs = std::make_shared<int>(1);
-  auto threads = std::make_shared<int>(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
-  auto quiet = std::make_shared<bool>(false);
-  auto force = std::make_shared<bool>(false);
+  auto r = std::make_shared<TrainRequest>();
   CLI::App* train = app.add_subcommand("train", "train an agent and write a run folder");
-  flags->add(train);
-  train->add_option("--out", *out, "run folder (default runs/<repr>-<seed>)");
-  train->add_option("--runs", *runs, "train K seeds (seed, seed+1, ...) and report mean and spread")
+  r->config.add(train);
+  train->add_option("--out", r->out, "run folder (default runs/<repr>-<seed>)");
+  train->add_option("--runs", r->runs, "train K seeds (seed, seed+1, ...) and report mean and spread")
       ->check(CLI::Range(1, 1000));
-  train->add_option("--threads", *threads, "parallel runs (default: cores)")->check(CLI::Range(1, 256));
-  train->add_flag("--quiet", *quiet, "print nothing but errors");
-  train->add_flag("--force", *force, "replace an existing run folder");
-  auto init = std::make_shared<std::string>();
-  auto from = std::make_shared<std::string>();
-  train->add_option("--init", *init, "apsst: seed the agent from --from's structure policy")
+  train->add_option("--threads", r->threads, "parallel runs (default: cores)")->check(CLI::Range(1, 256));
+  train->add_flag("--quiet", r->quiet, "print nothing but errors");
+  train->add_flag("--force", r->force, "replace an existing run folder");
+  train->add_option("--init", r->init, "apsst: seed the agent from --from's structure policy")
       ->check(CLI::IsMember({"apsst"}));
-  train->add_option("--from", *from, "earlier run for --init apsst or --method sitsa");
-  auto ck = std::make_shared<CheckpointFlags>();
-  train->add_option("--resume", ck->resume,
+  train->add_option("--from", r->from, "earlier run for --init apsst or --method sitsa");
+  CheckpointRequest& ck = r->checkpoint;
+  train->add_option("--resume", ck.resume,
                     "continue a killed run in this folder from its checkpoint");
-  train->add_option("--checkpoint-every", ck->every,
+  train->add_option("--checkpoint-every", ck.every,
                     "write a checkpoint every N episodes (single runs; 0: by time only)")
       ->check(CLI::Range(0, 1000000000));
-  train->add_option("--checkpoint-minutes", ck->minutes,
+  train->add_option("--checkpoint-minutes", ck.minutes,
                     "write a checkpoint every M minutes (single runs; 0: by episodes only)")
       ->check(CLI::Range(0.0, 1e6));
-  train->callback(
-      [=] { runTrain(*flags, *out, *runs, *threads, *quiet, *force, *init, *from, *ck); });
+  train->callback([r] { runTrain(*r); });
 
-  auto run = std::make_shared<std::string>();
-  auto map = std::make_shared<std::string>();
-  auto starts = std::make_shared<int>(0);
-  auto seed = std::make_shared<long long>(-1);
-  auto json = std::make_shared<bool>(false);
-  auto equiet = std::make_shared<bool>(false);
-  auto trace = std::make_shared<std::string>();
+  auto e = std::make_shared<EvalRequest>();
   CLI::App* eval = app.add_subcommand("eval", "evaluate a learned table greedily (also on another map)");
-  eval->add_option("--run", *run, "run folder")->required();
-  eval->add_option("--map", *map, "evaluate on this map instead (transfer without learning)");
-  eval->add_option("--starts", *starts, "number of test starts (default: the run's)")
+  eval->add_option("--run", e->run, "run folder")->required();
+  eval->add_option("--map", e->map, "evaluate on this map instead (transfer without learning)");
+  eval->add_option("--starts", e->starts, "number of test starts (default: the run's)")
       ->check(CLI::Range(1, 1000000));
-  eval->add_option("--seed", *seed, "seed of the test starts (default: the run's)");
-  eval->add_flag("--json", *json, "print JSON");
-  eval->add_flag("--quiet", *equiet, "print nothing but errors");
-  eval->add_option("--trace", *trace,
+  eval->add_option("--seed", e->seed, "seed of the test starts (default: the run's)");
+  eval->add_flag("--json", e->json, "print JSON");
+  eval->add_flag("--quiet", e->quiet, "print nothing but errors");
+  eval->add_option("--trace", e->trace,
                    "write one CSV row per greedy decision (pose, action, Q, task and structure "
                    "part, visits) and print where the decisions go");
-  eval->callback([=] { runEval(*run, *map, *starts, *seed, *json, *equiet, *trace); });
+  eval->callback([e] { runEval(*e); });
 }
 
 }  // namespace cli

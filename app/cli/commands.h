@@ -38,9 +38,4 @@ void addExperimentCommands(CLI::App& app);
 /// Registers `demo`, the headless main job (app/cli/cmd_demo.cpp).
 void addDemoCommand(CLI::App& app);
 
-/// The headless main job: trains le-RLPR (TSTC) on mapPath (empty: the default office) into
-/// out/, then writes learning curves, pictures and a video of greedy episodes there.
-void runDemo(const std::string& mapPath, const std::string& out = "runs/demo", int episodes = -1,
-             long long seed = 1, int videoEpisodes = 3);
-
 }  // namespace cli

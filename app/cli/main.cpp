@@ -7,6 +7,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/common.h"
+#include "app/cli/requests.h"
 #include "app/gui/gui_main.h"
 #include "app/lab/data_dir.h"
 #include "app/lab/version.h"
@@ -50,7 +51,9 @@ int main(int argc, char** argv) {
                 why.c_str());
     std::fflush(stdout);
     try {
-      cli::runDemo(mapPath);
+      cli::DemoRequest demo;
+      demo.map = mapPath;
+      cli::runDemo(demo);
     } catch (const CLI::Error& e) {
       return e.get_exit_code();
     }
