@@ -105,6 +105,7 @@ int pointsIn(const Plot& plot, const PlotAxes& ax, const Vec2& p0, const Vec2& p
         double x = static_cast<double>(i) - 0.4 + barWidth * (static_cast<double>(k) + 0.5);
         double top = i < s.hi.size() ? std::max(s.y[i], s.hi[i]) : s.y[i];
         segment(screen(x, 0.0), screen(x, top));
+        n += inside(screen(x, top)) ? 1 : 0;  // the whisker's cap
       }
       continue;
     }
@@ -118,6 +119,39 @@ int pointsIn(const Plot& plot, const PlotAxes& ax, const Vec2& p0, const Vec2& p
     }
   }
   return n;
+}
+
+// The plot's legend entries: one per series, the band's meaning after a line's label.
+std::vector<LegendEntry> legendEntries(const Plot& plot) {
+  std::vector<LegendEntry> out;
+  for (size_t k = 0; k < plot.series.size(); ++k) {
+    const Series& s = plot.series[k];
+    Swatch sw = !plot.categories.empty()          ? Swatch::kFill
+                : s.style == SeriesStyle::kPoints ? Swatch::kDisc
+                                                  : Swatch::kLine;
+    bool band = !s.lo.empty() && s.style == SeriesStyle::kLine && plot.categories.empty() &&
+                !plot.bandLegend.empty();
+    out.emplace_back(sw, seriesColor(static_cast<int>(k)),
+                     band ? s.label + " (" + plot.bandLegend + ")" : s.label);
+  }
+  return out;
+}
+
+// The legend as rows above the data area: each entry's top-left corner (x from `left`, rows
+// from `top`, wrapped at `right`) and the rows' total height.
+std::vector<Vec2> legendRows(const std::vector<LegendEntry>& entries, double left, double right,
+                             double top, float t, double& height) {
+  std::vector<Vec2> at;
+  const double rowH = 1.4 * t, gap = 1.5 * t;
+  double x = left, y = top;
+  for (const LegendEntry& e : entries) {
+    const double w = 2.5 * t + DrawList::measureText(e.label, t).x();
+    if (x > left && x + w > right) x = left, y += rowH;
+    at.emplace_back(x, y);
+    x += w + gap;
+  }
+  height = entries.empty() ? 0.0 : y + rowH - top;
+  return at;
 }
 
 }  // namespace
@@ -141,6 +175,31 @@ PlotFrame plotFrame(const Plot& plot, const Vec2& min, const Vec2& max, const Vi
   f.p0 = Vec2(min.x() + m + 1.4 * t + yTickW + 0.6 * t, min.y() + m + 1.6 * title);
   f.p1 = Vec2(max.x() - m - right, max.y() - m - 2.8 * t);
   f.valid = f.p1.x() > f.p0.x() + 10 && f.p1.y() > f.p0.y() + 10;
+  const std::vector<LegendEntry> entries = legendEntries(plot);
+  if (!f.valid || entries.empty()) return f;
+  // The legend goes into the corner of the data area that hides nothing, tried in this order;
+  // if every corner hides something, into rows above the data area, which shrinks.
+  Legend legend;
+  for (const LegendEntry& e : entries) legend.add(e);
+  const Vec2 sz = legend.size(style);
+  const double pad = 0.5 * t;
+  const Vec2 corners[4] = {Vec2(f.p1.x() - pad - sz.x(), f.p1.y() - pad - sz.y()),
+                           Vec2(f.p0.x() + pad, f.p0.y() + pad),
+                           Vec2(f.p1.x() - pad - sz.x(), f.p0.y() + pad),
+                           Vec2(f.p0.x() + pad, f.p1.y() - pad - sz.y())};
+  for (const Vec2& c : corners) {
+    if (c.x() >= f.p0.x() && c.y() >= f.p0.y() &&
+        pointsIn(plot, f.axes, f.p0, f.p1, c, c + sz) == 0) {
+      f.legendAt = c;
+      return f;
+    }
+  }
+  double height = 0.0;
+  legendRows(entries, f.p0.x(), f.p1.x(), f.p0.y(), t, height);
+  f.legendAbove = true;
+  f.legendAt = f.p0;
+  f.p0.y() += height + pad;
+  f.valid = f.p1.y() > f.p0.y() + 10;
   return f;
 }
 
@@ -300,30 +359,23 @@ void drawPlot(const Plot& plot, const Vec2& min, const Vec2& max, const ViewStyl
   list.popClip();
   list.rectOutline(p0, p1, style.ink, thin);
 
-  // The legend goes into the corner of the plot area that hides the fewest points.
-  Legend legend;
-  for (size_t k = 0; k < plot.series.size(); ++k) {
-    const Series& s = plot.series[k];
-    Swatch sw = !plot.categories.empty()          ? Swatch::kFill
-                : s.style == SeriesStyle::kPoints ? Swatch::kDisc
-                                                  : Swatch::kLine;
-    bool band = !s.lo.empty() && s.style == SeriesStyle::kLine && plot.categories.empty() &&
-                !plot.bandLegend.empty();
-    legend.add(sw, seriesColor(static_cast<int>(k)),
-               band ? s.label + " (" + plot.bandLegend + ")" : s.label);
+  // The legend where plotFrame put it: a panel in a corner, or rows above the data area.
+  const std::vector<LegendEntry> entries = legendEntries(plot);
+  if (entries.empty()) return;
+  if (!f.legendAbove) {
+    Legend legend;
+    for (const LegendEntry& e : entries) legend.add(e);
+    legend.draw(list, f.legendAt, style);
+    return;
   }
-  if (legend.empty()) return;
-  Vec2 sz = legend.size(style);
-  double pad = 0.5 * t;
-  Vec2 corners[4] = {Vec2(p1.x() - pad - sz.x(), p1.y() - pad - sz.y()),
-                     Vec2(p0.x() + pad, p0.y() + pad), Vec2(p1.x() - pad - sz.x(), p0.y() + pad),
-                     Vec2(p0.x() + pad, p1.y() - pad - sz.y())};
-  int best = 0, bestCount = std::numeric_limits<int>::max();
-  for (int c = 0; c < 4; ++c) {
-    int n = pointsIn(plot, ax, p0, p1, corners[c], corners[c] + sz);
-    if (n < bestCount) best = c, bestCount = n;
+  double height = 0.0;
+  const std::vector<Vec2> at = legendRows(entries, p0.x(), p1.x(), f.legendAt.y(), t, height);
+  for (size_t k = 0; k < entries.size(); ++k) {
+    const Vec2 mid(at[k].x(), at[k].y() + 0.7 * t);
+    drawSwatch(list, entries[k], Vec2(mid.x(), mid.y() - 0.5 * t),
+               Vec2(mid.x() + 2.0 * t, mid.y() + 0.5 * t), style);
+    list.text(Vec2(mid.x() + 2.5 * t, mid.y()), entries[k].label, style.ink, t, Align::kLeft);
   }
-  legend.draw(list, corners[best], style);
 }
 
 }  // namespace lab::views

@@ -28,6 +28,10 @@ struct PlotFrame {
   PlotAxes axes;
   Vec2 p0, p1;         ///< top-left and bottom-right corners of the data area, pixels
   bool valid = false;  ///< false if the rectangle is too small to draw into
+  /// True if the legend is laid out in rows above the data area: in any corner of it, the
+  /// legend would hide part of a line, band, bar or interval.
+  bool legendAbove = false;
+  Vec2 legendAt;       ///< top-left corner of the legend, pixels
   /// Screen x (pixels) of data x.
   double sx(double x) const {
     return p0.x() + (x - axes.xMin) / (axes.xMax - axes.xMin) * (p1.x() - p0.x());
@@ -46,7 +50,8 @@ PlotFrame plotFrame(const Plot& plot, const Vec2& min, const Vec2& max, const Vi
 double barCenter(const Plot& plot, const PlotFrame& frame, size_t i, size_t k);
 
 /// Draws the plot into the screen rectangle [min, max] (pixels): lines over their bands,
-/// points with interval bars, or bars with whiskers; a legend in the emptiest corner.
+/// points with interval bars, or bars with whiskers; the legend in a corner of the data area
+/// where it hides nothing, else in rows above it (PlotFrame::legendAbove).
 void drawPlot(const Plot& plot, const Vec2& min, const Vec2& max, const ViewStyle& style,
               engine::DrawList& list);
 

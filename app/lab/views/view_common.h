@@ -115,6 +115,10 @@ struct ColorBar {
   bool clippedHigh = false;  ///< values above hi exist (shown with hi's colour): "≥ hi"
 };
 
+/// Draws `entry`'s swatch into the screen box [min, max] (pixels).
+void drawSwatch(engine::DrawList& list, const LegendEntry& entry, const Vec2& min, const Vec2& max,
+                const ViewStyle& style);
+
 /// The legend panel: titled sections of swatch rows and optional colour bars, stacked.
 class Legend {
  public:

@@ -140,5 +140,31 @@ TEST(PlotRender, BarsRiseFromZeroToTheirValue) {
   EXPECT_EQ(img.at(barCenter(plot, f, 1, 0), f.sy(0.95)), kWhite);
 }
 
+// A legend never hides data: with curves through every corner it goes into rows above the
+// data area, whose pixels then show no series colour; with a free corner it stays there.
+TEST(PlotRender, LegendGoesAboveWhenEveryCornerHidesData) {
+  Plot plot;
+  plot.unitRange = true;
+  plot.series.push_back(Series{"rising, a long label", {0, 10}, {0.0, 1.0}, {}, {}, 3});
+  plot.series.push_back(Series{"falling, another long label", {0, 10}, {1.0, 0.0}, {}, {}, 3});
+  Image crossed = render(plot);
+  ASSERT_TRUE(crossed.frame.valid);
+  EXPECT_TRUE(crossed.frame.legendAbove);
+  EXPECT_LT(crossed.frame.legendAt.y(), crossed.frame.p0.y());
+  // Both lines are drawn whole: at the corners of the data area, the series' colours.
+  EXPECT_TRUE(near(crossed.at(crossed.frame.sx(0.3), crossed.frame.sy(0.03)), seriesColor(0),
+                   1.0f, 40));
+  EXPECT_TRUE(near(crossed.at(crossed.frame.sx(0.3), crossed.frame.sy(0.97)), seriesColor(1),
+                   1.0f, 40));
+
+  Plot low;
+  low.unitRange = true;
+  low.series.push_back(Series{"low", {0, 10}, {0.1, 0.1}, {}, {}, 3});
+  Image free = render(low);
+  ASSERT_TRUE(free.frame.valid);
+  EXPECT_FALSE(free.frame.legendAbove);
+  EXPECT_GE(free.frame.legendAt.y(), free.frame.p0.y());
+}
+
 }  // namespace
 }  // namespace lab::views
