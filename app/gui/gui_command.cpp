@@ -48,6 +48,11 @@ void addGuiCommand(CLI::App& app) {
   cmd->add_option("--repr", o->repr, "Representation of the live view");
   cmd->add_option("--method", o->method, "Learner of the live view: auto, tstc, plain, tiles");
   cmd->add_option("--seed", o->seed, "Seed of the live training run");
+  cmd->add_option("--compare-nice", o->compareNice,
+                  "Niceness of the two live trainers side by side (0-19): the window's frames "
+                  "come first")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 19));
   auto noVsync = std::make_shared<bool>(false);
   cmd->add_flag("--no-vsync", *noVsync, "Do not wait for vertical sync");
   cmd->callback([o, size, noVsync, maxFps] {

@@ -89,6 +89,7 @@ EditorConfig editorConfig(const GuiOptions& o) {
   ec.training.repr = o.repr;
   ec.training.method = o.method;
   ec.training.seed = o.seed;
+  ec.live.compareNice = o.compareNice;
   ec.train = o.train || o.benchmarkSeconds > 0.0;
   ec.panel = o.panel;
   ec.lecture = o.lecture;

@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <string>
 
+#include "app/gui/live_trainer.h"
+
 namespace gui {
 
 /// What `rlpr-lab gui` was asked to do.
@@ -30,6 +32,9 @@ struct GuiOptions {
   std::string repr = "le-rlpr";   ///< live view representation
   std::string method = "auto";
   uint64_t seed = 1;
+  /// Niceness of the live trainers while two runs train side by side (Linux, 0 … 19): the
+  /// window's frames come first, training takes the CPU they leave.
+  int compareNice = LiveConfig{}.compareNice;
 };
 
 /// True if a display is there: DISPLAY or WAYLAND_DISPLAY is set and GLFW initialises.

@@ -1,5 +1,6 @@
 #include "app/gui/live_trainer.h"
 
+#include <cerrno>
 #include <chrono>
 #include <random>
 #include <utility>
@@ -152,6 +153,18 @@ void LiveTrainer::setNice(int nice) {
   // Linux applies niceness per thread id: only the worker's changes.
   if (tid_ != 0)
     setpriority(PRIO_PROCESS, static_cast<id_t>(tid_.load()), getpriority(PRIO_PROCESS, 0) + nice);
+#endif
+}
+
+std::optional<int> LiveTrainer::workerNice() const {
+#ifdef __linux__
+  if (tid_ == 0) return std::nullopt;
+  errno = 0;
+  const int n = getpriority(PRIO_PROCESS, static_cast<id_t>(tid_.load()));
+  if (errno != 0) return std::nullopt;
+  return n;
+#else
+  return std::nullopt;
 #endif
 }
 

@@ -122,6 +122,8 @@ class LiveTrainer {
   /// Lowers the worker thread's priority by `nice` (0 = the process's own; Linux only): the
   /// window then gets the CPU its frames need first and training takes all the rest.
   void setNice(int nice);
+  /// The worker thread's niceness as the kernel has it (Linux); nullopt before it runs.
+  std::optional<int> workerNice() const;
   /// Whether the Q field is sampled (only while a Q or decision view is shown).
   void wantField(bool on);
   /// Records a video of greedy episodes to `path` on the worker (training waits meanwhile).

@@ -3,6 +3,7 @@
 #include "app/gui/live_trainer.h"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
 #include <chrono>
 #include <thread>
@@ -31,6 +32,20 @@ bool waitSnap(LiveTrainer& t, LiveSnapshot& s, F cond, double seconds) {
       return false;
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
+}
+
+// setNice lowers the worker thread's priority only (Linux): before it runs and after.
+TEST(LiveTrainer, NiceLowersTheWorkerOnly) {
+  const int base = getpriority(PRIO_PROCESS, 0);
+  LiveTrainer t(smallRoom(), lab::TrainConfig{});
+  t.setNice(7);
+  LiveSnapshot s;
+  ASSERT_TRUE(waitSnap(t, s, [](const LiveSnapshot& x) { return x.ready; }, 30.0)) << s.error;
+  ASSERT_TRUE(t.workerNice().has_value());
+  EXPECT_EQ(*t.workerNice(), std::min(19, base + 7));
+  EXPECT_EQ(getpriority(PRIO_PROCESS, 0), base);  // the calling thread keeps its own
+  t.setNice(9);  // further down (going back up needs privileges)
+  EXPECT_EQ(*t.workerNice(), std::min(19, base + 9));
 }
 
 TEST(LiveTrainer, SnapshotsAreConsistentWhileTrainingAtFullSpeed) {
