@@ -63,6 +63,9 @@ bool EditorApp::applyPreset(const std::string& name, std::string& error) {
   if (p->focus) panes_[0].focusOn(p->focusCenter, p->focusWidth);
   presetTitle_ = p->title;
   notify("preset: " + p->title);
+  if (p->fromRun && config_.live.fromRun.empty())
+    notify("preset: " + p->title + ": le-RLPR learns from nothing here; start the window with "
+           "--from RUN, a run folder learned on maps/office.json (rlpr-lab train --out RUN)");
   return true;
 }
 

@@ -48,6 +48,9 @@ void addGuiCommand(CLI::App& app) {
   cmd->add_option("--repr", o->repr, "Representation of the live view");
   cmd->add_option("--method", o->method, "Learner of the live view: auto, tstc, plain, tiles");
   cmd->add_option("--seed", o->seed, "Seed of the live training run");
+  cmd->add_option("--from", o->fromRun,
+                  "Run folder the live run starts from: its configuration and learned table, on "
+                  "the map shown (the transfer preset)");
   cmd->add_option("--compare-nice", o->compareNice,
                   "Niceness of the two live trainers side by side (0-19): the window's frames "
                   "come first")

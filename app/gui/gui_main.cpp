@@ -90,6 +90,7 @@ EditorConfig editorConfig(const GuiOptions& o) {
   ec.training.method = o.method;
   ec.training.seed = o.seed;
   ec.live.compareNice = o.compareNice;
+  ec.live.fromRun = o.fromRun;
   ec.train = o.train || o.benchmarkSeconds > 0.0;
   ec.panel = o.panel;
   ec.lecture = o.lecture;

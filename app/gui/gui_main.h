@@ -35,6 +35,8 @@ struct GuiOptions {
   /// Niceness of the live trainers while two runs train side by side (Linux, 0 … 19): the
   /// window's frames come first, training takes the CPU they leave.
   int compareNice = LiveConfig{}.compareNice;
+  /// A run folder the primary live run starts from (its configuration and learned table).
+  std::string fromRun;
 };
 
 /// True if a display is there: DISPLAY or WAYLAND_DISPLAY is set and GLFW initialises.

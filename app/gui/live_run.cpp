@@ -68,7 +68,9 @@ void LiveRuns::setCompare(bool on, const Document& doc) {
     return;
   }
   if (!runs_[0].active() || runs_[1].active()) return;
-  runs_[1].start(doc.map(), config(1, doc), live_, speed_);
+  LiveConfig compared = live_;
+  compared.fromRun.clear();  // the compared run learns from nothing
+  runs_[1].start(doc.map(), config(1, doc), compared, speed_);
   // Two busy workers and the window share the machine: the window's frames come first.
   forEach([this](LiveTrainer& t) { t.setNice(live_.compareNice); });
   if (!slow_ && running()) runs_[1].trainer()->setRunning(true);

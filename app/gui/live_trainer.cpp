@@ -11,6 +11,7 @@
 #include <unistd.h>
 #endif
 
+#include "app/lab/training.h"
 #include "engine/sim/world.h"
 
 namespace gui {
@@ -335,10 +336,30 @@ void LiveTrainer::sampleField(Work& w) {
   w.fieldTime = Clock::now();
 }
 
+void LiveTrainer::startFromRun(Work& w) {
+  // The run's configuration and learned table on the map being edited; this run's seed.
+  lab::LoadedRun run;
+  if (!lab::loadRunFolder(live_.fromRun, run, w.error)) {
+    w.error = "--from " + live_.fromRun + ": " + w.error;
+    return;
+  }
+  const uint64_t seed = w.config.seed;
+  const std::string map = w.config.map;
+  w.config = run.config;
+  w.config.seed = seed;
+  w.config.map = map;
+  w.session = lab::Session::create(w.map, w.config, w.error);
+  if (w.session) w.session->setAgent(std::move(run.agent));
+}
+
 void LiveTrainer::rebuild(Work& w) {
   w.session.reset();
   w.error.clear();
-  w.session = lab::Session::create(w.map, w.config, w.error);
+  if (live_.fromRun.empty()) {
+    w.session = lab::Session::create(w.map, w.config, w.error);
+  } else {
+    startFromRun(w);
+  }
   w.handWorld = std::make_unique<engine::World>(w.map, w.config.motion);
   w.handRng.seed(w.config.seed ^ 0x4a9d);
   ++w.generation;

@@ -36,6 +36,9 @@ struct LiveConfig {
   /// Niceness of the workers while two runs train side by side (Linux; see setNice): two
   /// busy workers and the window on two cores would otherwise starve the window.
   int compareNice = 5;
+  /// A run folder whose configuration and learned table the primary run starts from, on the
+  /// map being edited (transfer: docs/lecture.md); "" = from nothing.
+  std::string fromRun;
   lab::views::TrailConfig trail;
   lab::views::QFieldConfig field;
 };
@@ -148,6 +151,7 @@ class LiveTrainer {
   Commands takeCommands(Work& w);
   void execute(Work& w, Commands& c);
   void rebuild(Work& w);
+  void startFromRun(Work& w);
   void trainSome(Work& w, long budget, bool explain);
   static void explainNext(Work& w);
   void probeAction(Work& w, int action);

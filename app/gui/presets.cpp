@@ -96,6 +96,22 @@ const std::vector<Preset>& presets() {
     field.train = true;
     v.push_back(field);
 
+    Preset transfer;
+    transfer.name = "transfer";
+    transfer.title = "Transfer to a changed office";
+    transfer.description =
+        "On the modified office: le-RLPR + TSTC starting from a run learned on the office "
+        "(gui --from RUN; left) against the metric baseline learning from nothing (right). "
+        "Measured over 10 seeds (docs/results.md, claim 6): the transferred policy is at 80 % "
+        "success after about 500 episodes, learning from nothing takes at least 14 800.";
+    transfer.map = "maps/office-modified.json";
+    transfer.compare = true;
+    transfer.compareRepr = "metric";
+    transfer.views = {true, true, false, false, false, false, false};
+    transfer.train = true;
+    transfer.fromRun = true;
+    v.push_back(transfer);
+
     return v;
   }();
   return list;

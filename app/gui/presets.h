@@ -37,6 +37,9 @@ struct Preset {
   bool focus = false;                  ///< zoom to focusCenter instead of the whole map
   engine::Vec2 focusCenter = engine::Vec2::Zero();  ///< metres
   double focusWidth = 10.0;            ///< metres across the view
+  /// The primary run starts from the learned table of `gui --from RUN` (transfer); without
+  /// one it learns from nothing and the status bar says how to start it.
+  bool fromRun = false;
 };
 
 /// The shipped presets, in menu order (the order of a lecture: keys 1-9 in lecture mode).

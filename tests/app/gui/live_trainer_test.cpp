@@ -4,10 +4,13 @@
 
 #include <gtest/gtest.h>
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <chrono>
+#include <filesystem>
 #include <thread>
 
+#include "app/lab/training.h"
 #include "engine/map/map_io.h"
 #include "rlpr_paths.h"
 
@@ -46,6 +49,43 @@ TEST(LiveTrainer, NiceLowersTheWorkerOnly) {
   EXPECT_EQ(getpriority(PRIO_PROCESS, 0), base);  // the calling thread keeps its own
   t.setNice(9);  // further down (going back up needs privileges)
   EXPECT_EQ(*t.workerNice(), std::min(19, base + 9));
+}
+
+// --from RUN: the live run starts from the run folder's configuration and learned table (on
+// the map it is given), not from nothing; a folder that is not a run says so, naming it.
+TEST(LiveTrainer, StartsFromARunFoldersLearnedTable) {
+  const std::string dir = (std::filesystem::temp_directory_path() /
+                           ("rlpr_live_from_" + std::to_string(static_cast<long>(getpid()))))
+                              .string();
+  std::string error;
+  lab::TrainConfig c;
+  c.map = std::string(RLPR_SOURCE_DIR) + "/tests/app/data/small_room.json";
+  c.episodes = 200;
+  c.eval.starts = 5;
+  c.eval.every = 200;
+  c.method = "plain";
+  auto session = lab::Session::create(smallRoom(), c, error);
+  ASSERT_TRUE(session) << error;
+  const lab::TrainResult result = lab::train(*session);
+  ASSERT_TRUE(lab::prepareRunFolder(dir, true, error)) << error;
+  ASSERT_TRUE(lab::writeRunFolder(dir, *session, result, error)) << error;
+  const size_t learned = session->agent().distinctObservations();
+  ASSERT_GT(learned, 0u);
+
+  LiveConfig live;
+  live.fromRun = dir;
+  LiveTrainer t(smallRoom(), lab::TrainConfig{}, live);  // default method tstc: the run's wins
+  LiveSnapshot s;
+  ASSERT_TRUE(waitSnap(t, s, [](const LiveSnapshot& x) { return x.ready; }, 30.0)) << s.error;
+  EXPECT_EQ(s.statesSeen, learned);
+  EXPECT_EQ(s.method, "plain");
+
+  live.fromRun = dir + "-missing";
+  LiveTrainer bad(smallRoom(), lab::TrainConfig{}, live);
+  ASSERT_TRUE(waitSnap(bad, s, [](const LiveSnapshot& x) { return !x.error.empty(); }, 30.0));
+  EXPECT_FALSE(s.ready);
+  EXPECT_EQ(s.error.rfind("--from " + dir + "-missing: ", 0), 0u) << s.error;
+  std::filesystem::remove_all(dir);
 }
 
 TEST(LiveTrainer, SnapshotsAreConsistentWhileTrainingAtFullSpeed) {
