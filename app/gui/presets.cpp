@@ -61,10 +61,12 @@ const std::vector<Preset>& presets() {
     metric.title = "le-RLPR vs metric (x, y, θ)";
     metric.description =
         "The book's first claim, le-RLPR + TSTC (left) against the metric tile-coded "
-        "baseline (right), both learning at full speed. Measured on this office "
-        "(docs/results.md): both reach 80 % at about the same number of episodes and the "
-        "metric policy takes shorter paths, so in a short demo the metric side often leads; "
-        "le-RLPR's strength is what it carries to an office it has never seen.";
+        "baseline (right), both learning at full speed. Measured on this office over 10 "
+        "seeds (docs/results.md, claim 1): le-RLPR reaches 80 % somewhat sooner (13 000 "
+        "episodes against at least 16 100), not in half the episodes, and the metric policy "
+        "takes shorter paths (1.35 against 3.24 times the shortest), so in a short demo the "
+        "metric side often leads; le-RLPR's strength is what it carries to a changed office "
+        "(preset transfer).";
     metric.compare = true;
     metric.compareRepr = "metric";
     metric.views = {true, true, false, false, false, false, false};
