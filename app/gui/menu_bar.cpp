@@ -6,6 +6,16 @@
 
 namespace gui {
 
+namespace {
+
+// A slider over a length in metres (ImGui's sliders take floats), two decimals.
+void sliderMetres(const char* label, double& value, float lo, float hi) {
+  float v = static_cast<float>(value);
+  if (ImGui::SliderFloat(label, &v, lo, hi, "%.2f")) value = static_cast<double>(v);
+}
+
+}  // namespace
+
 void MenuBar::draw(PanelContext& ctx) {
   if (!ImGui::BeginMainMenuBar()) return;
   fileMenu(ctx);
@@ -51,9 +61,7 @@ void MenuBar::importMenu(PanelContext& ctx) {
   ctx.items.remember("menu:Import");
   if (!open) return;
   engine::MeshImportOptions& o = ctx.files.meshImport();
-  float h = static_cast<float>(o.sliceHeight);
-  if (ImGui::SliderFloat("slice height (m)", &h, 0.1f, 3.0f, "%.2f"))
-    o.sliceHeight = static_cast<double>(h);
+  sliderMetres("slice height (m)", o.sliceHeight, 0.1f, 3.0f);
   bool zUp = o.up == engine::UpAxis::kZ;
   if (ImGui::Checkbox("model is Z-up", &zUp)) o.up = zUp ? engine::UpAxis::kZ : engine::UpAxis::kY;
   if (ImGui::MenuItem("Mesh floor plan (slice)…")) ctx.files.browseImport("mesh");
@@ -62,15 +70,9 @@ void MenuBar::importMenu(PanelContext& ctx) {
   // A robot's map is cleaned (gaps, laser rays, clutter: docs/buildings.md); a clean drawing
   // keeps the centre lines of its occupied cells.
   engine::BuildingImportOptions& b = ctx.files.buildingImport();
-  float tol = static_cast<float>(b.tolerance);
-  if (ImGui::SliderFloat("tolerance (m)", &tol, 0.0f, 0.5f, "%.2f"))
-    b.tolerance = static_cast<double>(tol);
-  float clutter = static_cast<float>(b.maxClutterSize);
-  if (ImGui::SliderFloat("clutter up to (m)", &clutter, 0.0f, 3.0f, "%.2f"))
-    b.maxClutterSize = static_cast<double>(clutter);
-  float radius = static_cast<float>(b.robotRadius);
-  if (ImGui::SliderFloat("robot radius (m)", &radius, 0.05f, 1.0f, "%.2f"))
-    b.robotRadius = static_cast<double>(radius);
+  sliderMetres("tolerance (m)", b.tolerance, 0.0f, 0.5f);
+  sliderMetres("clutter up to (m)", b.maxClutterSize, 0.0f, 3.0f);
+  sliderMetres("robot radius (m)", b.robotRadius, 0.05f, 1.0f);
   if (ImGui::MenuItem("ROS map, robot's (cleaned)…")) ctx.files.browseImport("ros");
   ctx.items.remember("menu:Import ROS");
   if (ImGui::MenuItem("ROS map, drawing (centre lines)…")) ctx.files.browseImport("ros-centre");
@@ -83,12 +85,8 @@ void MenuBar::exportMenu(PanelContext& ctx) {
   ctx.items.remember("menu:Export");
   if (!open) return;
   engine::MeshExportOptions& o = ctx.files.meshExport();
-  float h = static_cast<float>(o.wallHeight);
-  if (ImGui::SliderFloat("wall height (m)", &h, 0.5f, 4.0f, "%.2f"))
-    o.wallHeight = static_cast<double>(h);
-  float t = static_cast<float>(o.wallThickness);
-  if (ImGui::SliderFloat("wall thickness (m)", &t, 0.02f, 0.5f, "%.2f"))
-    o.wallThickness = static_cast<double>(t);
+  sliderMetres("wall height (m)", o.wallHeight, 0.5f, 4.0f);
+  sliderMetres("wall thickness (m)", o.wallThickness, 0.02f, 0.5f);
   // Menu text and export kind (the item is remembered as "menu:Export <kind>").
   const char* items[][2] = {{"3D model, glTF 2 (.gltf)…", "gltf"},
                             {"3D model, binary glTF (.glb)…", "glb"},
