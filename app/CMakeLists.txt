@@ -1,14 +1,34 @@
 # app: lab (sessions, experiments, views), cli (headless commands), gui (editor, live view).
+# lab_train: configs, sessions, training, evaluation and run folders; the part of lab the
+# determinism check links (tests/determinism), with no GL, video or mesh dependency.
+set(LAB_TRAIN_SOURCES
+  app/lab/config.cpp
+  app/lab/config_io.cpp
+  app/lab/data_dir.cpp
+  app/lab/decision.cpp
+  app/lab/evaluator.cpp
+  app/lab/perception.cpp
+  app/lab/session.cpp
+  app/lab/sha256.cpp
+  app/lab/training.cpp
+  app/lab/version.cpp
+)
+list(TRANSFORM LAB_TRAIN_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/)
+rlpr_library(lab_train SOURCES ${LAB_TRAIN_SOURCES} DEPS rl engine_map engine_sim
+  nlohmann_json::nlohmann_json OpenSSL::Crypto Threads::Threads)
+target_compile_definitions(lab_train PRIVATE RLPR_VERSION="${RLPR_VERSION}")
+set_source_files_properties(${PROJECT_SOURCE_DIR}/app/lab/data_dir.cpp PROPERTIES
+  COMPILE_DEFINITIONS RLPR_INSTALL_DATA_REL="${RLPR_INSTALL_DATA_REL}")
+if(RLPR_DETERMINISM_ONLY)
+  return()
+endif()
+
 set(LAB_SOURCES
   app/lab/agreement.cpp
   app/lab/aliasing.cpp
   app/lab/checkpoint.cpp
-  app/lab/version.cpp
   app/lab/compare_video.cpp
   app/lab/ablations.cpp
-  app/lab/config.cpp
-  app/lab/config_io.cpp
-  app/lab/data_dir.cpp
   app/lab/experiment/backends.cpp
   app/lab/experiment/cell_index.cpp
   app/lab/experiment/compare.cpp
@@ -26,15 +46,9 @@ set(LAB_SOURCES
   app/lab/grid_census.cpp
   app/lab/grid_video.cpp
   app/lab/grid_world.cpp
-  app/lab/decision.cpp
-  app/lab/evaluator.cpp
   app/lab/open_run.cpp
-  app/lab/perception.cpp
-  app/lab/session.cpp
-  app/lab/sha256.cpp
   app/lab/stats.cpp
   app/lab/trace.cpp
-  app/lab/training.cpp
   app/lab/transfer.cpp
   app/lab/video_export.cpp
   app/lab/views/frame.cpp
@@ -52,11 +66,8 @@ set(LAB_SOURCES
   app/lab/views/view_common.cpp
 )
 list(TRANSFORM LAB_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/)
-rlpr_library(lab SOURCES ${LAB_SOURCES} DEPS rl engine nlohmann_json::nlohmann_json OpenSSL::Crypto
-  Threads::Threads)
-target_compile_definitions(lab PRIVATE RLPR_VERSION="${RLPR_VERSION}")
-set_source_files_properties(${PROJECT_SOURCE_DIR}/app/lab/data_dir.cpp PROPERTIES
-  COMPILE_DEFINITIONS RLPR_INSTALL_DATA_REL="${RLPR_INSTALL_DATA_REL}")
+rlpr_library(lab SOURCES ${LAB_SOURCES} DEPS lab_train rl engine nlohmann_json::nlohmann_json
+  OpenSSL::Crypto Threads::Threads)
 
 set(CLI_SOURCES
   app/cli/main.cpp

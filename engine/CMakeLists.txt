@@ -1,6 +1,10 @@
 # engine: the world. Sub-libraries keep physics, formats, rendering and video apart.
 add_subdirectory(map)
 add_subdirectory(sim)
+# The determinism check (RLPR_DETERMINISM_ONLY) needs neither GL nor video.
+if(RLPR_DETERMINISM_ONLY)
+  return()
+endif()
 add_subdirectory(render)
 add_subdirectory(video)
 add_library(engine INTERFACE)

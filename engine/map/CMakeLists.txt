@@ -21,6 +21,10 @@ rlpr_library(engine_map SOURCES ${ENGINE_MAP_SOURCES} DEPS base Eigen3::Eigen)
 target_link_libraries(engine_map PRIVATE nlohmann_json::nlohmann_json PNG::PNG)
 
 # engine_mesh: floor plans as 3D meshes through assimp (export of extruded walls, slice import);
-# a library of its own so that only its users link assimp.
+# a library of its own so that only its users link assimp (left out of the determinism check,
+# whose libc++ build cannot link the libstdc++-built assimp).
+if(RLPR_DETERMINISM_ONLY)
+  return()
+endif()
 rlpr_library(engine_mesh SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/mesh_io.cpp DEPS engine_map)
 target_link_libraries(engine_mesh PRIVATE assimp::assimp)

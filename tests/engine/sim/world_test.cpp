@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "tests/determinism/pins.h"
 #include "tests/engine/sim/test_maps.h"
 
 namespace {
@@ -244,25 +245,15 @@ TEST(WorldTest, RayCastKeepsTheNearestHit) {
   EXPECT_FALSE(world.castRay({0, 0}, engine::kPi, 20.0).hit);
 }
 
-// A scripted run with noise: collisions are undone so the robot keeps moving.
-uint64_t scriptedRunHash(const Map& map, uint64_t seed, int steps) {
-  World world(map, MotionConfig{});
-  std::mt19937_64 rng(seed);
-  world.setPose({1.0, 1.5, 0.3});
-  for (int i = 0; i < steps; ++i) {
-    auto r = world.step(static_cast<int>((i * 7 + i / 5) % engine::kNumActions), rng);
-    if (r.collision) world.setPose(r.before);
-  }
-  return world.stateHash();
-}
-
+// A scripted run with noise (tests/determinism/pins.h; the check program there holds the libc++
+// build to the same pin).
 TEST(WorldTest, DeterministicAndPinned) {
   Map map = simtest::smallOffice();
-  uint64_t a = scriptedRunHash(map, 42, 3000);
-  EXPECT_EQ(a, scriptedRunHash(map, 42, 3000));
-  EXPECT_NE(a, scriptedRunHash(map, 43, 3000));
+  uint64_t a = determinism::scriptedRunHash(map, 42, 3000);
+  EXPECT_EQ(a, determinism::scriptedRunHash(map, 42, 3000));
+  EXPECT_NE(a, determinism::scriptedRunHash(map, 43, 3000));
   // Pinned: a change here means the motion model or stepping changed. Update deliberately.
-  EXPECT_EQ(a, 0x2ae75169d5123fc0u) << std::hex << a;
+  EXPECT_EQ(a, determinism::kWorldHash) << std::hex << a;
 }
 
 }  // namespace
