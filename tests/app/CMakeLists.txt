@@ -15,4 +15,3 @@ rlpr_test(experiment_tests SOURCES experiment_spec_test.cpp experiment_cell_test
 rlpr_test(experiment_runner_tests SOURCES experiment_runner_test.cpp DEPS lab LABELS cli)
 add_dependencies(experiment_runner_tests rlpr-lab)
 target_compile_definitions(experiment_runner_tests PRIVATE RLPR_CLI="$<TARGET_FILE:rlpr-lab>")
-rlpr_test(determinism_tests SOURCES determinism_test.cpp DEPS lab LABELS determinism)

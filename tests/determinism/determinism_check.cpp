@@ -1,19 +1,82 @@
-// The determinism check without GoogleTest, so that it also builds against libc++ (preset
-// libcxx, scripts/ci/libcxx.sh) as well as in every other build (ctest DeterminismCheck): prints
-// the pinned world hash and the hashes of the pinned training run (tests/determinism/pins.h) with
-// the compiler and standard library that built it, and exits 1 if any differs from its pin (2 if
-// the run cannot be made).
+// The determinism check: the same seed, map and config give the same run on every compiler and
+// standard library (docs/learning.md, "Determinism"). Without GoogleTest, so that it also builds
+// against libc++ (preset libcxx, scripts/ci/libcxx.sh) as well as in every other build (ctest
+// DeterminismCheck): prints the pinned world hash and the hashes of the pinned training run
+// (tests/determinism/pins.h) with the compiler and standard library that built it, and exits 1
+// if any differs from its pin (2 if the run cannot be made). Run it from the repository root
+// (ctest and scripts/ci/libcxx.sh do).
 //   determinism_check [RUN_DIR]   RUN_DIR: where the run folder goes (default
 //                                  BUILD/test-output/determinism-check)
 #include <cinttypes>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
+#include "app/lab/session.h"
+#include "app/lab/training.h"
 #include "rlpr_paths.h"
-#include "tests/determinism/training_run.h"
+#include "tests/determinism/pins.h"
+#include "tests/engine/sim/test_maps.h"
 
 namespace {
+
+// The outputs of the pinned training run.
+struct TrainingRun {
+  int evals = 0;              ///< Number of evaluations (5: episodes 0, 250, ..., 1000).
+  std::string evalCsv;        ///< eval.csv of the run folder, byte for byte.
+  std::string episodes;       ///< One line "steps,return" (return with %.17g) per episode.
+  uint64_t evalHash = 0;      ///< determinism::fnv1a(evalCsv).
+  uint64_t episodesHash = 0;  ///< determinism::fnv1a(episodes).
+};
+
+// Trains the default method (le-RLPR + TSTC) on maps/office.json (relative to the working
+// directory, else to the source tree) for 1 000 episodes with seed 1, evaluated every 250
+// episodes from 100 test starts, and writes its run folder to `dir` (replaced). The evaluation
+// fields are set here so that a change of the defaults elsewhere shows up as a change of these
+// fields, not of the pins. False with `error` if the map, the session or the folder fails.
+bool pinnedTrainingRun(const std::string& dir, TrainingRun& out, std::string& error) {
+  lab::TrainConfig c;
+  c.map = "maps/office.json";
+  c.episodes = 1000;
+  c.eval.every = 250;
+  c.eval.starts = 100;
+  c.seed = 1;
+  engine::Map map;
+  if (!lab::loadConfigMap(c.map, map, error)) return false;
+  auto session = lab::Session::create(map, c, error);
+  if (!session) return false;
+  const lab::TrainResult r = lab::train(*session);
+
+  std::error_code ec;
+  std::filesystem::remove_all(dir, ec);
+  if (!lab::prepareRunFolder(dir, true, error)) return false;
+  if (!lab::writeRunFolder(dir, *session, r, error)) return false;
+  const std::filesystem::path evalPath = std::filesystem::path(dir) / "eval.csv";
+  std::ifstream in(evalPath, std::ios::binary);
+  if (!in) {
+    error = evalPath.string() + ": cannot be read";
+    return false;
+  }
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  out.evalCsv = ss.str();
+  out.evals = static_cast<int>(r.evals.size());
+
+  // Every episode's length and return too: the first episode where two builds part shows up
+  // here even when the evaluations happen to agree.
+  out.episodes.clear();
+  char line[64];
+  for (const lab::EpisodeRecord& e : r.episodes) {
+    std::snprintf(line, sizeof line, "%d,%.17g\n", e.steps, e.ret);
+    out.episodes += line;
+  }
+  out.evalHash = determinism::fnv1a(out.evalCsv);
+  out.episodesHash = determinism::fnv1a(out.episodes);
+  return true;
+}
 
 // The standard library this program was built with, for the printed line.
 const char* standardLibrary() {
@@ -49,9 +112,9 @@ int main(int argc, char** argv) {
 
   bool ok = report("world", determinism::scriptedRunHash(simtest::smallOffice(), 42, 3000),
                    determinism::kWorldHash);
-  determinism::TrainingRun run;
+  TrainingRun run;
   std::string error;
-  if (!determinism::pinnedTrainingRun(dir, run, error)) {
+  if (!pinnedTrainingRun(dir, run, error)) {
     std::fprintf(stderr, "determinism check: training run failed: %s\n", error.c_str());
     return 2;
   }

@@ -1,11 +1,10 @@
 // The pins of the project's pinned runs: a scripted noisy robot run on a small office (the world
-// hash, made here) and a short training run on maps/office.json (the hashes of its eval.csv and
-// of its episodes, made by tests/determinism/training_run.h). Shared by the GoogleTest tests
-// (tests/engine/sim/world_test.cpp, tests/app/determinism_test.cpp) and by the check program
-// without GoogleTest (tests/determinism/determinism_check.cpp) that also runs in the clang +
-// libc++ build, so that every compiler and standard library is held to the same pins
-// (docs/learning.md, "Determinism"; docs/reliability.md). A change of a pin means every run
-// changed: update it only on purpose and say so in the commit.
+// hash, made here; WorldTest.DeterministicAndPinned) and a 1 000-episode training run on
+// maps/office.json (the hashes of its eval.csv and of its episodes, made by
+// tests/determinism/determinism_check.cpp). The check program checks all three without
+// GoogleTest, so that the clang + libc++ build (preset libcxx) is held to the same pins as gcc +
+// libstdc++ (docs/learning.md, "Determinism"; docs/reliability.md). A change of a pin means
+// every run changed: update it only on purpose and say so in the commit.
 #pragma once
 
 #include <cstdint>
@@ -20,9 +19,9 @@ namespace determinism {
 
 /// Pin of scriptedRunHash(simtest::smallOffice(), 42, 3000): the motion model and stepping.
 inline constexpr uint64_t kWorldHash = 0x2ae75169d5123fc0u;
-/// Pin of the FNV-1a hash of the pinned training run's eval.csv (TrainingRun::evalHash).
+/// Pin of the FNV-1a hash of the pinned training run's eval.csv (1 000 episodes, 5 evaluations).
 inline constexpr uint64_t kEvalCsvHash = 0x9aa35888ff1df37au;
-/// Pin of the FNV-1a hash of the pinned training run's episodes (TrainingRun::episodesHash).
+/// Pin of the FNV-1a hash of the pinned training run's episodes: one line "steps,return" each.
 inline constexpr uint64_t kEpisodesHash = 0x5c21b750d832fa9au;
 
 /// FNV-1a, 64 bit, over the bytes of `s`.
