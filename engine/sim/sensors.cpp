@@ -51,7 +51,8 @@ bool keepNonNegative(double c0, double c1, double& lo, double& hi) {
 struct Occluder {
   Vec2 q0, q1, e;
   double slack, near;
-  bool edgeOn;  // seen edge-on: hides nothing
+  double n0, n1, ne;  // lengths of q0, q1 and e, metres
+  bool edgeOn;        // seen edge-on: hides nothing
 };
 
 Occluder occluderOf(const SeenSegment& s) {
@@ -63,9 +64,12 @@ Occluder occluderOf(const SeenSegment& s) {
     std::swap(o.q0, o.q1);
     c = -c;
   }
-  o.edgeOn = c <= 1e-12 * o.q0.norm() * o.q1.norm();
+  o.n0 = o.q0.norm();
+  o.n1 = o.q1.norm();
+  o.edgeOn = c <= 1e-12 * o.n0 * o.n1;
   o.e = o.q1 - o.q0;
-  o.slack = kBehindSlack * o.e.norm();
+  o.ne = o.e.norm();
+  o.slack = kBehindSlack * o.ne;
   o.near = distancePointSegment(Vec2::Zero(), s.a, s.b);
   return o;
 }
@@ -81,6 +85,22 @@ bool hiddenPart(const Vec2& p0, const Vec2& p1, const Occluder& q, double& lo, d
   if (!keepNonNegative(cross(p0, q.q1), cross(d, q.q1), lo, hi)) return false;
   // Beyond the occluder's line (the origin side has cross(e, p - q0) > 0).
   return keepNonNegative(-cross(q.e, p0 - q.q0) - q.slack, -cross(q.e, d), lo, hi);
+}
+
+// Relative margin of surelyUnhidden, far above the rounding of hiddenPart's products.
+constexpr double kSureMargin = 1e-9;
+
+// True if hiddenPart is false for every piece of the wall [a, b] (farthest: its farthest point
+// from the eye): both ends lie clearly outside one of the three half-planes hiddenPart
+// intersects, so each condition there fails already at both ends of any piece. Six products
+// instead of hiddenPart's divisions, per piece.
+bool surelyUnhidden(const Vec2& a, const Vec2& b, double farthest, const Occluder& q) {
+  const double m0 = kSureMargin * q.n0 * farthest;
+  if (cross(q.q0, a) < -m0 && cross(q.q0, b) < -m0) return true;
+  const double m1 = kSureMargin * q.n1 * farthest;
+  if (cross(a, q.q1) < -m1 && cross(b, q.q1) < -m1) return true;
+  const double me = q.slack + kSureMargin * q.ne * (farthest + q.n0);
+  return cross(q.e, a - q.q0) > me && cross(q.e, b - q.q0) > me;
 }
 
 // Replaces the m clipped walls at the front of `segs` by their visible pieces. Pieces are built
@@ -103,7 +123,7 @@ void keepVisible(std::vector<SeenSegment>& segs, double minLength) {
       if (o == i) continue;
       if (o >= kCached) uncached = occluderOf(segs[o]);
       const Occluder& q = o < kCached ? cached[o] : uncached;
-      if (q.near > farthest || q.edgeOn) continue;
+      if (q.near > farthest || q.edgeOn || surelyUnhidden(whole.a, whole.b, farthest, q)) continue;
       for (size_t k = first; k < segs.size();) {
         double lo = 0.0, hi = 0.0;
         if (!hiddenPart(segs[k].a, segs[k].b, q, lo, hi)) {
@@ -191,11 +211,17 @@ void laserSegments(const World& world, const Pose& pose, const SensorConfig& con
 
 // The colour of the nearest of `segs` (robot frame) that the ray from the origin along `dir`
 // meets within `reach`; false if none does.
+// bound: no coordinate of a segment exceeds it, metres.
 bool nearestSegment(const std::vector<SeenSegment>& segs, const Vec2& dir, double reach,
-                    int& color) {
+                    double bound, int& color) {
+  // Both ends clearly on one side of the ray's line: u lies outside [0, 1] whatever the rounding
+  // (the margin is far above it), so the segment is skipped without the two divisions.
+  const double margin = kSureMargin * bound;
   double best = reach;
   bool found = false;
   for (const SeenSegment& s : segs) {
+    const double sa = cross(dir, s.a), sb = cross(dir, s.b);
+    if ((sa > margin && sb > margin) || (sa < -margin && sb < -margin)) continue;
     const Vec2 e = s.b - s.a;
     const double denom = cross(dir, e);
     if (denom == 0.0) continue;
@@ -275,7 +301,7 @@ void senseAt(const World& world, const Pose& pose, const SensorConfig& config,
   for (int i = 0; i < config.numColorRays; ++i) {
     if (i > 0) local = Vec2(cs * local.x() - ss * local.y(), ss * local.x() + cs * local.y());
     int& c = out.colors[static_cast<size_t>(i)];
-    if (!nearestSegment(out.segments, local, near, c)) {
+    if (!nearestSegment(out.segments, local, near, config.segmentRange, c)) {
       const Vec2 dir(ct * local.x() - st * local.y(), st * local.x() + ct * local.y());
       RayHit hit = world.castRay(p + near * dir, dir, config.range - near);
       c = hit.hit ? map.walls[static_cast<size_t>(hit.wall)].color : 0;

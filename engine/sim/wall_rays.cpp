@@ -26,6 +26,7 @@ namespace {
 constexpr double kMaxCoord = 100.0;    // metres: float spacing there is 7.6e-6 m
 constexpr double kFloatError = 5e-5;   // metres, Box2D's float error across a wall (bound)
 constexpr double kSure = 1e-3;         // metres over the sine: 20 times kFloatError
+constexpr double kMissed = kSure + 1e-9;  // metres from the ray's line: surely missed
 constexpr double kParallel = 0.05;     // sine below which a wall counts as along the ray
 constexpr double kPad = 1e-2;          // metres: walls are registered in the cells within this
 constexpr size_t kMaxDirections = 16;  // more distinct wall directions: never stop a walk early
@@ -111,6 +112,11 @@ bool WallRays::cast(const Vec2& origin, const Vec2& dir, double range, int& wall
   auto visit = [&](int i) {
     const Edge& w = edges_[static_cast<size_t>(i)];
     if (w.len == 0.0 || i == wall) return;  // no Box2D edge; the nearest seen from another cell
+    // Both ends farther than kSure from the ray's line, on the same side: surely missed, along
+    // the ray or not (the tests below say the same after three divisions). kMissed exceeds kSure
+    // by far more than the rounding of either computation.
+    const double sa = cross(dir, w.a - origin), sb = cross(dir, w.b - origin);
+    if ((sa > kMissed && sb > kMissed) || (sa < -kMissed && sb < -kMissed)) return;
     const double denom = cross(dir, w.e);
     if (std::abs(denom) < kParallel * w.len) {
       if (distanceSegmentSegment(origin, end, w.a, w.b) < kSure) unsureFrom = -kInf;

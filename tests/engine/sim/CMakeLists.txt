@@ -5,6 +5,7 @@ rlpr_test(engine_sim_tests
     world_test.cpp
     episode_test.cpp
     sensors_test.cpp
+    sensing_reference_test.cpp
     line_extraction_test.cpp
     wall_rays_test.cpp
   DEPS engine_sim box2d::box2d)
