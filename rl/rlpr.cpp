@@ -2,6 +2,7 @@
 #include "rl/rlpr.h"
 
 #include <algorithm>
+#include <bit>
 #include <cassert>
 #include <cmath>
 #include <limits>
@@ -217,47 +218,64 @@ bool rlprOverlaps(const RlprConfig& config, int region, const Segment& s) {
 
 RlprGrid::RlprGrid(const RlprConfig& config) : config_(config) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
-  for (size_t r = 0; r < regions_.size(); ++r) {
+  for (size_t r = 0; r < regions_.size(); ++r)
     regions_[r] = regionBounds(config, static_cast<int>(r) + 1);
-    auto& bx = regions_[r].box;
-    bandRange(config, kRegionBands[r][0], kInf, bx[0], bx[1]);
-    bandRange(config, kRegionBands[r][1], kInf, bx[2], bx[3]);
-  }
   keptCount_ = rlprKeptRegions(config, kept_);
+  for (int k = 0; k < 5; ++k)
+    bandRange(config, static_cast<Band>(k), kInf, bandBoxes_[static_cast<size_t>(k)][0],
+              bandBoxes_[static_cast<size_t>(k)][1]);
 }
 
 namespace {
 
+// The regions (bit r for R(r + 1)) whose band along `axis` (0 = x, 1 = y) is each of the five.
+constexpr std::array<unsigned, 5> bandRegions(int axis) {
+  std::array<unsigned, 5> m{};
+  for (size_t r = 0; r < kRegionBands.size(); ++r)
+    m[static_cast<size_t>(kRegionBands[r][static_cast<size_t>(axis)])] |= 1u << r;
+  return m;
+}
+constexpr std::array<unsigned, 5> kXBandRegions = bandRegions(0);
+constexpr std::array<unsigned, 5> kYBandRegions = bandRegions(1);
+
+}  // namespace
+
 // Counts, per region, the segments that overlap it, up to `cap[r]` (a region at its cap is not
 // tested again). The clipped segment's box against the region's box rejects most pairs; the
-// margin keeps the reject from deciding a boundary case.
-void countRegions(const RlprConfig& config,
-                  const std::array<RlprRegionBounds, kRlprRegions>& regions,
-                  std::span<const Segment> segments, const std::array<int, kRlprRegions>& cap,
-                  RlprCounts& counts) {
+// margin keeps the reject from deciding a boundary case. The box test is decided per band and
+// axis (a region's box is the product of its two bands' extents), and only the regions it
+// passes are visited, in ascending order.
+void RlprGrid::countRegions(std::span<const Segment> segments,
+                            const std::array<int, kRlprRegions>& cap, RlprCounts& counts) const {
   constexpr double kMargin = 1e-9;  // metres
   counts.fill(0);
+  unsigned open = 0;  // regions below their cap
+  for (size_t r = 0; r < regions_.size(); ++r)
+    if (cap[r] > 0) open |= 1u << r;
   for (const Segment& s : segments) {
+    if (open == 0) break;
     double t0 = 0.0, t1 = 1.0;
-    if (!clipParams(config, s, t0, t1)) continue;
+    if (!clipParams(config_, s, t0, t1)) continue;
     const Vec2 d = s.b - s.a;
     const Vec2 p0 = s.a + t0 * d, p1 = s.a + t1 * d;
     const Vec2 lo = p0.cwiseMin(p1).array() - kMargin, hi = p0.cwiseMax(p1).array() + kMargin;
-    for (size_t r = 0; r < regions.size(); ++r) {
-      if (counts[r] >= cap[r]) continue;
-      const auto& bx = regions[r].box;
-      if (hi.x() < bx[0] || lo.x() > bx[1] || hi.y() < bx[2] || lo.y() > bx[3]) continue;
-      if (overlapsOn(regions[r], s, t0, t1)) ++counts[r];
+    unsigned xr = 0, yr = 0;
+    for (size_t k = 0; k < bandBoxes_.size(); ++k) {
+      const auto& bb = bandBoxes_[k];
+      if (!(hi.x() < bb[0] || lo.x() > bb[1])) xr |= kXBandRegions[k];
+      if (!(hi.y() < bb[0] || lo.y() > bb[1])) yr |= kYBandRegions[k];
+    }
+    for (unsigned todo = xr & yr & open; todo != 0; todo &= todo - 1) {
+      const auto r = static_cast<size_t>(std::countr_zero(todo));
+      if (overlapsOn(regions_[r], s, t0, t1) && ++counts[r] >= cap[r]) open &= ~(1u << r);
     }
   }
 }
 
-}  // namespace
-
 void RlprGrid::counts(std::span<const Segment> segments, RlprCounts& counts) const {
   std::array<int, kRlprRegions> cap;
   cap.fill(std::numeric_limits<int>::max());
-  countRegions(config_, regions_, segments, cap, counts);
+  countRegions(segments, cap, counts);
 }
 
 int RlprGrid::write(std::span<const Segment> segments, Observation& out, int offset) const {
@@ -269,7 +287,7 @@ int RlprGrid::write(std::span<const Segment> segments, Observation& out, int off
   for (int i = 0; i < keptCount_; ++i)
     cap[static_cast<size_t>(kept_[static_cast<size_t>(i)] - 1)] = most;
   RlprCounts counts;
-  countRegions(config_, regions_, segments, cap, counts);
+  countRegions(segments, cap, counts);
   for (int i = 0; i < keptCount_; ++i) {
     const int c = counts[static_cast<size_t>(kept_[static_cast<size_t>(i)] - 1)];
     out.v[static_cast<size_t>(offset + i)] = static_cast<int16_t>(c);

@@ -54,12 +54,10 @@ struct RlprBound {
   bool strict = false;
 };
 
-/// A region as the conjunction of at most four bounds, with a closed box around it (x0, x1,
-/// y0, y1; infinite for the far sides) for a cheap conservative reject.
+/// A region as the conjunction of at most four bounds.
 struct RlprRegionBounds {
   std::array<RlprBound, 4> bounds{};
   int n = 0;
-  std::array<double, 4> box{};
 };
 
 /// The RLPR regions of one configuration, prepared once for the per-step counts (an observer
@@ -78,8 +76,14 @@ class RlprGrid {
   int write(std::span<const Segment> segments, Observation& out, int offset) const;
 
  private:
+  /// τ̄ per region, each counted only up to cap[r] (0: not tested).
+  void countRegions(std::span<const Segment> segments, const std::array<int, kRlprRegions>& cap,
+                    RlprCounts& counts) const;
+
   RlprConfig config_;
   std::array<RlprRegionBounds, kRlprRegions> regions_{};
+  /// Closed extent (lo, hi) of each of the five bands along either axis (infinite far sides).
+  std::array<std::array<double, 2>, 5> bandBoxes_{};
   std::array<int, kRlprRegions> kept_{};  ///< kept region numbers 1..13, output order
   int keptCount_ = 0;
 };

@@ -230,6 +230,51 @@ TEST(Rlpr, CountsAreUncappedPerRegion) {
   EXPECT_EQ(counts, (RlprCounts{0, 3, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0}));
 }
 
+// RlprGrid decides which regions to test from the segment's box per band and axis; the counts
+// and bits must be those of the plain per-region test (rlprOverlaps) on every region, on random
+// scenes with ends on the region boundaries, axis-parallel and point segments, for the variants.
+TEST(Rlpr, GridCountsAreThePlainPerRegionTests) {
+  std::mt19937_64 rng(17);
+  auto u = [&rng](double lo, double hi) { return base::uniformReal(rng, lo, hi); };
+  int occupied = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    RlprConfig c;
+    c.b = trial % 5 == 0 ? u(0.05, 0.4) : 0.2;
+    c.dNear = trial % 7 == 0 ? u(0.1, 1.0) : 0.5;
+    c.dRlpr = trial % 3 == 0 ? u(0.5, 4.0) : 2.5;
+    c.counts = trial % 2 == 1;
+    c.noBack = trial % 11 == 0;
+    c.farOnly = trial % 13 == 0;
+    const double edges[] = {0.0, c.b, -c.b, c.b + c.dNear, -c.b - c.dNear, c.dRlpr};
+    auto coord = [&] {
+      const int k = base::uniformInt(rng, 0, 9);
+      return k < 6 ? edges[static_cast<size_t>(k)] : u(-3.0, 3.0);
+    };
+    std::vector<Segment> scene;
+    const int n = base::uniformInt(rng, 0, 12);
+    for (int i = 0; i < n; ++i) {
+      Segment s = seg(coord(), coord(), coord(), coord());
+      if (i % 4 == 1) s.b.x() = s.a.x();  // parallel to y
+      if (i % 4 == 2) s.b.y() = s.a.y();  // parallel to x
+      if (i % 9 == 3) s.b = s.a;          // a point
+      scene.push_back(s);
+    }
+    RlprCounts want{};
+    for (int r = 1; r <= kRlprRegions; ++r)
+      for (const Segment& s : scene) want[static_cast<size_t>(r - 1)] += rlprOverlaps(c, r, s);
+    const RlprGrid grid(c);
+    RlprCounts got{};
+    grid.counts(scene, got);
+    ASSERT_EQ(got, want) << "trial " << trial;
+    Observation bits, plain;
+    ASSERT_EQ(grid.write(scene, bits, 0), writeRlpr(c, want, plain, 0));
+    for (int i = 0; i < rlprDims(c); ++i)
+      ASSERT_EQ(bits.v[static_cast<size_t>(i)], plain.v[static_cast<size_t>(i)]) << "trial " << trial;
+    for (int count : want) occupied += count > 0;
+  }
+  EXPECT_GT(occupied, 3000);
+}
+
 // ---- Region polygons --------------------------------------------------------------------------
 
 bool inConvex(const std::vector<Vec2>& poly, const Vec2& p) {
