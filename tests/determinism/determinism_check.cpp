@@ -5,8 +5,8 @@
 // (tests/determinism/pins.h) with the compiler and standard library that built it, and exits 1
 // if any differs from its pin (2 if the run cannot be made). Run it from the repository root
 // (ctest and scripts/ci/libcxx.sh do).
-//   determinism_check [RUN_DIR]   RUN_DIR: where the run folder goes (default
-//                                  BUILD/test-output/determinism-check)
+//   determinism_check [RUN_DIR]   RUN_DIR: where the run folders go, RUN_DIR/default and
+//                                 RUN_DIR/metric (default BUILD/test-output/determinism-check)
 #include <cinttypes>
 #include <cstdint>
 #include <cstdio>
@@ -25,25 +25,44 @@ namespace {
 
 // The outputs of the pinned training run.
 struct TrainingRun {
-  int evals = 0;              ///< Number of evaluations (5: episodes 0, 250, ..., 1000).
+  int evals = 0;              ///< Number of evaluations (episode 0 and every eval.every).
   std::string evalCsv;        ///< eval.csv of the run folder, byte for byte.
   std::string episodes;       ///< One line "steps,return" (return with %.17g) per episode.
   uint64_t evalHash = 0;      ///< determinism::fnv1a(evalCsv).
   uint64_t episodesHash = 0;  ///< determinism::fnv1a(episodes).
 };
 
-// Trains the default method (le-RLPR + TSTC) on maps/office.json (relative to the working
-// directory, else to the source tree) for 1 000 episodes with seed 1, evaluated every 250
-// episodes from 100 test starts, and writes its run folder to `dir` (replaced). The evaluation
-// fields are set here so that a change of the defaults elsewhere shows up as a change of these
-// fields, not of the pins. False with `error` if the map, the session or the folder fails.
-bool pinnedTrainingRun(const std::string& dir, TrainingRun& out, std::string& error) {
+// The pinned default run: the default method (le-RLPR + TSTC) on maps/office.json (relative to
+// the working directory, else to the source tree) for 1 000 episodes with seed 1, evaluated every
+// 250 episodes from 100 test starts. The evaluation fields are set here so that a change of the
+// defaults elsewhere shows up as a change of these fields, not of the pins.
+lab::TrainConfig defaultRunConfig() {
   lab::TrainConfig c;
   c.map = "maps/office.json";
   c.episodes = 1000;
   c.eval.every = 250;
   c.eval.starts = 100;
   c.seed = 1;
+  return c;
+}
+
+// The pinned metric baseline run: (x, y, θ) tile coding (method auto: tiles) on the same map
+// for 300 episodes with seed 1, evaluated every 150 episodes from 50 test starts.
+lab::TrainConfig metricRunConfig() {
+  lab::TrainConfig c;
+  c.map = "maps/office.json";
+  c.repr = "metric";
+  c.episodes = 300;
+  c.eval.every = 150;
+  c.eval.starts = 50;
+  c.seed = 1;
+  return c;
+}
+
+// Trains `c` and writes its run folder to `dir` (replaced). False with `error` if the map, the
+// session or the folder fails.
+bool pinnedTrainingRun(const lab::TrainConfig& c, const std::string& dir, TrainingRun& out,
+                       std::string& error) {
   engine::Map map;
   if (!lab::loadConfigMap(c.map, map, error)) return false;
   auto session = lab::Session::create(map, c, error);
@@ -92,7 +111,7 @@ const char* standardLibrary() {
 // Prints one hash against its pin; true iff they agree.
 bool report(const char* name, uint64_t got, uint64_t pin) {
   const bool ok = got == pin;
-  std::printf("%-14s %016" PRIx64 "  pin %016" PRIx64 "  %s\n", name, got, pin,
+  std::printf("%-18s %016" PRIx64 "  pin %016" PRIx64 "  %s\n", name, got, pin,
               ok ? "ok" : "DIFFERS");
   return ok;
 }
@@ -104,29 +123,45 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: %s [RUN_DIR]\n", argv[0]);
     return 2;
   }
-  const std::string dir =
-      argc == 2
-          ? argv[1]
-          : (std::filesystem::path(RLPR_BINARY_DIR) / "test-output" / "determinism-check").string();
+  const std::filesystem::path dir =
+      argc == 2 ? std::filesystem::path(argv[1])
+                : std::filesystem::path(RLPR_BINARY_DIR) / "test-output" / "determinism-check";
   std::printf("determinism check: %s, %s\n", __VERSION__, standardLibrary());
 
   bool ok = report("world", determinism::scriptedRunHash(simtest::smallOffice(), 42, 3000),
                    determinism::kWorldHash);
-  TrainingRun run;
-  std::string error;
-  if (!pinnedTrainingRun(dir, run, error)) {
-    std::fprintf(stderr, "determinism check: training run failed: %s\n", error.c_str());
-    return 2;
+  ok = report("sensing", determinism::noisySensingHash(21), determinism::kSensingHash) && ok;
+
+  // The training runs, each in its own folder under `dir`.
+  struct Pinned {
+    const char* name;
+    lab::TrainConfig config;
+    int evals;
+    uint64_t evalPin, episodesPin;
+  };
+  const Pinned runs[] = {
+      {"default", defaultRunConfig(), 5, determinism::kEvalCsvHash, determinism::kEpisodesHash},
+      {"metric", metricRunConfig(), 3, determinism::kMetricEvalCsvHash,
+       determinism::kMetricEpisodesHash},
+  };
+  for (const Pinned& p : runs) {
+    TrainingRun run;
+    std::string error;
+    const std::string runDir = (dir / p.name).string();
+    if (!pinnedTrainingRun(p.config, runDir, run, error)) {
+      std::fprintf(stderr, "determinism check: %s training run failed: %s\n", p.name,
+                   error.c_str());
+      return 2;
+    }
+    const std::string name = p.name;
+    bool same = report((name + " eval.csv").c_str(), run.evalHash, p.evalPin);
+    same = report((name + " episodes").c_str(), run.episodesHash, p.episodesPin) && same;
+    if (run.evals != p.evals) {
+      std::printf("%s: %d evaluations, expected %d  DIFFERS\n", p.name, run.evals, p.evals);
+      same = false;
+    }
+    if (!same) std::printf("%s/eval.csv:\n%s", runDir.c_str(), run.evalCsv.c_str());
+    ok = same && ok;
   }
-  ok = report("eval.csv", run.evalHash, determinism::kEvalCsvHash) && ok;
-  ok = report("episodes", run.episodesHash, determinism::kEpisodesHash) && ok;
-  if (run.evals != 5) {
-    std::printf("evaluations    %d, expected 5  DIFFERS\n", run.evals);
-    ok = false;
-  }
-  if (!ok) {
-    std::printf("eval.csv (%s/eval.csv):\n%s", dir.c_str(), run.evalCsv.c_str());
-    return 1;
-  }
-  return 0;
+  return ok ? 0 : 1;
 }

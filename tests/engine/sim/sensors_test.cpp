@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "base/random.h"
+#include "tests/determinism/pins.h"
 #include "tests/engine/sim/test_maps.h"
 
 namespace {
@@ -415,50 +416,14 @@ TEST(SensorsTest, SenseUsesTheWorldPose) {
   EXPECT_TRUE(p.laser.empty());
 }
 
-// FNV-1a over raw bytes.
-void hashBytes(uint64_t& h, const void* data, size_t n) {
-  const auto* p = static_cast<const unsigned char*>(data);
-  for (size_t i = 0; i < n; ++i) {
-    h ^= p[i];
-    h *= 0x100000001b3ull;
-  }
-}
-
-// Everything the noisy sensors report along a fixed walk: colour views, landmark colours and
-// segments with σ, ρ and laser range noise on, ground truth and laser.
-uint64_t noisySensingHash(uint64_t seed) {
-  World world = makeWorld(simtest::smallOffice());
-  SensorConfig c;
-  c.sigma = 0.2;
-  c.rho = 0.05;
-  c.laserRangeNoise = 0.01;
-  std::mt19937_64 rng(seed);
-  Percept p;
-  uint64_t h = 0xcbf29ce484222325ull;
-  for (engine::SensorSource src :
-       {engine::SensorSource::kGroundTruth, engine::SensorSource::kLaser}) {
-    c.source = src;
-    for (int i = 0; i < 40; ++i) {
-      engine::senseAt(world, {1.0 + 0.25 * i, 1.5, 0.15 * i}, c, rng, p);
-      hashBytes(h, p.colors.data(), p.colors.size() * sizeof(int));
-      for (const engine::LandmarkSighting& l : p.landmarks) hashBytes(h, &l.color, sizeof l.color);
-      for (const SeenSegment& s : p.segments) {
-        const double xy[4] = {s.a.x(), s.a.y(), s.b.x(), s.b.y()};
-        hashBytes(h, xy, sizeof xy);
-      }
-      hashBytes(h, p.laser.data(), p.laser.size() * sizeof(float));
-    }
-  }
-  return h;
-}
-
 // Pinned: noisy sensing gives the same bytes on every compiler and standard library. A change
 // here means the noise model or its random draws changed. Update deliberately.
+// (tests/determinism/pins.h; the check program there holds the libc++ build to the same pin.)
 TEST(SensorsTest, NoisySensingIsPinned) {
-  const uint64_t h = noisySensingHash(21);
-  EXPECT_EQ(h, noisySensingHash(21));
-  EXPECT_NE(h, noisySensingHash(22));
-  EXPECT_EQ(h, 0xf19454d282ad1aa6u) << std::hex << h;
+  const uint64_t h = determinism::noisySensingHash(21);
+  EXPECT_EQ(h, determinism::noisySensingHash(21));
+  EXPECT_NE(h, determinism::noisySensingHash(22));
+  EXPECT_EQ(h, determinism::kSensingHash) << std::hex << h;
 }
 
 }  // namespace
