@@ -31,6 +31,7 @@ struct LiveTrainer::Work {
   engine::Map map;
   lab::TrainConfig config;
   std::unique_ptr<lab::Session> session;
+  std::string from;  // the run folder the session started from ("" = from nothing)
   std::unique_ptr<engine::World> handWorld;  // moves the robot for hand driving
   std::mt19937_64 handRng{1};
   uint64_t generation = 0;
@@ -349,11 +350,14 @@ void LiveTrainer::startFromRun(Work& w) {
   w.config.seed = seed;
   w.config.map = map;
   w.session = lab::Session::create(w.map, w.config, w.error);
-  if (w.session) w.session->setAgent(std::move(run.agent));
+  if (!w.session) return;
+  w.session->setAgent(std::move(run.agent));
+  w.from = live_.fromRun;
 }
 
 void LiveTrainer::rebuild(Work& w) {
   w.session.reset();
+  w.from.clear();
   w.error.clear();
   if (live_.fromRun.empty()) {
     w.session = lab::Session::create(w.map, w.config, w.error);
@@ -478,6 +482,7 @@ void LiveTrainer::measureRate(Work& w, Clock::time_point now) const {
 void LiveTrainer::describeSession(const Work& w, LiveSnapshot& s) {
   const lab::Session& ses = *w.session;
   s.method = ses.config().agent.method;
+  s.from = w.from;
   s.episodes = ses.episodesDone();
   s.statesSeen = ses.agent().distinctObservations();
   s.epsilon = ses.agent().epsilon();

@@ -86,6 +86,7 @@ struct LiveSnapshot {
   rl::Schema schema;           ///< names of the observation dimensions
   std::string repr;            ///< observer name
   std::string method;          ///< learner (tstc, plain, tiles)
+  std::string from;            ///< the run folder it started from ("" = from nothing)
   std::shared_ptr<const lab::views::QField> field;  ///< latest sampled Q field (may be null)
   uint64_t fieldSerial = 0;    ///< increases with every new field
   std::string videoPath;       ///< the last video written ("" if none)

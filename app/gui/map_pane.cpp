@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 
 #include "imgui.h"
 
@@ -215,8 +216,13 @@ void MapPane::caption(const PaneScene& s) const {
   // Which run this pane shows.
   if (s.run == nullptr || !s.run->shown()) return;
   const LiveSnapshot& snap = s.run->snapshot();
-  std::string text =
-      snap.repr + " · " + snap.method + " · episode " + std::to_string(snap.episodes);
+  std::string text = snap.repr + " · " + snap.method;
+  if (!snap.from.empty()) {
+    std::filesystem::path from(snap.from);
+    if (from.filename().empty()) from = from.parent_path();  // "runs/office/"
+    text += " from " + from.filename().string();
+  }
+  text += " · episode " + std::to_string(snap.episodes);
   if (snap.probe) text += " · inspecting";
   const Vec2 o = viewport_.origin();
   const ImVec2 p(static_cast<float>(o.x()) + 8.0f, static_cast<float>(o.y()) + 6.0f);

@@ -79,6 +79,7 @@ TEST(LiveTrainer, StartsFromARunFoldersLearnedTable) {
   ASSERT_TRUE(waitSnap(t, s, [](const LiveSnapshot& x) { return x.ready; }, 30.0)) << s.error;
   EXPECT_EQ(s.statesSeen, learned);
   EXPECT_EQ(s.method, "plain");
+  EXPECT_EQ(s.from, dir);
 
   live.fromRun = dir + "-missing";
   LiveTrainer bad(smallRoom(), lab::TrainConfig{}, live);
