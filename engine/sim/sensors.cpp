@@ -47,13 +47,18 @@ bool keepNonNegative(double c0, double c1, double& lo, double& hi) {
 }
 
 // An occluder as hiddenPart reads it, prepared once per wall: its ends in counter-clockwise
-// order as seen from the eye, its direction, the slack for "behind" and its nearest distance.
+// order as seen from the eye, its direction and bounds of their lengths; the exact data (slack
+// for "behind", nearest distance, edge-on) only for the walls some pair needs it for.
 struct Occluder {
   Vec2 q0, q1, e;
-  double slack, near;
-  double n0, n1, ne;  // lengths of q0, q1 and e, metres
-  bool edgeOn;        // seen edge-on: hides nothing
+  double b0, b1, be;  // |q0|, |q1|, |e| bounded from above by their 1-norms, metres
+  double cross01;     // cross(q0, q1) >= 0
+  double slack = 0.0, near = 0.0;
+  bool edgeOn = false;  // seen edge-on: hides nothing
+  bool exact = false;   // slack, near and edgeOn are set
 };
+
+double norm1(const Vec2& v) { return std::abs(v.x()) + std::abs(v.y()); }
 
 Occluder occluderOf(const SeenSegment& s) {
   Occluder o;
@@ -64,17 +69,24 @@ Occluder occluderOf(const SeenSegment& s) {
     std::swap(o.q0, o.q1);
     c = -c;
   }
-  o.n0 = o.q0.norm();
-  o.n1 = o.q1.norm();
-  o.edgeOn = c <= 1e-12 * o.n0 * o.n1;
+  o.cross01 = c;
   o.e = o.q1 - o.q0;
-  o.ne = o.e.norm();
-  o.slack = kBehindSlack * o.ne;
-  o.near = distancePointSegment(Vec2::Zero(), s.a, s.b);
+  o.b0 = norm1(o.q0);
+  o.b1 = norm1(o.q1);
+  o.be = norm1(o.e);
   return o;
 }
 
-// The parameter interval [lo, hi] of segment p0->p1 hidden behind occluder q (origin = eye).
+// The exact data of occluder o of wall s.
+void prepareExact(const SeenSegment& s, Occluder& o) {
+  o.edgeOn = o.cross01 <= 1e-12 * o.q0.norm() * o.q1.norm();
+  o.slack = kBehindSlack * o.e.norm();
+  o.near = distancePointSegment(Vec2::Zero(), s.a, s.b);
+  o.exact = true;
+}
+
+// The parameter interval [lo, hi] of segment p0->p1 hidden behind occluder q (origin = eye);
+// q's exact data is set.
 bool hiddenPart(const Vec2& p0, const Vec2& p1, const Occluder& q, double& lo, double& hi) {
   if (q.edgeOn) return false;
   const Vec2 d = p1 - p0;
@@ -90,16 +102,17 @@ bool hiddenPart(const Vec2& p0, const Vec2& p1, const Occluder& q, double& lo, d
 // Relative margin of surelyUnhidden, far above the rounding of hiddenPart's products.
 constexpr double kSureMargin = 1e-9;
 
-// True if hiddenPart is false for every piece of the wall [a, b] (farthest: its farthest point
-// from the eye): both ends lie clearly outside one of the three half-planes hiddenPart
+// True if hiddenPart is false for every piece of the wall [a, b] (far: a bound of its farthest
+// point from the eye): both ends lie clearly outside one of the three half-planes hiddenPart
 // intersects, so each condition there fails already at both ends of any piece. Six products
-// instead of hiddenPart's divisions, per piece.
-bool surelyUnhidden(const Vec2& a, const Vec2& b, double farthest, const Occluder& q) {
-  const double m0 = kSureMargin * q.n0 * farthest;
+// instead of hiddenPart's divisions per piece, and no square root.
+bool surelyUnhidden(const Vec2& a, const Vec2& b, double far, const Occluder& q) {
+  const double m0 = kSureMargin * q.b0 * far;
   if (cross(q.q0, a) < -m0 && cross(q.q0, b) < -m0) return true;
-  const double m1 = kSureMargin * q.n1 * farthest;
+  const double m1 = kSureMargin * q.b1 * far;
   if (cross(a, q.q1) < -m1 && cross(b, q.q1) < -m1) return true;
-  const double me = q.slack + kSureMargin * q.ne * (farthest + q.n0);
+  // kBehindSlack * be bounds the slack from above.
+  const double me = kBehindSlack * q.be + kSureMargin * q.be * (far + q.b0);
   return cross(q.e, a - q.q0) > me && cross(q.e, b - q.q0) > me;
 }
 
@@ -117,13 +130,18 @@ void keepVisible(std::vector<SeenSegment>& segs, double minLength) {
   for (size_t i = 0; i < m; ++i) {
     const size_t first = segs.size();
     SeenSegment whole = segs[i];
-    const double farthest = std::sqrt(std::max(whole.a.squaredNorm(), whole.b.squaredNorm()));
+    const double far = std::max(norm1(whole.a), norm1(whole.b));
+    double farthest = -1.0;  // exact, when first needed
     segs.push_back(whole);
     for (size_t o = 0; o < m && segs.size() > first; ++o) {
       if (o == i) continue;
       if (o >= kCached) uncached = occluderOf(segs[o]);
-      const Occluder& q = o < kCached ? cached[o] : uncached;
-      if (q.near > farthest || q.edgeOn || surelyUnhidden(whole.a, whole.b, farthest, q)) continue;
+      Occluder& q = o < kCached ? cached[o] : uncached;
+      if (surelyUnhidden(whole.a, whole.b, far, q)) continue;
+      if (!q.exact) prepareExact(segs[o], q);
+      if (farthest < 0.0)
+        farthest = std::sqrt(std::max(whole.a.squaredNorm(), whole.b.squaredNorm()));
+      if (q.near > farthest || q.edgeOn) continue;
       for (size_t k = first; k < segs.size();) {
         double lo = 0.0, hi = 0.0;
         if (!hiddenPart(segs[k].a, segs[k].b, q, lo, hi)) {
@@ -267,6 +285,35 @@ void distort(std::vector<SeenSegment>& segs, const SensorConfig& config, std::mt
   }
 }
 
+// The first colour view's unit direction (robot frame) and the cosine and sine of the turn
+// from one view to the next, for the view settings they were computed from.
+struct ViewTurns {
+  double firstDeg = std::numeric_limits<double>::quiet_NaN(), stepDeg = 0.0;
+  int n = 0;
+  bool allRound = false;
+  Vec2 first = Vec2::Zero();
+  double cs = 1.0, ss = 0.0;
+};
+
+// The same for every percept of a configuration: computed again only when the view settings
+// change (per thread), which spares each percept two fmod and four trigonometric calls.
+const ViewTurns& viewTurns(const SensorConfig& config) {
+  thread_local ViewTurns t;
+  if (t.firstDeg == config.firstColorDeg && t.stepDeg == config.colorStepDeg &&
+      t.n == config.numColorRays && t.allRound == config.colorAllRound)
+    return t;
+  t.firstDeg = config.firstColorDeg;
+  t.stepDeg = config.colorStepDeg;
+  t.n = config.numColorRays;
+  t.allRound = config.colorAllRound;
+  const double first = colorRayAngle(config, 0);
+  const double step = config.numColorRays > 1 ? colorRayAngle(config, 1) - first : 0.0;
+  t.cs = std::cos(step);
+  t.ss = std::sin(step);
+  t.first = Vec2(std::cos(first), std::sin(first));
+  return t;
+}
+
 }  // namespace
 
 double colorRayAngle(const SensorConfig& config, int i) {
@@ -294,10 +341,9 @@ void senseAt(const World& world, const Pose& pose, const SensorConfig& config,
   const double near = truth ? std::min(config.segmentRange, config.range) : 0.0;
   out.colors.resize(static_cast<size_t>(std::max(config.numColorRays, 0)));
   // The views are evenly spaced: each one's direction is the previous one's turned by the step.
-  const double first = colorRayAngle(config, 0);
-  const double step = config.numColorRays > 1 ? colorRayAngle(config, 1) - first : 0.0;
-  const double cs = std::cos(step), ss = std::sin(step);
-  Vec2 local(std::cos(first), std::sin(first));
+  const ViewTurns& turns = viewTurns(config);
+  const double cs = turns.cs, ss = turns.ss;
+  Vec2 local = turns.first;
   for (int i = 0; i < config.numColorRays; ++i) {
     if (i > 0) local = Vec2(cs * local.x() - ss * local.y(), ss * local.x() + cs * local.y());
     int& c = out.colors[static_cast<size_t>(i)];
