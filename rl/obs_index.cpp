@@ -1,5 +1,6 @@
 #include "rl/obs_index.h"
 
+#include <algorithm>
 #include <cassert>
 
 namespace rl {
@@ -40,20 +41,24 @@ Observation projectDims(const Observation& o, const std::vector<int>& dims) {
 ObsIndex::Key ObsIndex::keyOf(const Observation& o) {
   Key k;
   if (o.n <= kPackedDims) {
-    // 128 bits as one bit string: n in bits 0..5, value i in bits 6 + 5i .. 10 + 5i.
-    uint64_t words[2] = {static_cast<uint64_t>(o.n), 0};
-    bool fits = true;
-    for (int i = 0; i < o.n && fits; ++i) {
-      const int v = o.v[static_cast<size_t>(i)];
-      fits = v >= kPackedLow && v <= kPackedHigh;
-      const auto u = static_cast<uint64_t>(v - kPackedLow);
-      const int bit = 6 + kPackedBits * i;
-      words[bit / 64] |= u << (bit % 64);
-      if (bit % 64 > 64 - kPackedBits) words[1] |= u >> (64 - bit % 64);
+    // 128 bits as one bit string: n in bits 0..5, value i in bits 6 + 5i .. 10 + 5i. The range
+    // check first, then the packing without a test per value.
+    int lowest = kPackedLow, highest = kPackedLow;
+    for (int i = 0; i < o.n; ++i) {
+      lowest = std::min<int>(lowest, o.v[static_cast<size_t>(i)]);
+      highest = std::max<int>(highest, o.v[static_cast<size_t>(i)]);
     }
-    if (fits) {
-      k.lo = words[0];
-      k.hi = words[1] | (uint64_t{1} << 63);
+    if (lowest >= kPackedLow && highest <= kPackedHigh) {
+      uint64_t lo = static_cast<uint64_t>(o.n), hi = 0;
+      for (int i = 0; i < o.n; ++i) {
+        const auto u = static_cast<uint64_t>(o.v[static_cast<size_t>(i)] - kPackedLow);
+        const int bit = 6 + kPackedBits * i;
+        if (bit < 64) lo |= u << bit;
+        if (bit >= 64) hi |= u << (bit - 64);
+        else if (bit > 64 - kPackedBits) hi |= u >> (64 - bit);
+      }
+      k.lo = lo;
+      k.hi = hi | (uint64_t{1} << 63);
       return k;
     }
   }

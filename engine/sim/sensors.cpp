@@ -184,10 +184,14 @@ void groundTruthSegments(const World& world, const Pose& pose, double c, double 
     Vec2 d = w - p;
     return Vec2(c * d.x() + s * d.y(), -s * d.x() + c * d.y());
   };
+  const double minLength2 = config.minSegmentLength * config.minSegmentLength;
   world.wallIndex().forEachNear(p - Vec2(r, r), p + Vec2(r, r), [&](int i) {
     const Wall& w = map.walls[static_cast<size_t>(i)];
     Vec2 a = toRobot(w.a), b = toRobot(w.b);
-    if (!clipToDisc(a, b, r) || (b - a).norm() < config.minSegmentLength) return;
+    if (!clipToDisc(a, b, r)) return;
+    // A piece clearly longer than the minimum needs no square root to say so.
+    const double len2 = (b - a).squaredNorm();
+    if (len2 < 4.0 * minLength2 && (b - a).norm() < config.minSegmentLength) return;
     out.push_back({a, b, w.color, i});
   });
   if (config.visibility == Visibility::kVisible) keepVisible(out, config.minSegmentLength);
