@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <numbers>
 #include <random>
 #include <vector>
@@ -66,7 +67,7 @@ Stream stream(size_t distinct, uint64_t seed) {
 
 void runAgent(benchmark::State& state, const char* method) {
   rl::AgentConfig config;
-  config.method = method;
+  if (!rl::parseNamed(rl::methodNames(), method, config.method)) std::abort();
   rl::Agent agent(lerlprSchema(), 3, config);
   const Stream s = stream(static_cast<size_t>(state.range(0)), 7);
   std::mt19937_64 rng(1);

@@ -2,20 +2,22 @@
 
 #include <cassert>
 #include <cmath>
+#include <cstdio>
 
 namespace rl {
 namespace {
 
-Method methodOf(const AgentConfig& c) {
-  Method m = Method::kTstc;
-  parseMethod(c.method, m);
-  return m;
+// The JSON name of the tile width of continuous dimension i (x, y, theta in degrees).
+std::string widthName(size_t i) {
+  static const char* const kNames[] = {"width_x", "width_y", "width_theta_deg"};
+  return i < 3 ? kNames[i] : "widths[" + std::to_string(i) + "]";
 }
 
-LearnerKind learnerOf(const AgentConfig& c) {
-  LearnerKind k = LearnerKind::kQLambda;
-  parseLearner(c.learner, k);
-  return k;
+// "[lo, hi]" with the shortest decimals.
+std::string closedRange(double lo, double hi) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "[%g, %g]", lo, hi);
+  return buf;
 }
 
 bool inUnit(double x) { return x >= 0.0 && x <= 1.0; }
@@ -29,43 +31,8 @@ std::string validateDims(const std::vector<int>& dims, const Schema& schema, con
 
 }  // namespace
 
-bool parseMethod(const std::string& name, Method& out) {
-  if (name == "tstc")
-    out = Method::kTstc;
-  else if (name == "plain")
-    out = Method::kPlain;
-  else if (name == "tiles")
-    out = Method::kTiles;
-  else if (name == "acmac")
-    out = Method::kAcmac;
-  else if (name == "grid")
-    out = Method::kGrid;
-  else
-    return false;
-  return true;
-}
-
-bool parseLearner(const std::string& name, LearnerKind& out) {
-  if (name == "q-lambda")
-    out = LearnerKind::kQLambda;
-  else if (name == "q")
-    out = LearnerKind::kQ;
-  else if (name == "sarsa-lambda")
-    out = LearnerKind::kSarsaLambda;
-  else
-    return false;
-  return true;
-}
-
 std::string validateAgentConfig(const AgentConfig& c, const Schema& schema, int numActions) {
-  Method m{};
-  LearnerKind k{};
-  if (!parseMethod(c.method, m))
-    return "agent.method: unknown method '" + c.method +
-           "' (expected tstc, plain, tiles, acmac or grid)";
-  if (!parseLearner(c.learner, k))
-    return "agent.learner: unknown learner '" + c.learner +
-           "' (expected q-lambda, q or sarsa-lambda)";
+  const Method m = c.method;
   if (numActions < 1 || numActions > kMaxActions)
     return "agent.numActions: " + std::to_string(numActions) + " not in 1.." +
            std::to_string(kMaxActions);
@@ -74,7 +41,8 @@ std::string validateAgentConfig(const AgentConfig& c, const Schema& schema, int 
   if (!inUnit(c.lambda)) return "agent.lambda: must lie in [0, 1]";
   if (!inUnit(c.epsilon)) return "agent.epsilon: must lie in [0, 1]";
   if (!std::isfinite(c.q0)) return "agent.q0: must be finite";
-  if (!(c.traceCutoff > 0.0 && c.traceCutoff < 1.0)) return "agent.traceCutoff: must lie in (0, 1)";
+  if (!(c.traceCutoff >= kMinTraceCutoff && c.traceCutoff <= kMaxTraceCutoff))
+    return "agent.trace_cutoff: must lie in " + closedRange(kMinTraceCutoff, kMaxTraceCutoff);
   if (!(c.advantage >= 0.0 && c.advantage < 1.0)) return "agent.advantage: must lie in [0, 1)";
   if (!(c.structureStep > 0.0 && c.structureStep <= 1.0))
     return "agent.structure_step: must lie in (0, 1]";
@@ -89,13 +57,15 @@ std::string validateAgentConfig(const AgentConfig& c, const Schema& schema, int 
   if (metricMethod(m)) {
     const TileConfig& t = c.tiles;
     if (schema.continuousNames.empty() || schema.continuousNames.size() > kMaxContinuous)
-      return "agent.method: " + c.method + " needs 1.." + std::to_string(kMaxContinuous) +
+      return std::string("agent.method: ") + methodName(m) + " needs 1.." + std::to_string(kMaxContinuous) +
              " continuous dimensions in the schema";
     if (t.numTilings < 1 || t.numTilings > kMaxActiveFeatures)
-      return "agent.tiles.numTilings: not in 1.." + std::to_string(kMaxActiveFeatures);
-    if (t.log2Size < 4 || t.log2Size > 24) return "agent.tiles.log2Size: not in 4..24";
+      return "agent.tiles.tilings: not in 1.." + std::to_string(kMaxActiveFeatures);
+    if (t.log2Size < kMinLog2Size || t.log2Size > kMaxLog2Size)
+      return "agent.tiles.log2_size: not in " + std::to_string(kMinLog2Size) + ".." +
+             std::to_string(kMaxLog2Size);
     for (size_t i = 0; i < schema.continuousNames.size(); ++i) {
-      if (!(t.widths[i] > 0.0)) return "agent.tiles.widths[" + std::to_string(i) + "]: must be > 0";
+      if (!(t.widths[i] > 0.0)) return "agent.tiles." + widthName(i) + ": must be > 0";
       const double tiles = t.periods[i] / t.widths[i];
       if (t.periods[i] < 0.0 || std::abs(tiles - std::round(tiles)) > 1e-9 * tiles)
         return "agent.tiles.periods[" + std::to_string(i) +
@@ -110,13 +80,13 @@ Agent::Agent(const Schema& schema, int numActions, const AgentConfig& config)
       config_(config),
       numActions_(numActions),
       q_(numActions,
-         {methodOf(config) == Method::kTiles ? config.q0 / config.tiles.numTilings : config.q0,
+         {config.method == Method::kTiles ? config.q0 / config.tiles.numTilings : config.q0,
           0.0}),
-      learner_(learnerOf(config),
+      learner_(config.learner,
                LearnerParams{config.alpha, config.gamma, config.lambda, config.traceCutoff,
-                             UpdateRule{methodOf(config) == Method::kAcmac, config.advantage,
+                             UpdateRule{config.method == Method::kAcmac, config.advantage,
                                         config.structureStep}}),
-      encoder_(methodOf(config), schema, config.tiles),
+      encoder_(config.method, schema, config.tiles),
       epsilon_(config.epsilon) {
   assert(validateAgentConfig(config, schema, numActions).empty());
   encoder_.initTable(q_);

@@ -19,10 +19,15 @@
 
 namespace rl {
 
+/// Range of AgentConfig::traceCutoff: 0 would keep every trace for ever, 1 would drop them all.
+inline constexpr double kMinTraceCutoff = 1e-9;
+/// Upper end of the range of AgentConfig::traceCutoff.
+inline constexpr double kMaxTraceCutoff = 0.999;
+
 /// Everything that defines an agent (defaults of docs/method.md).
 struct AgentConfig {
-  std::string method = "tstc";       ///< tstc | plain | tiles | acmac | grid
-  std::string learner = "q-lambda";  ///< q-lambda | q | sarsa-lambda
+  Method method = Method::kTstc;                ///< tstc | plain | tiles | acmac | grid
+  LearnerKind learner = LearnerKind::kQLambda;  ///< q-lambda | q | sarsa-lambda
   double alpha = 0.1;                ///< step size, (0, 1]
   double gamma = 0.98;               ///< discount, [0, 1]
   double lambda = 0.9;               ///< trace decay, [0, 1]
@@ -35,7 +40,8 @@ struct AgentConfig {
   TileConfig tiles;                  ///< tile coding (tiles, acmac); cell sizes (grid)
 };
 
-/// Empty if config is usable with schema and numActions, else a message naming the field.
+/// Empty if config is usable with schema and numActions, else a message naming the field by
+/// its JSON path (e.g. "agent.trace_cutoff: ...").
 std::string validateAgentConfig(const AgentConfig& config, const Schema& schema, int numActions);
 
 /// A Q-learning agent over observations of one schema.
@@ -121,9 +127,9 @@ class Agent {
   double epsilon_ = 0.0;
 };
 
-/// Parses a method name (tstc | plain | tiles | acmac | grid); false if unknown.
-bool parseMethod(const std::string& name, Method& out);
-/// Parses a learner name (q-lambda | q | sarsa-lambda); false if unknown.
-bool parseLearner(const std::string& name, LearnerKind& out);
+/// The name of a method (methodNames()).
+inline const char* methodName(Method m) { return nameOf(methodNames(), m); }
+/// The name of a learner (learnerNames()).
+inline const char* learnerName(LearnerKind k) { return nameOf(learnerNames(), k); }
 
 }  // namespace rl

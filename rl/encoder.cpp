@@ -7,6 +7,15 @@
 
 namespace rl {
 
+const std::vector<Named<Method>>& methodNames() {
+  static const std::vector<Named<Method>> kNames = {{Method::kTstc, "tstc"},
+                                                    {Method::kPlain, "plain"},
+                                                    {Method::kTiles, "tiles"},
+                                                    {Method::kAcmac, "acmac"},
+                                                    {Method::kGrid, "grid"}};
+  return kNames;
+}
+
 Observation gridCell(const TileConfig& cells, const Observation& o) {
   Observation key;
   key.n = o.nc;

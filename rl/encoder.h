@@ -15,12 +15,15 @@
 #include "rl/linear_q.h"
 #include "rl/obs_index.h"
 #include "rl/observation.h"
+#include "rl/names.h"
 #include "rl/tile_coding.h"
 
 namespace rl {
 
 /// The value-function representation of an agent.
 enum class Method { kPlain, kTstc, kTiles, kAcmac, kGrid };
+/// The method names (tstc, plain, tiles, acmac, grid), in documentation order.
+const std::vector<Named<Method>>& methodNames();
 
 /// True for the hashed tile codings of the continuous part (tiles, acmac).
 inline bool hashedTiles(Method m) { return m == Method::kTiles || m == Method::kAcmac; }

@@ -6,6 +6,13 @@
 
 namespace rl {
 
+const std::vector<Named<LearnerKind>>& learnerNames() {
+  static const std::vector<Named<LearnerKind>> kNames = {{LearnerKind::kQLambda, "q-lambda"},
+                                                         {LearnerKind::kQ, "q"},
+                                                         {LearnerKind::kSarsaLambda, "sarsa-lambda"}};
+  return kNames;
+}
+
 void TraceList::clear() {
   for (const Entry& en : entries_)
     slot_[static_cast<size_t>(featureBlock(en.feature))][featureRow(en.feature)] = -1;

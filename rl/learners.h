@@ -15,11 +15,14 @@
 
 #include "rl/features.h"
 #include "rl/linear_q.h"
+#include "rl/names.h"
 
 namespace rl {
 
 /// Which TD control algorithm a Learner runs.
 enum class LearnerKind { kQLambda, kQ, kSarsaLambda };
+/// The learner names (q-lambda, q, sarsa-lambda).
+const std::vector<Named<LearnerKind>>& learnerNames();
 
 /// How an update shapes its TD error and shares it among the active features.
 struct UpdateRule {

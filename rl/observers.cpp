@@ -77,9 +77,9 @@ void addColorRays(const ObserverConfig& config, const Percept& percept, Observer
 std::string checkRlpr(const std::string& who, const RlprConfig& r) {
   if (!std::isfinite(r.b) || r.b < 0.0) return who + ": rlpr.b must be a finite value >= 0";
   if (!std::isfinite(r.dNear) || r.dNear <= 0.0)
-    return who + ": rlpr.dNear must be a finite value > 0";
+    return who + ": rlpr.d_near must be a finite value > 0";
   if (!std::isfinite(r.dRlpr) || r.dRlpr <= 0.0)
-    return who + ": rlpr.dRlpr must be a finite value > 0";
+    return who + ": rlpr.d_rlpr must be a finite value > 0";
   return "";
 }
 
@@ -89,10 +89,10 @@ std::string checkColors(const std::string& who, const ObserverConfig& c, int oth
            std::to_string(c.colors);
   const int maxViews = kMaxDims - otherDims;
   if (c.views < 1 || c.views > maxViews)
-    return who + ": views must be in 1.." + std::to_string(maxViews) + ", got " +
+    return who + ": sensors.color_views must be in 1.." + std::to_string(maxViews) + ", got " +
            std::to_string(c.views);
   if (!std::isfinite(c.viewFirst) || !std::isfinite(c.viewStep))
-    return who + ": viewFirst and viewStep must be finite";
+    return who + ": sensors.color_first_deg and color_step_deg must be finite";
   return "";
 }
 
@@ -294,13 +294,13 @@ std::string validateObserverConfig(const std::string& name, const ObserverConfig
       return who + ": colors must be in 1.." + std::to_string(kMaxColors) + ", got " +
              std::to_string(config.colors);
     if (config.sectors < 1 || config.sectors > kMaxDims)
-      return who + ": sectors must be in 1.." + std::to_string(kMaxDims) + ", got " +
+      return who + ": landmarks.sectors must be in 1.." + std::to_string(kMaxDims) + ", got " +
              std::to_string(config.sectors);
     if (config.lMax < 1 || config.lMax > kMaxDims)
-      return who + ": lMax must be in 1.." + std::to_string(kMaxDims) + ", got " +
+      return who + ": landmarks.l_max must be in 1.." + std::to_string(kMaxDims) + ", got " +
              std::to_string(config.lMax);
     if (config.sectors * config.lMax + structure > kMaxDims)
-      return who + ": sectors * lMax = " + std::to_string(config.sectors * config.lMax) + " plus " +
+      return who + ": landmarks.sectors * landmarks.l_max = " + std::to_string(config.sectors * config.lMax) + " plus " +
              std::to_string(structure) + " RLPR dims exceeds " + std::to_string(kMaxDims) + " dims";
   }
   return "";

@@ -8,26 +8,34 @@
 
 namespace rl {
 
+const std::vector<Named<EpsilonKind>>& epsilonKindNames() {
+  static const std::vector<Named<EpsilonKind>> kNames = {{EpsilonKind::kConstant, "constant"},
+                                                         {EpsilonKind::kLinear, "linear"},
+                                                         {EpsilonKind::kExponential, "exponential"}};
+  return kNames;
+}
+
 double scheduledEpsilon(const EpsilonSchedule& schedule, double start, int episode) {
-  if (schedule.kind == "linear") {
-    const double t = std::min(1.0, static_cast<double>(episode) / schedule.episodes);
-    return start + (schedule.floor - start) * t;
+  switch (schedule.kind) {
+    case EpsilonKind::kLinear: {
+      const double t = std::min(1.0, static_cast<double>(episode) / schedule.episodes);
+      return start + (schedule.floor - start) * t;
+    }
+    case EpsilonKind::kExponential:
+      return std::max(schedule.floor, start * std::pow(schedule.rate, episode));
+    case EpsilonKind::kConstant:
+      break;
   }
-  if (schedule.kind == "exponential")
-    return std::max(schedule.floor, start * std::pow(schedule.rate, episode));
   return start;
 }
 
 std::string validateSchedule(const EpsilonSchedule& schedule) {
-  if (schedule.kind != "constant" && schedule.kind != "linear" && schedule.kind != "exponential")
-    return "epsilonSchedule.kind: unknown schedule '" + schedule.kind +
-           "' (expected constant, linear or exponential)";
   if (!(schedule.floor >= 0.0 && schedule.floor <= 1.0))
-    return "epsilonSchedule.floor: must lie in [0, 1]";
-  if (schedule.kind == "linear" && schedule.episodes < 1)
-    return "epsilonSchedule.episodes: must be at least 1";
-  if (schedule.kind == "exponential" && !(schedule.rate > 0.0 && schedule.rate <= 1.0))
-    return "epsilonSchedule.rate: must lie in (0, 1]";
+    return "epsilon_schedule.floor: must lie in [0, 1]";
+  if (schedule.kind == EpsilonKind::kLinear && schedule.episodes < 1)
+    return "epsilon_schedule.episodes: must be at least 1";
+  if (schedule.kind == EpsilonKind::kExponential && !(schedule.rate > 0.0 && schedule.rate <= 1.0))
+    return "epsilon_schedule.rate: must lie in (0, 1]";
   return {};
 }
 

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "base/random.h"
+#include "rl/names.h"
 
 namespace rl {
 
@@ -15,17 +16,23 @@ namespace rl {
 using base::uniform01;
 using base::uniformIndex;
 
+/// The shape of an epsilon schedule.
+enum class EpsilonKind { kConstant, kLinear, kExponential };
+/// The schedule names (constant, linear, exponential).
+const std::vector<Named<EpsilonKind>>& epsilonKindNames();
+
 /// How epsilon changes over episodes (our choices; docs/learning.md).
 struct EpsilonSchedule {
-  std::string kind = "constant";  ///< constant | linear | exponential
+  EpsilonKind kind = EpsilonKind::kConstant;  ///< constant | linear | exponential
   double floor = 0.01;            ///< linear / exponential never go below this
   int episodes = 20000;           ///< linear: episodes to decay from epsilon to floor
   double rate = 0.9997;           ///< exponential: factor per episode
 };
 
-/// Epsilon after `episode` finished episodes, starting from `start` (unknown kinds: constant).
+/// Epsilon after `episode` finished episodes, starting from `start`.
 double scheduledEpsilon(const EpsilonSchedule& schedule, double start, int episode);
-/// Empty if the schedule is valid, else a message naming the offending field.
+/// Empty if the schedule is valid, else a message naming the offending field by its JSON path
+/// below agent (e.g. "epsilon_schedule.floor").
 std::string validateSchedule(const EpsilonSchedule& schedule);
 
 /// True iff q[a] is a maximum of q[0..n).

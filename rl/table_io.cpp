@@ -76,13 +76,21 @@ Schema readSchema(ByteReader& r) {
   return s;
 }
 
+// Reads a name of `table` into `out`; an unknown name fails the reader naming `what`.
+template <class E>
+void readNamed(ByteReader& r, const std::vector<Named<E>>& table, const char* what, E& out) {
+  const std::string name = r.str(what);
+  if (r.error.empty() && !parseNamed(table, name, out))
+    r.fail(std::string(what) + ": unknown name '" + name + "'");
+}
+
 void writeConfig(ByteWriter& w, const AgentConfig& c) {
-  w.str(c.method);
-  w.str(c.learner);
+  w.str(methodName(c.method));
+  w.str(learnerName(c.learner));
   for (double x : {c.alpha, c.gamma, c.lambda, c.epsilon, c.q0, c.traceCutoff}) w.f64(x);
   w.f64(c.advantage);
   w.f64(c.structureStep);
-  w.str(c.epsilonSchedule.kind);
+  w.str(nameOf(epsilonKindNames(), c.epsilonSchedule.kind));
   w.f64(c.epsilonSchedule.floor);
   w.i32(c.epsilonSchedule.episodes);
   w.f64(c.epsilonSchedule.rate);
@@ -94,15 +102,15 @@ void writeConfig(ByteWriter& w, const AgentConfig& c) {
 
 AgentConfig readConfig(ByteReader& r, uint32_t format) {
   AgentConfig c;
-  c.method = r.str("method");
-  c.learner = r.str("learner");
+  readNamed(r, methodNames(), "method", c.method);
+  readNamed(r, learnerNames(), "learner", c.learner);
   for (double* x : {&c.alpha, &c.gamma, &c.lambda, &c.epsilon, &c.q0, &c.traceCutoff})
     *x = r.f64("learning parameters");
   if (format >= 2) {
     c.advantage = r.f64("advantage");
     c.structureStep = r.f64("structure step");
   }
-  c.epsilonSchedule.kind = r.str("epsilon schedule");
+  readNamed(r, epsilonKindNames(), "epsilon schedule", c.epsilonSchedule.kind);
   c.epsilonSchedule.floor = r.f64("epsilon schedule");
   c.epsilonSchedule.episodes = r.i32("epsilon schedule");
   c.epsilonSchedule.rate = r.f64("epsilon schedule");

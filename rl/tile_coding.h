@@ -10,6 +10,11 @@
 
 namespace rl {
 
+/// Range of TileConfig::log2Size: at least 256 rows, at most 2^24 rows per action.
+inline constexpr int kMinLog2Size = 8;
+/// Upper end of the range of TileConfig::log2Size.
+inline constexpr int kMaxLog2Size = 24;
+
 /// Tile coding of Observation::c (the metric (x, y, theta) baseline, docs/method.md).
 struct TileConfig {
   int numTilings = 10;  ///< tilings (1..kMaxActiveFeatures)

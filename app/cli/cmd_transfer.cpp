@@ -23,7 +23,7 @@ void runAnalyze(const std::string& runDir, bool json, int top, const rl::SitsaCo
   std::string error;
   if (!lab::loadRunFolder(runDir, run, error)) fail(error);
   if (rl::metricMethod(run.agent->method()))
-    fail(runDir + ": method " + run.config.agent.method +
+    fail(runDir + ": method " + rl::methodName(run.config.agent.method) +
          " learns on (x, y, θ), which has no structure space; APSST needs plain or tstc");
   lab::RunAnalysis a = lab::analyzeAgent(*run.agent, sitsa);
   if (json) {

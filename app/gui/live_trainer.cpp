@@ -481,7 +481,7 @@ void LiveTrainer::measureRate(Work& w, Clock::time_point now) const {
 
 void LiveTrainer::describeSession(const Work& w, LiveSnapshot& s) {
   const lab::Session& ses = *w.session;
-  s.method = ses.config().agent.method;
+  s.method = rl::methodName(ses.config().agent.method);
   s.from = w.from;
   s.episodes = ses.episodesDone();
   s.statesSeen = ses.agent().distinctObservations();

@@ -228,7 +228,7 @@ bool startLearners(const std::array<CompareSide, 2>& sides, CompareVideoResult& 
       return false;
     }
     const TrainConfig& tc = l.session->config();
-    l.label = sides[i].label.empty() ? tc.repr + " · " + tc.agent.method : sides[i].label;
+    l.label = sides[i].label.empty() ? tc.repr + " · " + rl::methodName(tc.agent.method) : sides[i].label;
     result.labels[i] = l.label;
     learners[i].last = learners[i].session->pose();
   }

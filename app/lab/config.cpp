@@ -17,18 +17,32 @@ void degrees(ConfigVisitor& v, const char* name, double& radians, double lo, dou
   radians = d * kDeg;
 }
 
+// Visits an enum field by the names of its table.
 template <class E>
-void enumChoice(ConfigVisitor& v, const char* name, E& value,
-                const std::vector<std::pair<E, std::string>>& names) {
+void enumChoice(ConfigVisitor& v, const char* name, E& value, const std::vector<rl::Named<E>>& names) {
+  std::string s = rl::nameOf(names, value);
+  v.choice(name, s, rl::namesOf(names));
+  rl::parseNamed(names, s, value);
+}
+
+const std::vector<rl::Named<engine::Visibility>>& visibilityNames() {
+  static const std::vector<rl::Named<engine::Visibility>> kNames = {
+      {engine::Visibility::kVisible, "visible"}, {engine::Visibility::kAll, "all"}};
+  return kNames;
+}
+
+const std::vector<rl::Named<engine::SensorSource>>& sourceNames() {
+  static const std::vector<rl::Named<engine::SensorSource>> kNames = {
+      {engine::SensorSource::kGroundTruth, "ground-truth"}, {engine::SensorSource::kLaser, "laser"}};
+  return kNames;
+}
+
+// "a, b, c" of a name table.
+template <class E>
+std::string joinNames(const std::vector<rl::Named<E>>& names) {
   std::string s;
-  std::vector<std::string> allowed;
-  for (const auto& [e, n] : names) {
-    allowed.push_back(n);
-    if (e == value) s = n;
-  }
-  v.choice(name, s, allowed);
-  for (const auto& [e, n] : names)
-    if (n == s) value = e;
+  for (const rl::Named<E>& n : names) s += (s.empty() ? "" : ", ") + std::string(n.name);
+  return s;
 }
 
 }  // namespace
@@ -66,11 +80,8 @@ void visitConfig(TrainConfig& c, ConfigVisitor& v) {
   v.section("sensors", [&] {
     v.number("range", c.sensors.range, 0.01, 1000.0);
     v.number("segment_range", c.sensors.segmentRange, 0.0, 1000.0);
-    enumChoice(v, "visibility", c.sensors.visibility,
-               {{engine::Visibility::kVisible, "visible"}, {engine::Visibility::kAll, "all"}});
-    enumChoice(v, "source", c.sensors.source,
-               {{engine::SensorSource::kGroundTruth, "ground-truth"},
-                {engine::SensorSource::kLaser, "laser"}});
+    enumChoice(v, "visibility", c.sensors.visibility, visibilityNames());
+    enumChoice(v, "source", c.sensors.source, sourceNames());
     v.integer("color_views", c.sensors.numColorRays, 0, rl::kMaxDims - 13);
     v.number("color_first_deg", c.sensors.firstColorDeg, -360.0, 360.0);
     v.number("color_step_deg", c.sensors.colorStepDeg, 0.0, 360.0);
@@ -95,7 +106,7 @@ void visitConfig(TrainConfig& c, ConfigVisitor& v) {
   v.section("rlpr", [&] {
     rl::RlprConfig& r = c.observer.rlpr;
     v.number("b", r.b, 0.0, 10.0);
-    v.number("d_near", r.dNear, 0.0, 10.0);
+    v.number("d_near", r.dNear, 1e-3, 10.0);
     v.number("d_rlpr", r.dRlpr, 0.01, 1000.0);
     v.flag("far_only", r.farOnly);
     v.flag("no_back", r.noBack);
@@ -107,27 +118,27 @@ void visitConfig(TrainConfig& c, ConfigVisitor& v) {
   });
   v.section("agent", [&] {
     rl::AgentConfig& a = c.agent;
-    v.choice("learner", a.learner, {"q-lambda", "q", "sarsa-lambda"});
+    enumChoice(v, "learner", a.learner, rl::learnerNames());
     v.number("alpha", a.alpha, 1e-9, 1.0);
     v.number("gamma", a.gamma, 0.0, 1.0);
     v.number("lambda", a.lambda, 0.0, 1.0);
     v.number("epsilon", a.epsilon, 0.0, 1.0);
     v.number("q0", a.q0, -1e9, 1e9);
-    v.number("trace_cutoff", a.traceCutoff, 0.0, 1.0);
+    v.number("trace_cutoff", a.traceCutoff, rl::kMinTraceCutoff, rl::kMaxTraceCutoff);
     v.number("advantage", a.advantage, 0.0, 0.999);
     v.number("structure_step", a.structureStep, 1e-6, 1.0);
     v.section("epsilon_schedule", [&] {
-      v.choice("kind", a.epsilonSchedule.kind, {"constant", "linear", "exponential"});
+      enumChoice(v, "kind", a.epsilonSchedule.kind, rl::epsilonKindNames());
       v.number("floor", a.epsilonSchedule.floor, 0.0, 1.0);
       v.integer("episodes", a.epsilonSchedule.episodes, 1, 100000000);
-      v.number("rate", a.epsilonSchedule.rate, 0.0, 1.0);
+      v.number("rate", a.epsilonSchedule.rate, 1e-9, 1.0);
     });
     v.section("tiles", [&] {
-      v.integer("tilings", a.tiles.numTilings, 1, 32);
+      v.integer("tilings", a.tiles.numTilings, 1, rl::kMaxActiveFeatures);
       v.number("width_x", a.tiles.widths[0], 1e-3, 100.0);
       v.number("width_y", a.tiles.widths[1], 1e-3, 100.0);
       degrees(v, "width_theta_deg", a.tiles.widths[2], 0.1, 360.0);
-      v.integer("log2_size", a.tiles.log2Size, 8, 28);
+      v.integer("log2_size", a.tiles.log2Size, rl::kMinLog2Size, rl::kMaxLog2Size);
     });
   });
   v.section("sitsa", [&] {
@@ -142,9 +153,13 @@ void visitConfig(TrainConfig& c, ConfigVisitor& v) {
 bool resolveConfig(TrainConfig& c, std::string& error) {
   bool metric = c.repr == "metric";
   bool hasStructure = c.repr == "le-rlpr" || c.repr == "point-landmarks";
-  std::string method = c.method;
-  if (method == "auto") method = metric ? "tiles" : (hasStructure ? "tstc" : "plain");
-  const bool metricMethod = method == "tiles" || method == "acmac" || method == "grid";
+  rl::Method m = metric ? rl::Method::kTiles : (hasStructure ? rl::Method::kTstc : rl::Method::kPlain);
+  if (c.method != "auto" && !rl::parseNamed(rl::methodNames(), c.method, m)) {
+    error = "method: '" + c.method + "' is not one of auto, " + joinNames(rl::methodNames());
+    return false;
+  }
+  const std::string method = rl::methodName(m);
+  const bool metricMethod = rl::metricMethod(m);
   if (metric && !metricMethod) {
     error = "method " + method +
             " does not fit repr metric (continuous x, y, θ): use tiles, acmac or grid";
@@ -154,12 +169,12 @@ bool resolveConfig(TrainConfig& c, std::string& error) {
     error = "method " + method + " needs the continuous repr metric, not " + c.repr;
     return false;
   }
-  if (method == "tstc" && !hasStructure) {
+  if (m == rl::Method::kTstc && !hasStructure) {
     error = "method tstc needs both task and structure space; repr " + c.repr +
             " has only one of them: use --method plain";
     return false;
   }
-  c.agent.method = method;
+  c.agent.method = m;
   c.observer.views = c.sensors.numColorRays;
   c.observer.viewFirst = c.sensors.firstColorDeg * kDeg;
   c.observer.viewStep = c.sensors.colorAllRound && c.sensors.numColorRays > 0

@@ -154,7 +154,7 @@ std::string summaryJson(const TrainResult& r, const TrainConfig& c, double holdo
   const EvalRecord& e = r.evals.back();
   j["version"] = version();
   j["repr"] = c.repr;
-  j["method"] = c.agent.method;
+  j["method"] = rl::methodName(c.agent.method);
   j["map"] = c.map;
   j["seed"] = c.seed;
   j["episodes"] = c.episodes;
@@ -198,16 +198,19 @@ bool writeRunStart(const std::string& dir, const Session& session, std::string& 
   // The folder keeps its own copy of the map (canonical form) and names it by hash in
   // config.json, so it still evaluates and renders once the original path is gone or changed.
   const std::string mapText = engine::mapToJson(session.map());
-  std::string cfg = configToJson(c);
+  return engine::writeFileAtomic((d / kRunMapFile).string(), mapText, error) &&
+         engine::writeFileAtomic((d / "config.json").string(),
+                                 runConfigJson(c, sha256Hex(mapText)), error);
+}
+
+std::string runConfigJson(const TrainConfig& config, const std::string& mapHash) {
   // config.json carries the version next to the configuration so a rerun can check it.
-  auto j = nlohmann::ordered_json::parse(cfg);
+  auto j = nlohmann::ordered_json::parse(configToJson(config));
   nlohmann::ordered_json withVersion;
   withVersion["rlpr_lab_version"] = version();
-  withVersion[kMapHashKey] = sha256Hex(mapText);
+  withVersion[kMapHashKey] = mapHash;
   for (auto it = j.begin(); it != j.end(); ++it) withVersion[it.key()] = it.value();
-  return engine::writeFileAtomic((d / kRunMapFile).string(), mapText, error) &&
-         engine::writeFileAtomic((d / "config.json").string(), withVersion.dump(2) + "\n",
-                                 error);
+  return withVersion.dump(2) + "\n";
 }
 
 bool writeRunRecords(const std::string& dir, const TrainResult& result, std::string& error) {
@@ -244,15 +247,9 @@ bool loadConfigMap(const std::string& path, engine::Map& map, std::string& error
   return true;
 }
 
-bool loadRunStart(const std::string& dir, TrainConfig& cfg, engine::Map& mapOut,
-                  std::string& error) {
-  fs::path d(dir);
+bool readRunConfig(const std::string& cfgPath, TrainConfig& cfg, std::string* mapHash,
+                   std::string& error) {
   std::string text;
-  if (!fs::is_directory(d)) {
-    error = dir + ": not a run folder (no such directory)";
-    return false;
-  }
-  std::string cfgPath = (d / "config.json").string();
   if (!readFile(cfgPath, text, error)) return false;
   auto j = nlohmann::ordered_json::parse(text, nullptr, false);
   if (j.is_discarded() || !j.is_object()) {
@@ -275,10 +272,22 @@ bool loadRunStart(const std::string& dir, TrainConfig& cfg, engine::Map& mapOut,
             kRunMapFile + "); retrain with this version";
     return false;
   }
-  const std::string hash = h->get<std::string>();
+  if (mapHash) *mapHash = h->get<std::string>();
   j.erase("rlpr_lab_version");
   j.erase(kMapHashKey);
-  if (!configFromJson(j.dump(), cfgPath, cfg, error)) return false;
+  return configFromJson(j.dump(), cfgPath, cfg, error);
+}
+
+bool loadRunStart(const std::string& dir, TrainConfig& cfg, engine::Map& mapOut,
+                  std::string& error) {
+  fs::path d(dir);
+  if (!fs::is_directory(d)) {
+    error = dir + ": not a run folder (no such directory)";
+    return false;
+  }
+  const std::string cfgPath = (d / "config.json").string();
+  std::string hash;
+  if (!readRunConfig(cfgPath, cfg, &hash, error)) return false;
   // The map is the folder's copy, checked against the hash recorded when the run was written.
   const std::string mapPath = (d / kRunMapFile).string();
   std::string mapText;

@@ -68,6 +68,16 @@ bool writeRunStart(const std::string& dir, const Session& session, std::string& 
 /// Writes episodes.csv and eval.csv of `result` (so far) into `dir`.
 bool writeRunRecords(const std::string& dir, const TrainResult& result, std::string& error);
 
+/// The text of a run folder's config.json: the version, the map copy's hash and the
+/// configuration (readRunConfig reads it back).
+std::string runConfigJson(const TrainConfig& config, const std::string& mapHash);
+
+/// Reads the configuration in a run folder's config.json at `path`: refuses another version of
+/// rlpr-lab, a file without the map copy's hash (which `mapHash`, when given, receives) and
+/// bad fields (configFromJson).
+bool readRunConfig(const std::string& path, TrainConfig& config, std::string* mapHash,
+                   std::string& error);
+
 /// Reads config.json and map.json of a run folder (checks as loadRunFolder), complete or not.
 bool loadRunStart(const std::string& dir, TrainConfig& config, engine::Map& map,
                   std::string& error);

@@ -118,7 +118,7 @@ std::string resolvedMethod(const TrainConfig& config) {
   TrainConfig resolved = config;
   std::string ignored;
   resolveConfig(resolved, ignored);
-  return resolved.agent.method;
+  return rl::methodName(resolved.agent.method);
 }
 
 // The success level whose first crossing transfer.json reports.
@@ -155,8 +155,8 @@ bool runTransfer(LoadedRun& source, const engine::Map& sourceMap, const TrainCon
     rl::ApsstResult apsst = rl::computeApsst(*source.agent);
     out.zeroShot = transfer->evaluate(starts, structurePolicy(apsst, options.apsst));
     if (!rl::initFromStructure(transfer->agent(), apsst, options.apsst)) {
-      error = "cannot seed the new agent from the structure statistics (method " +
-              transfer->config().agent.method + ")";
+      error = std::string("cannot seed the new agent from the structure statistics (method ") +
+              rl::methodName(transfer->config().agent.method) + ")";
       return false;
     }
   } else {
@@ -239,7 +239,8 @@ bool applyReuse(Session& session, const ReuseOptions& options, ReuseReport& repo
   report.sourceStructures = apsst.structures.size();
   report.sourceConf = apsst.conf;
   if (options.initApsst && !rl::initFromStructure(session.agent(), apsst, options.apsst)) {
-    error = "cannot seed method " + session.config().agent.method + " from structure statistics";
+    error = std::string("cannot seed method ") + rl::methodName(session.config().agent.method) +
+            " from structure statistics";
     return false;
   }
   if (options.sitsa) {

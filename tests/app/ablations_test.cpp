@@ -46,7 +46,7 @@ TEST(Ablations, EachBuildsASessionWithItsDimensions) {
     } else if (a.name == "structure-only") {
       EXPECT_EQ(task, 0u);
       EXPECT_EQ(structure, 13u);
-      EXPECT_EQ(s->config().agent.method, "plain");
+      EXPECT_EQ(std::string(rl::methodName(s->config().agent.method)), "plain");
     } else if (a.name == "task-only") {
       EXPECT_EQ(structure, 0u);
       EXPECT_EQ(task, 7u);

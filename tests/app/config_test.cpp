@@ -121,10 +121,10 @@ TEST(Config, ResolveChoosesMethodAndRejectsMismatches) {
   std::string error;
   lab::TrainConfig c;
   ASSERT_TRUE(lab::resolveConfig(c, error));
-  EXPECT_EQ(c.agent.method, "tstc");
+  EXPECT_EQ(std::string(rl::methodName(c.agent.method)), "tstc");
   c.repr = "metric";
   ASSERT_TRUE(lab::resolveConfig(c, error));
-  EXPECT_EQ(c.agent.method, "tiles");
+  EXPECT_EQ(std::string(rl::methodName(c.agent.method)), "tiles");
   c.method = "tstc";
   EXPECT_FALSE(lab::resolveConfig(c, error));
   c.repr = "task-space";
@@ -140,7 +140,7 @@ TEST(Config, ResolveChoosesMethodAndRejectsMismatches) {
   for (const char* m : {"tiles", "acmac", "grid"}) {
     c.method = m;
     ASSERT_TRUE(lab::resolveConfig(c, error)) << error;
-    EXPECT_EQ(c.agent.method, m);
+    EXPECT_EQ(std::string(rl::methodName(c.agent.method)), m);
   }
   c.method = "plain";
   EXPECT_FALSE(lab::resolveConfig(c, error));

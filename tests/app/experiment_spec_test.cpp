@@ -483,7 +483,7 @@ TEST(ExperimentExpand, AssignmentsFollowThePrecedence) {
   EXPECT_DOUBLE_EQ(find(cells, "learn/tstc", 1).config.agent.alpha, 0.2);
   EXPECT_DOUBLE_EQ(find(cells, "count", 1).config.agent.gamma, 0.9);
   EXPECT_DOUBLE_EQ(find(cells, "noisy/plain/some", 2).config.motion.zeta, 0.3);
-  EXPECT_EQ(find(cells, "learn/plain", 2).config.agent.method, "plain");
+  EXPECT_EQ(std::string(rl::methodName(find(cells, "learn/plain", 2).config.agent.method)), "plain");
   EXPECT_EQ(find(cells, "learn/plain", 2).config.seed, 2u);
   EXPECT_DOUBLE_EQ(find(cells, "learn/tstc", 1).config.agent.lambda, 0.9);
   // The quick set comes last, after the levels.

@@ -23,38 +23,40 @@ TEST(AgentConfig, ValidationNamesTheField) {
   const Schema s = colourWallSchema();
   EXPECT_EQ(validateAgentConfig({}, s, 3), "");
   AgentConfig c;
-  c.method = "table";
-  EXPECT_EQ(validateAgentConfig(c, s, 3),
-            "agent.method: unknown method 'table' (expected tstc, plain, tiles, acmac or grid)");
-  c = {};
-  c.learner = "td";
-  EXPECT_EQ(validateAgentConfig(c, s, 3),
-            "agent.learner: unknown learner 'td' (expected q-lambda, q or sarsa-lambda)");
-  c = {};
   c.alpha = 1.5;
   EXPECT_EQ(validateAgentConfig(c, s, 3), "agent.alpha: must lie in (0, 1]");
+  // Messages name the JSON path a configuration file uses.
   c = {};
-  c.epsilonSchedule.kind = "step";
-  EXPECT_EQ(validateAgentConfig(c, s, 3),
-            "agent.epsilonSchedule.kind: unknown schedule 'step' (expected constant, linear or "
-            "exponential)");
+  c.traceCutoff = 0.0;
+  EXPECT_EQ(validateAgentConfig(c, s, 3), "agent.trace_cutoff: must lie in [1e-09, 0.999]");
+  c = {};
+  c.epsilonSchedule.kind = EpsilonKind::kLinear;
+  c.epsilonSchedule.episodes = 0;
+  EXPECT_EQ(validateAgentConfig(c, s, 3), "agent.epsilon_schedule.episodes: must be at least 1");
   EXPECT_EQ(validateAgentConfig({}, s, 0), "agent.numActions: 0 not in 1..16");
   Schema noStructure = s;
   noStructure.structureDims.clear();
   EXPECT_EQ(validateAgentConfig({}, noStructure, 3),
             "agent.method: tstc needs a schema with structure dimensions");
   c = {};
-  c.method = "tiles";
+  c.method = Method::kTiles;
   EXPECT_EQ(validateAgentConfig(c, s, 3),
             "agent.method: tiles needs 1..4 continuous dimensions in the schema");
   Schema metric;
   metric.continuousNames = {"x", "y", "theta"};
   EXPECT_EQ(validateAgentConfig(c, metric, 3), "");
-  c.method = "grid";
+  c.method = Method::kGrid;
   EXPECT_EQ(validateAgentConfig(c, s, 3),
             "agent.method: grid needs 1..4 continuous dimensions in the schema");
-  c.method = "acmac";
+  c.method = Method::kAcmac;
   EXPECT_EQ(validateAgentConfig(c, metric, 3), "");
+  c.tiles.log2Size = 25;
+  EXPECT_EQ(validateAgentConfig(c, metric, 3), "agent.tiles.log2_size: not in 8..24");
+  c.tiles.log2Size = 12;
+  const double widthY = c.tiles.widths[1];
+  c.tiles.widths[1] = 0.0;
+  EXPECT_EQ(validateAgentConfig(c, metric, 3), "agent.tiles.width_y: must be > 0");
+  c.tiles.widths[1] = widthY;
   c.tiles.widths[2] = 0.7;
   EXPECT_EQ(validateAgentConfig(c, metric, 3),
             "agent.tiles.periods[2]: must be 0 or a whole multiple of the width");
@@ -62,7 +64,7 @@ TEST(AgentConfig, ValidationNamesTheField) {
 
 TEST(Agent, CountsDistinctObservationsAndVisits) {
   AgentConfig c;
-  c.method = "plain";
+  c.method = Method::kPlain;
   Agent agent(colourWallSchema(), 2, c);
   std::mt19937_64 rng(1);
   agent.beginEpisode(obs({0, 0}), rng);
@@ -89,7 +91,7 @@ TEST(Agent, CountsDistinctObservationsAndVisits) {
 TEST(Agent, EpsilonFollowsTheSchedule) {
   AgentConfig c;
   c.epsilon = 0.2;
-  c.epsilonSchedule = {"linear", 0.0, 4, 1.0};
+  c.epsilonSchedule = {EpsilonKind::kLinear, 0.0, 4, 1.0};
   Agent agent(colourWallSchema(), 2, c);
   EXPECT_DOUBLE_EQ(agent.epsilon(), 0.2);
   agent.endEpisode();
@@ -132,7 +134,7 @@ TEST(Tstc, StructurePartCarriesToANewContextHandComputed) {
 TEST(Tstc, LearnedPreferenceHoldsInUnseenContextsPlainHasNone) {
   for (const std::string method : {"tstc", "plain"}) {
     AgentConfig c;
-    c.method = method;
+    ASSERT_TRUE(parseNamed(methodNames(), std::string(method), c.method));
     Agent agent(colourWallSchema(), 2, c);
     std::mt19937_64 rng(11);
     for (int i = 0; i < 200; ++i) wallEpisode(agent, 1, rng);
@@ -172,8 +174,8 @@ TEST(Agent, SmdpStepsBootstrapWithGammaToTheK) {
   // One action, so no tie is drawn: 5, then 5 + 0.5 (10 + 0.9^2 * 5 - 5) = 9.525.
   for (const std::string learner : {"q-lambda", "q", "sarsa-lambda"}) {
     AgentConfig c;
-    c.method = "plain";
-    c.learner = learner;
+    c.method = Method::kPlain;
+    ASSERT_TRUE(parseNamed(learnerNames(), std::string(learner), c.learner));
     c.alpha = 0.5;
     c.gamma = 0.9;
     Agent agent(colourWallSchema(), 1, c);
@@ -203,7 +205,7 @@ TEST(Agent, SetQValuesAndSeedStructure) {
   agent.qValues(obs({0, 1}), q);  // theta_S as seeded
   EXPECT_DOUBLE_EQ(q[0], -4.0);
   AgentConfig plain;
-  plain.method = "plain";
+  plain.method = Method::kPlain;
   plain.q0 = 1.0;
   Agent p(colourWallSchema(), 2, plain);
   ASSERT_TRUE(p.seedStructure(obs({1}), s));
@@ -262,8 +264,8 @@ TEST(Learning, QLambdaLearnsTheCorridorFromAFixedSeed) {
   for (const std::string method : {"plain", "tstc", "tiles", "acmac", "grid"}) {
     for (const std::string learner : {"q-lambda", "q", "sarsa-lambda"}) {
       AgentConfig c;
-      c.method = method;
-      c.learner = learner;
+      ASSERT_TRUE(parseNamed(methodNames(), std::string(method), c.method));
+      ASSERT_TRUE(parseNamed(learnerNames(), std::string(learner), c.learner));
       // Tilings: neighbouring cells share a third of them; grid: one grid cell per cell.
       c.tiles.widths[0] = method == "grid" ? 1.0 : 1.5;
       c.tiles.log2Size = 12;
@@ -301,7 +303,7 @@ TEST(Learning, SameSeedSameAgent) {
 
 TEST(Learning, TilesCountTouchedTiles) {
   AgentConfig c;
-  c.method = "tiles";
+  c.method = Method::kTiles;
   c.tiles.log2Size = 12;
   Agent agent(Corridor::schema(), 2, c);
   std::mt19937_64 rng(1);
@@ -347,7 +349,7 @@ TEST(Grid, CellsOfTheDefaultTileSize) {
 
 TEST(Grid, OneRowPerCellNoGeneralisation) {
   AgentConfig c;
-  c.method = "grid";
+  c.method = Method::kGrid;
   c.alpha = 0.5;
   c.gamma = 0.9;
   c.epsilon = 0.0;
@@ -383,7 +385,7 @@ TEST(Grid, OneRowPerCellNoGeneralisation) {
 
 TEST(Acmac, ValueIsTheMeanOfTheTilesAndStartsAtQ0) {
   AgentConfig c;
-  c.method = "acmac";
+  c.method = Method::kAcmac;
   c.q0 = 4.0;
   c.alpha = 0.5;
   c.tiles.log2Size = 12;

@@ -31,7 +31,7 @@ void fill(Agent& agent) {
 
 AgentConfig plain() {
   AgentConfig c;
-  c.method = "plain";
+  c.method = Method::kPlain;
   return c;
 }
 
@@ -158,7 +158,7 @@ TEST(InitFromStructure, SeedsThetaSOrNewRows) {
   Schema metric = schema();
   metric.continuousNames = {"x"};
   AgentConfig tiles;
-  tiles.method = "tiles";
+  tiles.method = Method::kTiles;
   tiles.tiles.log2Size = 8;
   Agent t(metric, 2, tiles);
   EXPECT_FALSE(initFromStructure(t, r, cfg));

@@ -58,8 +58,8 @@ TEST(HotPath, AgentStepsDoNotAllocateInSteadyState) {
   for (const char* method : {"plain", "tstc", "tiles", "acmac", "grid"}) {
     for (const char* learner : {"q-lambda", "q", "sarsa-lambda"}) {
       AgentConfig c;
-      c.method = method;
-      c.learner = learner;
+      ASSERT_TRUE(parseNamed(methodNames(), std::string(method), c.method));
+      ASSERT_TRUE(parseNamed(learnerNames(), std::string(learner), c.learner));
       c.tiles.log2Size = 12;
       Agent agent(schema(), 3, c);
       std::mt19937_64 rng(1);

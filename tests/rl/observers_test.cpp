@@ -169,14 +169,14 @@ TEST(ObserverFactory, InvalidConfigNamesTheField) {
   };
   ObserverConfig c;
   c.views = 0;
-  EXPECT_EQ(errorOf("le-rlpr", c), "observer 'le-rlpr': views must be in 1..19, got 0");
+  EXPECT_EQ(errorOf("le-rlpr", c), "observer 'le-rlpr': sensors.color_views must be in 1..19, got 0");
   c.views = 20;
-  EXPECT_EQ(errorOf("le-rlpr", c), "observer 'le-rlpr': views must be in 1..19, got 20");
+  EXPECT_EQ(errorOf("le-rlpr", c), "observer 'le-rlpr': sensors.color_views must be in 1..19, got 20");
   c.rlpr.farOnly = true;  // 8 RLPR dims leave room for 24 views
   std::string error;
   EXPECT_NE(makeObserver("le-rlpr", c, error), nullptr);
   c.views = 33;
-  EXPECT_EQ(errorOf("task-space", c), "observer 'task-space': views must be in 1..32, got 33");
+  EXPECT_EQ(errorOf("task-space", c), "observer 'task-space': sensors.color_views must be in 1..32, got 33");
   c = ObserverConfig{};
   c.colors = 16;
   EXPECT_EQ(errorOf("task-space", c), "observer 'task-space': colors must be in 1..15, got 16");
@@ -184,10 +184,10 @@ TEST(ObserverFactory, InvalidConfigNamesTheField) {
             "observer 'point-landmarks': colors must be in 1..15, got 16");
   c = ObserverConfig{};
   c.rlpr.dRlpr = 0.0;
-  EXPECT_EQ(errorOf("rlpr", c), "observer 'rlpr': rlpr.dRlpr must be a finite value > 0");
+  EXPECT_EQ(errorOf("rlpr", c), "observer 'rlpr': rlpr.d_rlpr must be a finite value > 0");
   c.rlpr.dRlpr = 2.5;
   c.rlpr.dNear = -1.0;
-  EXPECT_EQ(errorOf("le-rlpr", c), "observer 'le-rlpr': rlpr.dNear must be a finite value > 0");
+  EXPECT_EQ(errorOf("le-rlpr", c), "observer 'le-rlpr': rlpr.d_near must be a finite value > 0");
   c.rlpr.dNear = 0.5;
   c.rlpr.b = std::nan("");
   EXPECT_EQ(errorOf("point-landmarks", c),
@@ -195,15 +195,15 @@ TEST(ObserverFactory, InvalidConfigNamesTheField) {
   c = ObserverConfig{};
   c.sectors = 0;
   EXPECT_EQ(errorOf("point-landmarks", c),
-            "observer 'point-landmarks': sectors must be in 1..32, got 0");
+            "observer 'point-landmarks': landmarks.sectors must be in 1..32, got 0");
   c.sectors = 10;
   c.lMax = 2;
   EXPECT_EQ(errorOf("point-landmarks", c),
-            "observer 'point-landmarks': sectors * lMax = 20 plus 13 RLPR dims exceeds 32 dims");
+            "observer 'point-landmarks': landmarks.sectors * landmarks.l_max = 20 plus 13 RLPR dims exceeds 32 dims");
   c.sectors = 4;
   c.lMax = 0;
   EXPECT_EQ(errorOf("point-landmarks", c),
-            "observer 'point-landmarks': lMax must be in 1..32, got 0");
+            "observer 'point-landmarks': landmarks.l_max must be in 1..32, got 0");
   // The metric baseline ignores the representation settings.
   EXPECT_NE(makeObserver("metric", c, error), nullptr);
 }

@@ -69,28 +69,34 @@ TEST(EpsilonSchedule, Kinds) {
   EpsilonSchedule constant;
   EXPECT_DOUBLE_EQ(scheduledEpsilon(constant, 0.15, 0), 0.15);
   EXPECT_DOUBLE_EQ(scheduledEpsilon(constant, 0.15, 100000), 0.15);
-  EpsilonSchedule linear{"linear", 0.05, 100, 1.0};
+  EpsilonSchedule linear{EpsilonKind::kLinear, 0.05, 100, 1.0};
   EXPECT_DOUBLE_EQ(scheduledEpsilon(linear, 0.25, 0), 0.25);
   EXPECT_DOUBLE_EQ(scheduledEpsilon(linear, 0.25, 50), 0.15);
   EXPECT_DOUBLE_EQ(scheduledEpsilon(linear, 0.25, 100), 0.05);
   EXPECT_DOUBLE_EQ(scheduledEpsilon(linear, 0.25, 1000), 0.05);
-  EpsilonSchedule exponential{"exponential", 0.01, 1, 0.5};
+  EpsilonSchedule exponential{EpsilonKind::kExponential, 0.01, 1, 0.5};
   EXPECT_DOUBLE_EQ(scheduledEpsilon(exponential, 0.2, 1), 0.1);
   EXPECT_DOUBLE_EQ(scheduledEpsilon(exponential, 0.2, 2), 0.05);
   EXPECT_DOUBLE_EQ(scheduledEpsilon(exponential, 0.2, 10), 0.01);
 }
 
+TEST(EpsilonSchedule, KindsHaveOneNameEach) {
+  EXPECT_EQ(namesOf(epsilonKindNames()), (std::vector<std::string>{"constant", "linear", "exponential"}));
+  EpsilonKind k = EpsilonKind::kConstant;
+  EXPECT_TRUE(parseNamed(epsilonKindNames(), "exponential", k));
+  EXPECT_EQ(k, EpsilonKind::kExponential);
+  EXPECT_FALSE(parseNamed(epsilonKindNames(), "cosine", k));
+  EXPECT_STREQ(nameOf(epsilonKindNames(), EpsilonKind::kLinear), "linear");
+}
+
 TEST(EpsilonSchedule, ValidationNamesTheField) {
   EXPECT_EQ(validateSchedule({}), "");
-  EXPECT_EQ(validateSchedule({"cosine", 0.01, 1, 1.0}),
-            "epsilonSchedule.kind: unknown schedule 'cosine' (expected constant, linear or "
-            "exponential)");
-  EXPECT_EQ(validateSchedule({"linear", 0.01, 0, 1.0}),
-            "epsilonSchedule.episodes: must be at least 1");
-  EXPECT_EQ(validateSchedule({"exponential", 0.01, 1, 1.5}),
-            "epsilonSchedule.rate: must lie in (0, 1]");
-  EXPECT_EQ(validateSchedule({"constant", -0.1, 1, 1.0}),
-            "epsilonSchedule.floor: must lie in [0, 1]");
+  EXPECT_EQ(validateSchedule({EpsilonKind::kLinear, 0.01, 0, 1.0}),
+            "epsilon_schedule.episodes: must be at least 1");
+  EXPECT_EQ(validateSchedule({EpsilonKind::kExponential, 0.01, 1, 1.5}),
+            "epsilon_schedule.rate: must lie in (0, 1]");
+  EXPECT_EQ(validateSchedule({EpsilonKind::kConstant, -0.1, 1, 1.0}),
+            "epsilon_schedule.floor: must lie in [0, 1]");
 }
 
 }  // namespace

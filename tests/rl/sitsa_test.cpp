@@ -16,7 +16,7 @@ Schema schema() { return test::makeSchema({"c", "w", "u", "extra"}, {9, 1, 1, 3}
 // (conf 0.8); C = (1,1): 4 samples all preferring 1 (too few: cert 0).
 ApsstResult previousTask() {
   AgentConfig c;
-  c.method = "plain";
+  c.method = Method::kPlain;
   Agent agent(schema(), 2, c);
   const double right[2] = {-1.0, 1.0};
   const double left[2] = {1.0, -1.0};

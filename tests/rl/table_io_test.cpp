@@ -31,11 +31,11 @@ Observation sample(int i) {
 // An agent that has learned something on a synthetic stream.
 Agent trained(const std::string& method, double advantage = 0.0, double structureStep = 1.0) {
   AgentConfig c;
-  c.method = method;
+  EXPECT_TRUE(parseNamed(methodNames(), std::string(method), c.method));
   c.advantage = advantage;
   c.structureStep = structureStep;
   c.q0 = 0.25;
-  c.epsilonSchedule = {"exponential", 0.02, 1, 0.99};
+  c.epsilonSchedule = {EpsilonKind::kExponential, 0.02, 1, 0.99};
   c.tiles.log2Size = 10;
   Agent agent(schema(), 3, c);
   std::mt19937_64 rng(17);
@@ -314,7 +314,7 @@ TEST_F(TableIoTest, SaveIntoMissingFolderFails) {
 
 TEST_F(TableIoTest, CsvExport) {
   AgentConfig c;
-  c.method = "plain";
+  c.method = Method::kPlain;
   Agent agent(schema(), 3, c);
   const double q[3] = {1.5, -2.0, 1.5};
   agent.setQValues(obs({2, 1, 0}), q, 7);

@@ -4,10 +4,10 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
-#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "app/lab/config.h"
+#include "app/lab/training.h"
 #include "engine/map/atomic_file.h"
 
 namespace fs = std::filesystem;
@@ -82,27 +82,14 @@ std::string summaryPrefix(PlotMetric m) {
   return "";
 }
 
-// "<repr>, <method>" from a config.json, "" if it cannot be read.
+// "<repr>, <method>" from a run's config.json (the method it resolves to: tstc for le-RLPR's
+// auto, ...), "" if it cannot be read.
 std::string configLabel(const fs::path& configPath) {
-  std::string error;
-  auto text = engine::readFile(configPath.string(), error);
-  if (!text) return "";
-  auto j = nlohmann::json::parse(*text, nullptr, false);
-  if (j.is_discarded() || !j.is_object()) return "";
-  std::string repr = j.value("repr", std::string());
-  std::string method = j.value("method", std::string());
-  if (j.contains("agent") && j["agent"].is_object())
-    method = j["agent"].value("method", method);
-  if (repr.empty()) return "";
-  // "auto" names the method the configuration resolves to (tstc for le-RLPR, …).
-  if (method == "auto" || method.empty()) {
-    TrainConfig c;
-    c.repr = repr;
-    c.method = "auto";
-    std::string ignored;
-    if (resolveConfig(c, ignored)) method = c.agent.method;
-  }
-  return method.empty() ? repr : repr + ", " + method;
+  TrainConfig c;
+  std::string ignored;
+  if (!readRunConfig(configPath.string(), c, nullptr, ignored) || !resolveConfig(c, ignored))
+    return "";
+  return c.repr + ", " + rl::methodName(c.agent.method);
 }
 
 // Mean ± sd over several runs' eval.csv (rows aligned by index, as eval_summary.csv), over the

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "app/lab/training.h"
 #include "app/lab/views/plot_data.h"
 #include "app/lab/views/plot_view.h"
 #include "rlpr_paths.h"
@@ -28,13 +29,21 @@ void write(const fs::path& p, const std::string& text) {
   std::ofstream(p) << text;
 }
 
+// A run folder's config.json of representation repr and method.
+std::string runConfig(const std::string& repr, const std::string& method) {
+  TrainConfig c;
+  c.repr = repr;
+  c.method = method;
+  return runConfigJson(c, "0");
+}
+
 const char* kEvalHeader = "episode,success_rate,collision_rate,mean_steps,mean_return,states_seen\n";
 
 TEST(PlotData, ReadsOneRunsEvalCsvWithItsConfigLabel) {
   fs::path d = testDir("one");
   write(d / "eval.csv", std::string(kEvalHeader) +
                             "0,0,1,0,-100,3\n500,0.5,0.25,120,-10,40\n1000,0.9,0.1,80,60,55\n");
-  write(d / "config.json", R"({"repr": "le-rlpr", "method": "auto", "agent": {"method": "tstc"}})");
+  write(d / "config.json", runConfig("le-rlpr", "auto"));
   Series s;
   std::string error;
   ASSERT_TRUE(loadRunSeries(d.string(), PlotMetric::kSuccess, s, error)) << error;
@@ -75,7 +84,7 @@ TEST(PlotData, RunFoldersAreAveragedWhenTheSummaryLacksTheMetric) {
   fs::path d = testDir("runs");
   write(d / "run-0" / "eval.csv", std::string(kEvalHeader) + "0,0,1,0,-100,3\n10,1,0,50,100,9\n");
   write(d / "run-1" / "eval.csv", std::string(kEvalHeader) + "0,0,1,0,-60,3\n10,0,1,0,-100,9\n");
-  write(d / "run-0" / "config.json", R"({"repr": "metric", "method": "auto"})");
+  write(d / "run-0" / "config.json", runConfig("metric", "auto"));
   Series s;
   std::string error;
   ASSERT_TRUE(loadRunSeries(d.string(), PlotMetric::kReturn, s, error)) << error;
@@ -147,7 +156,7 @@ TEST(PlotData, EqualLabelsGetTheFolderNames) {
   fs::path a = testDir("seed-a"), b = testDir("seed-b");
   for (const fs::path& d : {a, b}) {
     write(d / "eval.csv", std::string(kEvalHeader) + "0,0,1,0,-100,3\n");
-    write(d / "config.json", R"({"repr": "le-rlpr", "agent": {"method": "plain"}})");
+    write(d / "config.json", runConfig("le-rlpr", "plain"));
   }
   Plot plot;
   std::string error;
