@@ -6,7 +6,7 @@ rlpr_test(lab_learning_tests SOURCES building_learning_test.cpp learning_test.cp
 rlpr_test(cli_tests SOURCES cli_test.cpp grid_cli_test.cpp map_import_cli_test.cpp resume_test.cpp DEPS lab LABELS cli)
 add_dependencies(cli_tests rlpr-lab)
 target_compile_definitions(cli_tests PRIVATE RLPR_CLI="$<TARGET_FILE:rlpr-lab>")
-rlpr_test(demo_cli_tests SOURCES demo_cli_test.cpp DEPS lab LABELS cli slow)
+rlpr_test(demo_cli_tests SOURCES demo_cli_test.cpp DEPS lab LABELS slow)
 add_dependencies(demo_cli_tests rlpr-lab)
 target_compile_definitions(demo_cli_tests PRIVATE RLPR_CLI="$<TARGET_FILE:rlpr-lab>")
 add_subdirectory(gui)
