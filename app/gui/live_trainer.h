@@ -35,7 +35,7 @@ struct LiveConfig {
   double slowMotionSeconds = 1.5;      ///< slow motion: one action every this many seconds
   /// Niceness of the workers while two runs train side by side (Linux; see setNice): two
   /// busy workers and the window on two cores would otherwise starve the window.
-  int compareNice = 5;
+  int compareNice = 19;
   /// A run folder whose configuration and learned table the primary run starts from, on the
   /// map being edited (transfer: docs/lecture.md); "" = from nothing.
   std::string fromRun;
