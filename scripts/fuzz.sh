@@ -9,10 +9,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
 targets=${FUZZ_TARGETS:-"map_json ros_map image config agent_table mesh_slice"}
-launcher=()
-if command -v ccache >/dev/null; then
-  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
-fi
+source scripts/ccache_launcher.sh
 cmake --preset fuzz "${launcher[@]}" >/dev/null
 build=()
 for t in $targets; do build+=("fuzz_$t"); done

@@ -34,11 +34,8 @@ if [ "${RLPR_INSTALL_FROM_COPY:-0}" = 1 ]; then
     tar -C "$repo" --null -T - -cf - | tar -C "$src" -xf -
   [ -f "$src/CMakeLists.txt" ] || fail "the source copy has no CMakeLists.txt"
   # The build: the ci preset's flags, so ccache (when there) shares objects with build/ci.
-  launcher=()
-  if command -v ccache >/dev/null; then
-    export CCACHE_BASEDIR="$src"
-    launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
-  fi
+  source "$repo/scripts/ccache_launcher.sh"
+  if [ ${#launcher[@]} -gt 0 ]; then export CCACHE_BASEDIR="$src"; fi
   (cd "$src" && cmake --preset ci -DRLPR_BUILD_TESTS=OFF -DRLPR_BUILD_BENCH=OFF \
     "${launcher[@]}" >"$tmp/configure.txt") || fail "configure: $(tail -20 "$tmp/configure.txt")"
   build="$src/build/ci"

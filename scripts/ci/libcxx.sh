@@ -8,10 +8,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 start=$SECONDS
-launcher=()
-if command -v ccache >/dev/null; then
-  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
-fi
+source scripts/ccache_launcher.sh
 cmake --preset libcxx "${launcher[@]}" >/dev/null
 cmake --build --preset libcxx -j "$(nproc)"
 built=$SECONDS

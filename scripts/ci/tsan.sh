@@ -11,10 +11,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 start=$SECONDS
-launcher=()
-if command -v ccache >/dev/null; then
-  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
-fi
+source scripts/ccache_launcher.sh
 cmake --preset tsan "${launcher[@]}" >/dev/null
 cmake --build --preset tsan -j "$(nproc)"
 built=$SECONDS
