@@ -84,7 +84,7 @@ int main(int argc, char** argv) {
   }
   engine::Map map;
   if (!lab::loadConfigMap(config.map, map, error)) usage(error.c_str());
-  auto session = lab::Session::create(map, config, error);
+  auto session = lab::startRun(map, config, error);
   if (!session) usage(error.c_str());
   const lab::TrainConfig& c = session->config();
 

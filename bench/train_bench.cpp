@@ -25,7 +25,7 @@ void BM_TrainActions(benchmark::State& state, const char* repr, const char* meth
   c.method = method;
   c.eval.starts = 1;
   std::string error;
-  auto s = lab::Session::create(map, c, error);
+  auto s = lab::startRun(map, c, error);
   if (!s) {
     state.SkipWithError(error.c_str());
     return;

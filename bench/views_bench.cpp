@@ -37,7 +37,7 @@ struct Office {
     config.eval.starts = 20;
     config.episode.maxSteps = 60;  // bounds the exported episode
     if (!loadConfigMap(config.map, map, error)) return;
-    session = Session::create(map, config, error);
+    session = startRun(map, config, error);
     if (!session) return;
     const engine::Vec2 goal = map.goals[0].kind == engine::Region::Kind::kDisc
                                   ? map.goals[0].center

@@ -161,7 +161,7 @@ void runTrain(const TrainRequest& request) {
     }
     return;
   }
-  auto session = lab::Session::create(map, c, error);
+  auto session = lab::startRun(map, c, error);
   if (!session) fail(error);
   lab::ReuseReport reused;
   if (reusing && !lab::applyReuse(*session, reuse, reused, error)) fail(error);

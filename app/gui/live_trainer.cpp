@@ -349,9 +349,8 @@ void LiveTrainer::startFromRun(Work& w) {
   w.config = run.config;
   w.config.seed = seed;
   w.config.map = map;
-  w.session = lab::Session::create(w.map, w.config, w.error);
+  w.session = lab::startRun(w.map, w.config, w.error, std::move(run.agent));
   if (!w.session) return;
-  w.session->setAgent(std::move(run.agent));
   w.from = live_.fromRun;
 }
 
@@ -360,7 +359,7 @@ void LiveTrainer::rebuild(Work& w) {
   w.from.clear();
   w.error.clear();
   if (live_.fromRun.empty()) {
-    w.session = lab::Session::create(w.map, w.config, w.error);
+    w.session = lab::startRun(w.map, w.config, w.error);
   } else {
     startFromRun(w);
   }

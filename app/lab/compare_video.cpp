@@ -222,7 +222,7 @@ bool startLearners(const std::array<CompareSide, 2>& sides, CompareVideoResult& 
   for (size_t i = 0; i < 2; ++i) {
     Learner& l = learners[i];
     l.records = &result.records[i];
-    l.session = Session::create(sides[i].map, sides[i].config, error);
+    l.session = startRun(sides[i].map, sides[i].config, error);
     if (!l.session) {
       error = (sides[i].label.empty() ? sides[i].config.repr : sides[i].label) + ": " + error;
       return false;

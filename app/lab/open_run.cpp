@@ -24,10 +24,7 @@ std::unique_ptr<Session> openRun(const std::string& dir, const RunOverrides& ove
     map = std::move(run.map);
   else if (!loadConfigMap(c.map, map, error))
     return nullptr;
-  auto session = Session::create(map, c, error);
-  if (!session) return nullptr;
-  session->setAgent(std::move(run.agent));
-  return session;
+  return startRun(map, c, error, std::move(run.agent));
 }
 
 std::unique_ptr<Session> openInterruptedRun(const std::string& dir, TrainResult& done,
@@ -35,7 +32,7 @@ std::unique_ptr<Session> openInterruptedRun(const std::string& dir, TrainResult&
   TrainConfig c;
   engine::Map map;
   if (!loadRunStart(dir, c, map, error)) return nullptr;
-  auto session = Session::create(map, c, error);
+  auto session = startRun(map, c, error);
   if (!session) return nullptr;
   done = TrainResult{};
   if (hasCheckpoint(dir) && !restoreCheckpoint(dir, *session, done, error)) return nullptr;

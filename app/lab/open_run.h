@@ -24,9 +24,9 @@ struct RunOverrides {
 /// The run's configuration with `overrides` applied (config.map names the map run on).
 TrainConfig overriddenConfig(const TrainConfig& config, const RunOverrides& overrides);
 
-/// Opens a complete run folder (loadRunFolder's checks) into a session on the folder's own map
-/// copy, or on overrides.map, with the learned table as its agent; nullptr with a message if
-/// the folder, the map or the overridden configuration is bad.
+/// Opens a complete run folder (loadRunFolder's checks) into a session (startRun) on the
+/// folder's own map copy, or on overrides.map, with the learned table as its agent; nullptr with a
+/// message if the folder, the map or the overridden configuration is bad.
 std::unique_ptr<Session> openRun(const std::string& dir, const RunOverrides& overrides,
                                  std::string& error);
 

@@ -2,6 +2,7 @@
 
 #include "app/lab/decision.h"
 #include "base/rng_state.h"
+#include "rl/table_io.h"
 
 namespace lab {
 
@@ -14,27 +15,56 @@ Session::Session(std::shared_ptr<const Perception> perception, engine::StartSamp
 
 Session::~Session() = default;
 
-std::unique_ptr<Session> Session::create(const engine::Map& map, const TrainConfig& config,
-                                         std::string& error) {
-  std::shared_ptr<const Perception> perception = Perception::create(map, config, error);
-  if (!perception) return nullptr;
-  const TrainConfig& c = perception->config();
-  std::string agentError =
-      rl::validateAgentConfig(c.agent, perception->observer().schema(), engine::kNumActions);
+namespace {
+
+// Empty if `table` can act for `perception`'s observer under its agent configuration, else what
+// does not fit.
+std::string tableMismatch(const rl::Agent& table, const Perception& perception) {
+  const rl::Schema& schema = perception.observer().schema();
+  std::string error =
+      rl::validateAgentConfig(perception.config().agent, schema, engine::kNumActions);
+  if (!error.empty()) return error;
+  if (table.numActions() != engine::kNumActions)
+    return "the table has " + std::to_string(table.numActions()) + " actions, the robot " +
+           std::to_string(engine::kNumActions);
+  const std::string diff = rl::schemaDifference(table.schema(), schema);
+  return diff.empty() ? diff : "the table's observation schema differs: " + diff;
+}
+
+}  // namespace
+
+std::unique_ptr<rl::Agent> freshAgent(const Perception& perception, std::string& error) {
+  const rl::Schema& schema = perception.observer().schema();
+  const rl::AgentConfig& agent = perception.config().agent;
+  std::string agentError = rl::validateAgentConfig(agent, schema, engine::kNumActions);
   if (!agentError.empty()) {
     error = agentError;
+    return nullptr;
+  }
+  return std::make_unique<rl::Agent>(schema, engine::kNumActions, agent);
+}
+
+std::unique_ptr<Session> startRun(const engine::Map& map, const TrainConfig& config,
+                                  std::string& error, std::unique_ptr<rl::Agent> table) {
+  std::shared_ptr<const Perception> perception = Perception::create(map, config, error);
+  if (!perception) return nullptr;
+  if (!table) {
+    table = freshAgent(*perception, error);
+    if (!table) return nullptr;
+  } else if (std::string mismatch = tableMismatch(*table, *perception); !mismatch.empty()) {
+    error = mismatch;
     return nullptr;
   }
   auto sampler = engine::StartSampler::create(map, error);
   if (!sampler) return nullptr;
   // The test set comes from the unrestricted sampler (so it depends on eval.* only); training
   // then never starts within eval.holdout_radius of a test start's position.
-  std::vector<engine::Pose> starts = engine::makeTestStarts(*sampler, c.eval.starts, c.eval.seed);
-  if (c.eval.holdoutRadius > 0.0) sampler->exclude(starts, c.eval.holdoutRadius);
+  const EvalConfig& eval = perception->config().eval;
+  std::vector<engine::Pose> starts = engine::makeTestStarts(*sampler, eval.starts, eval.seed);
+  if (eval.holdoutRadius > 0.0) sampler->exclude(starts, eval.holdoutRadius);
   std::unique_ptr<Session> s(new Session(perception, std::move(*sampler)));
   s->evaluator_ = std::make_unique<Evaluator>(perception, std::move(starts));
-  s->agent_ =
-      std::make_unique<rl::Agent>(perception->observer().schema(), engine::kNumActions, c.agent);
+  s->agent_ = std::move(table);
   return s;
 }
 

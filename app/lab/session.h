@@ -21,6 +21,18 @@ namespace lab {
 
 struct EpisodeState;
 struct Decision;
+class Session;
+
+/// A fresh agent for `perception`'s observer and config().agent; nullptr with a message naming
+/// the field when the agent configuration does not fit the observer.
+std::unique_ptr<rl::Agent> freshAgent(const Perception& perception, std::string& error);
+
+/// The one builder of a training run (docs/training.md): the perception, evaluator and training
+/// sampler of `config` on `map` and its agent, fresh or `table` (a learned or warm-started table
+/// whose observation schema and actions match the observer's); nullptr with a message on a bad
+/// map, config or table.
+std::unique_ptr<Session> startRun(const engine::Map& map, const TrainConfig& config,
+                                  std::string& error, std::unique_ptr<rl::Agent> table = nullptr);
 
 /// One line of episodes.csv.
 struct EpisodeRecord {
@@ -47,10 +59,6 @@ struct StepInfo {
 
 class Session {
  public:
-  /// Builds the perception, evaluator, training sampler and a fresh agent; fails with a message
-  /// on a bad map or config.
-  static std::unique_ptr<Session> create(const engine::Map& map, const TrainConfig& config,
-                                         std::string& error);
   ~Session();
 
   /// Runs one learning episode from a random start (ε-greedy, learning on).
@@ -90,7 +98,7 @@ class Session {
   rl::Agent& agent() { return *agent_; }
   const rl::Agent& agent() const { return *agent_; }
   int episodesDone() const { return episodesDone_; }
-  /// Replaces the agent (e.g. loaded from a table file); schema must match the observer.
+  /// Replaces the agent (a checkpoint's table); schema must match the observer.
   void setAgent(std::unique_ptr<rl::Agent> agent);
   /// The training generator's state (base::saveState), for checkpoints.
   std::string trainingRngState() const;
@@ -101,6 +109,8 @@ class Session {
   void setObservationTransform(std::shared_ptr<const rl::SitsaTransform> transform);
 
  private:
+  friend std::unique_ptr<Session> startRun(const engine::Map&, const TrainConfig&, std::string&,
+                                           std::unique_ptr<rl::Agent>);
   Session(std::shared_ptr<const Perception> perception, engine::StartSampler sampler);
   std::shared_ptr<const Perception> perception_;
   std::unique_ptr<Evaluator> evaluator_;

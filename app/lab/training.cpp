@@ -400,7 +400,7 @@ bool trainRuns(const TrainConfig& config, const engine::Map& map, int runs, int 
       TrainConfig c = config;
       c.seed = config.seed + static_cast<uint64_t>(i);
       std::string err;
-      auto session = Session::create(map, c, err);
+      auto session = startRun(map, c, err);
       std::string runDir = (fs::path(dir) / ("run-" + std::to_string(i))).string();
       if (session && prepareRunFolder(runDir, true, err)) {
         results[static_cast<size_t>(i)] =

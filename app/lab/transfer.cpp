@@ -143,9 +143,12 @@ bool runTransfer(LoadedRun& source, const engine::Map& sourceMap, const TrainCon
             resolvedMethod(source.config) + " (no structure space)";
     return false;
   }
-  auto transfer = Session::create(targetMap, target, error);
+  // TSTC starts from the source's table with theta_F reset; APSST seeds a fresh agent below.
+  std::unique_ptr<rl::Agent> table;
+  if (options.method == "tstc" && !(table = structureKnowledge(source, error))) return false;
+  auto transfer = startRun(targetMap, target, error, std::move(table));
   if (!transfer) return false;
-  auto scratch = Session::create(targetMap, target, error);
+  auto scratch = startRun(targetMap, target, error);
   if (!scratch) return false;
   const std::vector<engine::Pose>& starts = transfer->testStarts();
 
@@ -160,7 +163,6 @@ bool runTransfer(LoadedRun& source, const engine::Map& sourceMap, const TrainCon
       return false;
     }
   } else {
-    if (!adoptStructureKnowledge(*transfer, source, error)) return false;
     out.zeroShot = transfer->evaluate(starts);
   }
 
@@ -203,22 +205,20 @@ PolicyFn structurePolicy(rl::ApsstResult apsst, const rl::ApsstConfig& config) {
   return [policy](const rl::Observation& o, std::mt19937_64& rng) { return policy->act(o, rng); };
 }
 
-bool adoptStructureKnowledge(Session& target, LoadedRun& source, std::string& error) {
+std::unique_ptr<rl::Agent> structureKnowledge(LoadedRun& source, std::string& error) {
   if (source.agent->method() != rl::Method::kTstc) {
     error = "cannot transfer with tstc: the source run learned with method " +
             resolvedMethod(source.config) + ", which has no structure part";
-    return false;
+    return nullptr;
   }
   source.agent->resetTaskPart();
-  target.setAgent(std::move(source.agent));
-  return true;
+  return std::move(source.agent);
 }
 
-bool loadReuseSource(const std::string& dir, const Session& target, LoadedRun& source,
-                     std::string& error) {
+bool loadReuseSource(const std::string& dir, const TrainConfig& target,
+                     const engine::Map& targetMap, LoadedRun& source, std::string& error) {
   if (!loadRunFolder(dir, source, error)) return false;
-  std::string diff =
-      transferIncompatibility(source.config, source.map, target.config(), target.map());
+  std::string diff = transferIncompatibility(source.config, source.map, target, targetMap);
   if (!diff.empty()) {
     error = "cannot reuse " + dir + ": " + diff;
     return false;
@@ -234,7 +234,7 @@ bool loadReuseSource(const std::string& dir, const Session& target, LoadedRun& s
 bool applyReuse(Session& session, const ReuseOptions& options, ReuseReport& report,
                 std::string& error) {
   LoadedRun source;
-  if (!loadReuseSource(options.from, session, source, error)) return false;
+  if (!loadReuseSource(options.from, session.config(), session.map(), source, error)) return false;
   rl::ApsstResult apsst = rl::computeApsst(*source.agent);
   report.sourceStructures = apsst.structures.size();
   report.sourceConf = apsst.conf;

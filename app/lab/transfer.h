@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -43,15 +44,16 @@ std::string transferIncompatibility(const TrainConfig& source, const engine::Map
 /// (book 5.4): it acts on ssd(o) only, so it runs in any map with the same schema.
 PolicyFn structurePolicy(rl::ApsstResult apsst, const rl::ApsstConfig& config = {});
 
-/// Ad hoc transfer (book 5.3): gives `target` the source's agent with theta_F reset and theta_S
-/// kept (the source is consumed). False with a message if the source learned without tstc.
-bool adoptStructureKnowledge(Session& target, LoadedRun& source, std::string& error);
+/// Ad hoc transfer (book 5.3): the source's agent with theta_F reset and theta_S kept, the table
+/// a new run starts from (startRun; the source is consumed). nullptr with a message if the
+/// source learned without tstc.
+std::unique_ptr<rl::Agent> structureKnowledge(LoadedRun& source, std::string& error);
 
-/// Loads the run folder `dir` for reuse in `target`: false with a message if it does not load,
-/// cannot act in the target (transferIncompatibility) or learned on (x, y, θ) (tiles, acmac or
-/// grid: no observations).
-bool loadReuseSource(const std::string& dir, const Session& target, LoadedRun& source,
-                     std::string& error);
+/// Loads the run folder `dir` for reuse by a run of `target` on `targetMap`: false with a
+/// message if it does not load, cannot act there (transferIncompatibility) or learned on
+/// (x, y, θ) (tiles, acmac or grid: no observations).
+bool loadReuseSource(const std::string& dir, const TrainConfig& target,
+                     const engine::Map& targetMap, LoadedRun& source, std::string& error);
 
 /// What `transfer` does (our choices, docs/learning.md).
 struct TransferOptions {

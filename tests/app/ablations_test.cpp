@@ -26,7 +26,7 @@ std::unique_ptr<lab::Session> sessionWith(const std::string& ablation) {
   EXPECT_TRUE(lab::applyAblation(c, ablation, error)) << error;
   engine::Map map;
   EXPECT_TRUE(lab::loadConfigMap(c.map, map, error)) << error;
-  auto s = lab::Session::create(map, c, error);
+  auto s = lab::startRun(map, c, error);
   EXPECT_TRUE(s) << ablation << ": " << error;
   return s;
 }

@@ -22,7 +22,7 @@ struct Room {
     c.eval.starts = 40;
     std::string error;
     EXPECT_TRUE(lab::loadConfigMap(c.map, map, error)) << error;
-    session = lab::Session::create(map, c, error);
+    session = lab::startRun(map, c, error);
     EXPECT_NE(session, nullptr) << error;
   }
 };

@@ -16,7 +16,7 @@ lab::ObservationCensus censusOf(const engine::Map& map) {
   lab::TrainConfig c;
   c.map = "slam.json";
   std::string error;
-  auto s = lab::Session::create(map, c, error);
+  auto s = lab::startRun(map, c, error);
   EXPECT_TRUE(s) << error;
   lab::ObservationCensus census;
   if (s) {

@@ -37,7 +37,7 @@ TEST(BuildingLearning, ImportedAutoLandmarkedSlamOfficeIsLearned) {
   c.episodes = 12000;
   c.eval.every = 6000;
   c.episode.maxSteps = engine::episodeCap(map).maxSteps;
-  auto session = lab::Session::create(map, c, error);
+  auto session = lab::startRun(map, c, error);
   ASSERT_TRUE(session) << error;
   const lab::TrainResult r = lab::train(*session);
   ASSERT_EQ(r.evals.size(), 3u);

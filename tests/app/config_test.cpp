@@ -1,6 +1,11 @@
+#include "app/lab/config.h"
+
 #include <gtest/gtest.h>
 
-#include "app/lab/config.h"
+#include <string>
+#include <vector>
+
+#include "app/lab/sha256.h"
 
 namespace {
 
@@ -153,6 +158,36 @@ TEST(Config, DescribeListsEveryPath) {
   EXPECT_NE(d.find("agent.alpha = 0.1"), std::string::npos);
   EXPECT_NE(d.find("rlpr.d_rlpr = 2.5"), std::string::npos);
   EXPECT_NE(d.find("sensors.visibility = \"visible\""), std::string::npos);
+}
+
+// config.json and the experiment runner's cell keys (a hash of the resolved configuration's JSON)
+// depend on this text byte for byte: the SHA-256 of configToJson for each representation, pinned;
+// resolving a configuration leaves its text as it is.
+TEST(Config, JsonTextIsPinned) {
+  const std::vector<std::pair<std::vector<std::string>, const char*>> cases = {
+      {{}, "202bfe0bb99b18134955a31e163087352066bb811809bc3321f0adaaf62ab5cc"},
+      {{"repr=metric", "method=acmac"},
+       "00d03ce2a48690096b6d5fb105db19a014137b27c8f6bb25b10b8749280bdc64"},
+      {{"repr=metric"}, "24db35c3b74c72b13aa0e9bbfa3d538a810c5c21439d3635df77f97dbcdbfb48"},
+      {{"repr=task-space", "method=plain"},
+       "10ccce321b4e6f5b6782a8549db3f3f326bdb13cfd681599d185ed2e8a55e48a"},
+      {{"repr=point-landmarks", "seed=7"},
+       "b55f1e9ff341774e197d57ed58a414da46f11a107dd1619b8aa5962faf6659e5"},
+      {{"repr=rlpr", "method=auto", "sensors.color_views=0"},
+       "4092981a275a501633d2692ea2a41032a62b86442daaf79d49030fac5157c4d2"},
+      {{"repr=le-rlpr", "method=plain", "agent.learner=sarsa-lambda"},
+       "efc4bb37192367e7204d00cdc5544c73e1437d274ba60a72563ca8e9f8d0d7e5"},
+  };
+  for (const auto& [sets, pin] : cases) {
+    lab::TrainConfig c;
+    std::string error;
+    for (const std::string& s : sets) ASSERT_TRUE(lab::setConfigField(c, s, error)) << error;
+    const std::string json = lab::configToJson(c);
+    SCOPED_TRACE(json);
+    EXPECT_EQ(lab::sha256Hex(json), pin);
+    ASSERT_TRUE(lab::resolveConfig(c, error)) << error;
+    EXPECT_EQ(lab::configToJson(c), json);
+  }
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // The experiment file reader and the cell expansion (docs/experiments.md).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -9,6 +10,7 @@
 
 #include "app/lab/experiment/cell_index.h"
 #include "app/lab/experiment/spec.h"
+#include "app/lab/sha256.h"
 #include "engine/map/atomic_file.h"
 
 namespace {
@@ -744,6 +746,32 @@ TEST(ShippedExperiments, ParseAndExpand) {
       EXPECT_FALSE(cells.empty()) << f;
     }
   }
+}
+
+// The runner finds a finished cell by its key, a hash of the cell's resolved configuration as
+// JSON: every key of every shipped experiment (experiments/*.json, bench/*.json, with and without
+// --quick) stays the same, so folders already run are found again. SHA-256 of the keys, pinned.
+TEST(ShippedExperiments, CellKeysArePinned) {
+  std::vector<std::filesystem::path> files;
+  for (const char* dir : {"experiments", "bench"})
+    for (const auto& e : std::filesystem::directory_iterator(dir))
+      if (e.path().extension() == ".json") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  std::string keys;
+  for (const auto& f : files) {
+    std::string error;
+    auto text = engine::readFile(f.string(), error);
+    ASSERT_TRUE(text) << error;
+    ex::Spec spec;
+    ASSERT_TRUE(ex::parseSpec(*text, f.string(), spec, error)) << error;
+    for (bool quick : {false, true}) {
+      std::vector<ex::Cell> cells;
+      ASSERT_TRUE(ex::expandCells(spec, 0, quick, cells, error)) << error;
+      for (const ex::Cell& c : cells) keys += f.filename().string() + " " + c.key + "\n";
+    }
+  }
+  EXPECT_EQ(lab::sha256Hex(keys),
+            "b41c15f78e0c0310112783524011c78f923ad241bb149000f2aa5d8f0c948f02");
 }
 
 }  // namespace

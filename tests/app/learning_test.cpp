@@ -13,7 +13,7 @@ lab::TrainResult trainOn(const std::string& mapPath, lab::TrainConfig c) {
   std::string error;
   EXPECT_TRUE(lab::loadConfigMap(mapPath, map, error)) << error;
   c.map = mapPath;
-  auto s = lab::Session::create(map, c, error);
+  auto s = lab::startRun(map, c, error);
   EXPECT_TRUE(s) << error;
   if (!s) return {};
   return lab::train(*s);

@@ -42,7 +42,7 @@ const std::string& trainedRun() {
                        testing::UnitTest::GetInstance()->current_test_info()->name();
     engine::Map map = smallRoom();
     std::string error;
-    auto s = lab::Session::create(map, smallConfig(), error);
+    auto s = lab::startRun(map, smallConfig(), error);
     EXPECT_TRUE(s) << error;
     lab::TrainResult r = lab::train(*s);
     EXPECT_TRUE(lab::prepareRunFolder(d.string(), true, error)) << error;
@@ -56,7 +56,7 @@ TEST(Perception, ObservesAsTheSessionDoes) {
   engine::Map map = smallRoom();
   std::string error;
   auto p = lab::Perception::create(map, smallConfig(), error);
-  auto s = lab::Session::create(map, smallConfig(), error);
+  auto s = lab::startRun(map, smallConfig(), error);
   ASSERT_TRUE(p && s) << error;
   EXPECT_EQ(p->config().agent.method, s->config().agent.method);  // resolved the same
   for (const engine::Pose& pose : s->testStarts()) {
@@ -84,7 +84,7 @@ TEST(Evaluator, EvaluatesAPolicyWithoutALearner) {
   std::shared_ptr<const lab::Perception> p = lab::Perception::create(map, smallConfig(), error);
   ASSERT_TRUE(p) << error;
   auto evaluator = lab::Evaluator::create(p, error);
-  auto s = lab::Session::create(map, smallConfig(), error);
+  auto s = lab::startRun(map, smallConfig(), error);
   ASSERT_TRUE(evaluator && s) << error;
   // The same test starts as a session of the same config, and the same episodes.
   ASSERT_EQ(evaluator->testStarts().size(), 10u);
@@ -144,7 +144,7 @@ TEST(OpenInterruptedRun, StartsFromTheBeginningWithoutACheckpoint) {
   const fs::path d = fs::path(RLPR_BINARY_DIR) / "test-output" / "open_run" / "interrupted";
   engine::Map map = smallRoom();
   std::string error;
-  auto s = lab::Session::create(map, smallConfig(), error);
+  auto s = lab::startRun(map, smallConfig(), error);
   ASSERT_TRUE(s) << error;
   ASSERT_TRUE(lab::prepareRunFolder(d.string(), true, error)) << error;
   ASSERT_TRUE(lab::writeRunStart(d.string(), *s, error)) << error;

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -35,8 +36,8 @@ lab::TrainConfig smallConfig() {
 TEST(Session, SameSeedSameCurve) {
   engine::Map map = smallRoom();
   std::string error;
-  auto a = lab::Session::create(map, smallConfig(), error);
-  auto b = lab::Session::create(map, smallConfig(), error);
+  auto a = lab::startRun(map, smallConfig(), error);
+  auto b = lab::startRun(map, smallConfig(), error);
   ASSERT_TRUE(a && b) << error;
   lab::TrainResult ra = lab::train(*a), rb = lab::train(*b);
   ASSERT_EQ(ra.episodes.size(), rb.episodes.size());
@@ -54,8 +55,8 @@ TEST(Session, DifferentSeedsDiffer) {
   std::string error;
   lab::TrainConfig c2 = smallConfig();
   c2.seed = 6;
-  auto a = lab::Session::create(map, smallConfig(), error);
-  auto b = lab::Session::create(map, c2, error);
+  auto a = lab::startRun(map, smallConfig(), error);
+  auto b = lab::startRun(map, c2, error);
   ASSERT_TRUE(a && b) << error;
   lab::TrainResult ra = lab::train(*a), rb = lab::train(*b);
   long sa = 0, sb = 0;
@@ -67,7 +68,7 @@ TEST(Session, DifferentSeedsDiffer) {
 TEST(Session, EvaluationIsRepeatableAndLearnsNothing) {
   engine::Map map = smallRoom();
   std::string error;
-  auto s = lab::Session::create(map, smallConfig(), error);
+  auto s = lab::startRun(map, smallConfig(), error);
   ASSERT_TRUE(s) << error;
   for (int i = 0; i < 50; ++i) s->trainEpisode();
   size_t seen = s->agent().distinctObservations();
@@ -82,7 +83,7 @@ TEST(Session, EvaluationIsRepeatableAndLearnsNothing) {
 TEST(Session, StepwiseEpisodeEndsAndCountsEpisodes) {
   engine::Map map = smallRoom();
   std::string error;
-  auto s = lab::Session::create(map, smallConfig(), error);
+  auto s = lab::startRun(map, smallConfig(), error);
   ASSERT_TRUE(s) << error;
   s->beginEpisode(true);
   int steps = 0;
@@ -105,8 +106,8 @@ TEST(Session, StepwiseLearningEqualsWholeEpisodes) {
   c.extended.enabled = true;
   c.extended.maxRepeat = 4;
   std::string error;
-  auto whole = lab::Session::create(map, c, error);
-  auto stepwise = lab::Session::create(map, c, error);
+  auto whole = lab::startRun(map, c, error);
+  auto stepwise = lab::startRun(map, c, error);
   ASSERT_TRUE(whole && stepwise) << error;
   test::expectStepwiseEqualsWhole(*whole, *stepwise, 30);
   EXPECT_EQ(stepwise->pose().x, whole->pose().x);
@@ -118,7 +119,7 @@ TEST(Session, RejectsBadCombinations) {
   lab::TrainConfig c = smallConfig();
   c.repr = "task-space";
   c.method = "tstc";
-  EXPECT_FALSE(lab::Session::create(map, c, error));
+  EXPECT_FALSE(lab::startRun(map, c, error));
   EXPECT_NE(error.find("tstc needs both task and structure space"), std::string::npos) << error;
 }
 
@@ -146,7 +147,7 @@ TEST(Session, SensesOnlyWhatTheObserverReads) {
     const std::string repr = e.repr;
     c.method = repr == "le-rlpr" ? "tstc" : repr == "metric" ? "tiles" : "plain";
     std::string error;
-    auto s = lab::Session::create(map, c, error);
+    auto s = lab::startRun(map, c, error);
     ASSERT_TRUE(s) << error;
     EXPECT_DOUBLE_EQ(s->perception().sensing().segmentRange, e.segmentRange);
     EXPECT_EQ(s->perception().sensing().numColorRays, e.colorViews);
@@ -184,6 +185,38 @@ TEST(Session, PerceptConversionKeepsEverything) {
   EXPECT_DOUBLE_EQ(r.theta, 0.3);
 }
 
+// startRun is the one builder: a given table becomes the run's agent as it is, a table that
+// cannot act for the observer is refused with the reason.
+TEST(StartRun, TakesTheGivenTable) {
+  engine::Map map = smallRoom();
+  std::string error;
+  auto trained = lab::startRun(map, smallConfig(), error);
+  ASSERT_TRUE(trained) << error;
+  lab::train(*trained);
+  const size_t seen = trained->agent().distinctObservations();
+  ASSERT_GT(seen, 0u);
+  auto table = std::make_unique<rl::Agent>(trained->agent());
+  const rl::Agent* given = table.get();
+  auto warm = lab::startRun(map, smallConfig(), error, std::move(table));
+  ASSERT_TRUE(warm) << error;
+  EXPECT_EQ(&warm->agent(), given);
+  EXPECT_EQ(warm->agent().distinctObservations(), seen);
+  EXPECT_EQ(warm->evaluate(warm->testStarts()).successRate,
+            trained->evaluate(trained->testStarts()).successRate);
+}
+
+TEST(StartRun, RefusesATableOfAnotherSchema) {
+  engine::Map map = smallRoom();
+  std::string error;
+  lab::TrainConfig metric = smallConfig();
+  metric.repr = "metric";
+  auto other = lab::startRun(map, metric, error);
+  ASSERT_TRUE(other) << error;
+  auto table = std::make_unique<rl::Agent>(other->agent());
+  EXPECT_FALSE(lab::startRun(map, smallConfig(), error, std::move(table)));
+  EXPECT_NE(error.find("the table's observation schema differs"), std::string::npos) << error;
+}
+
 }  // namespace
 
 // Solution quality (book §7.2.3): driving straight at the goal from a start facing it travels the
@@ -192,7 +225,7 @@ TEST(Session, PerceptConversionKeepsEverything) {
 TEST(Session, PathRatioIsOneOnTheStraightPathAndTheYardstickGoesAroundWalls) {
   engine::Map map = smallRoom();
   std::string error;
-  auto s = lab::Session::create(map, smallConfig(), error);
+  auto s = lab::startRun(map, smallConfig(), error);
   ASSERT_TRUE(s) << error;
   // From (4.0, 2.4) the goal disc (5, 1, r 0.6) lies straight ahead at -54.5 degrees.
   const engine::Pose start{4.0, 2.4, std::atan2(1.0 - 2.4, 5.0 - 4.0)};
@@ -223,7 +256,7 @@ TEST(Session, NoSuccessMeansNoStepsAndNoPathRatio) {
   std::string error;
   lab::TrainConfig c = smallConfig();
   c.episode.maxSteps = 1;  // one step of at most 0.1 m
-  auto s = lab::Session::create(map, c, error);
+  auto s = lab::startRun(map, c, error);
   ASSERT_TRUE(s) << error;
   // From starts more than 0.3 m from the goal one step cannot reach it.
   std::vector<engine::Pose> far;
@@ -240,7 +273,7 @@ TEST(Session, NoSuccessMeansNoStepsAndNoPathRatio) {
   EXPECT_FALSE(none.meanPathRatio.has_value());
   // Mean steps and path ratio average the successful episodes only: one straight success among
   // a turning start counts once.
-  auto full = lab::Session::create(map, smallConfig(), error);
+  auto full = lab::startRun(map, smallConfig(), error);
   ASSERT_TRUE(full) << error;
   const engine::Pose straight{4.0, 2.4, std::atan2(1.0 - 2.4, 5.0 - 4.0)};
   auto forward = [](const rl::Observation&, std::mt19937_64&) { return engine::kActionForward; };
@@ -263,7 +296,7 @@ TEST(Session, TrainingNeverStartsNearATestStart) {
   std::string error;
   lab::TrainConfig c = smallConfig();
   c.eval.holdoutRadius = 0.3;
-  auto s = lab::Session::create(map, c, error);
+  auto s = lab::startRun(map, c, error);
   ASSERT_TRUE(s) << error;
   const auto& test = s->testStarts();
   double nearest = 1e9;
@@ -281,7 +314,7 @@ TEST(Session, TrainingNeverStartsNearATestStart) {
   other.episodes = 5000;
   other.seed = 99;
   other.eval.holdoutRadius = 0.0;
-  auto o = lab::Session::create(map, other, error);
+  auto o = lab::startRun(map, other, error);
   ASSERT_TRUE(o) << error;
   ASSERT_EQ(o->testStarts().size(), test.size());
   for (size_t i = 0; i < test.size(); ++i) {
@@ -297,7 +330,7 @@ TEST(Session, TrainingNeverStartsNearATestStart) {
   engine::FreeSpace free(map, 0.05, map.robot.radius);
   EXPECT_LE(share, 20 * engine::kPi * 0.09 / free.area() + 0.02);
   other.eval.holdoutRadius = 0.6;
-  auto wide = lab::Session::create(map, other, error);
+  auto wide = lab::startRun(map, other, error);
   ASSERT_TRUE(wide) << error;
   EXPECT_GT(wide->heldOutShare(), share);
 }
@@ -330,7 +363,7 @@ TEST(Training, EpisodesToAndMeanSuccessOnAHandMadeCurve) {
 TEST(Session, ObservationCensusIsRepeatableAndGrowsWithHeadings) {
   engine::Map map = smallRoom();
   std::string error;
-  auto s = lab::Session::create(map, smallConfig(), error);
+  auto s = lab::startRun(map, smallConfig(), error);
   ASSERT_TRUE(s) << error;
   lab::ObservationCensus a, b, c;
   ASSERT_TRUE(lab::observationCensus(s->perception(), 0.25, 12, a, error)) << error;
@@ -349,7 +382,7 @@ TEST(Session, ObservationCensusIsRepeatableAndGrowsWithHeadings) {
 TEST(Session, EvalStepsSeeEveryDecisionAndChangeNothing) {
   engine::Map map = smallRoom();
   std::string error;
-  auto s = lab::Session::create(map, smallConfig(), error);
+  auto s = lab::startRun(map, smallConfig(), error);
   ASSERT_TRUE(s) << error;
   for (int i = 0; i < 60; ++i) s->trainEpisode();
   const lab::EvalRecord plain = s->evaluate(s->testStarts());
@@ -394,7 +427,7 @@ TEST(Session, EvalStepsSeeEveryDecisionAndChangeNothing) {
 TEST(Tracer, CountsAndRowsMatchTheEvaluation) {
   engine::Map map = smallRoom();
   std::string error;
-  auto s = lab::Session::create(map, smallConfig(), error);
+  auto s = lab::startRun(map, smallConfig(), error);
   ASSERT_TRUE(s) << error;
   for (int i = 0; i < 60; ++i) s->trainEpisode();
   std::ostringstream csv;

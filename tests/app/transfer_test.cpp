@@ -49,7 +49,7 @@ class Transfer : public ::testing::Test {
   static void SetUpTestSuite() {
     std::string error;
     room_ = new engine::Map(loadMap(kRoom));
-    session_ = lab::Session::create(*room_, smallConfig(kRoom), error).release();
+    session_ = lab::startRun(*room_, smallConfig(kRoom), error).release();
     ASSERT_NE(session_, nullptr) << error;
     lab::TrainResult result = lab::train(*session_);
     runDir_ = new std::string(tempPath("rlpr_transfer_source"));
@@ -152,7 +152,7 @@ TEST_F(Transfer, StructurePolicyAvoidsWallsInAnUnseenMap) {
   std::string error;
   lab::TrainConfig c = smallConfig(kUnseen);
   c.eval.starts = 100;
-  auto target = lab::Session::create(unseen, c, error);
+  auto target = lab::startRun(unseen, c, error);
   ASSERT_TRUE(target) << error;
   lab::EvalRecord untrained = target->evaluate(target->testStarts());
   rl::StructurePolicy policy(rl::computeApsst(session_->agent()));
@@ -200,7 +200,7 @@ TEST_F(Transfer, RefusesTstcFromAPlainRun) {
   plain.method = "plain";
   plain.episodes = 5;
   std::string error;
-  auto s = lab::Session::create(*room_, plain, error);
+  auto s = lab::startRun(*room_, plain, error);
   ASSERT_TRUE(s) << error;
   lab::train(*s);
   lab::LoadedRun run;
@@ -266,8 +266,8 @@ TEST_F(Transfer, SessionAppliesTheObservationTransform) {
   lab::TrainConfig c = smallConfig(kUnseen);
   c.episodes = 300;
   std::string error;
-  auto plain = lab::Session::create(unseen, c, error);
-  auto sitsa = lab::Session::create(unseen, c, error);
+  auto plain = lab::startRun(unseen, c, error);
+  auto sitsa = lab::startRun(unseen, c, error);
   ASSERT_TRUE(plain && sitsa) << error;
   auto theta = std::make_shared<const rl::SitsaTransform>(
       sitsa->observer().schema(), rl::computeApsst(session_->agent()));
@@ -298,9 +298,9 @@ TEST_F(Transfer, StructureActsThroughNonDecisionStates) {
   lab::TrainConfig acting = c;
   acting.sitsa.structureActs = true;
   std::string error;
-  auto learning = lab::Session::create(unseen, c, error);
-  auto whole = lab::Session::create(unseen, acting, error);
-  auto stepwise = lab::Session::create(unseen, acting, error);
+  auto learning = lab::startRun(unseen, c, error);
+  auto whole = lab::startRun(unseen, acting, error);
+  auto stepwise = lab::startRun(unseen, acting, error);
   ASSERT_TRUE(learning && whole && stepwise) << error;
   auto theta = std::make_shared<const rl::SitsaTransform>(
       whole->observer().schema(), rl::sitsaStatistics(session_->agent(), c.sitsa), c.sitsa);
@@ -325,8 +325,8 @@ TEST_F(Transfer, StructureActsThroughNonDecisionStates) {
 TEST_F(Transfer, ReuseSeedsTheAgentFromARunFolder) {
   engine::Map unseen = loadMap(kUnseen);
   std::string error;
-  auto seeded = lab::Session::create(unseen, smallConfig(kUnseen), error);
-  auto fresh = lab::Session::create(unseen, smallConfig(kUnseen), error);
+  auto seeded = lab::startRun(unseen, smallConfig(kUnseen), error);
+  auto fresh = lab::startRun(unseen, smallConfig(kUnseen), error);
   ASSERT_TRUE(seeded && fresh) << error;
   lab::ReuseOptions options;
   options.from = *runDir_;
@@ -347,7 +347,7 @@ TEST_F(Transfer, ReuseSeedsTheAgentFromARunFolder) {
 TEST_F(Transfer, ReuseSetsSitsaAndRefusesIncompatibleMaps) {
   engine::Map unseen = loadMap(kUnseen);
   std::string error;
-  auto s = lab::Session::create(unseen, smallConfig(kUnseen), error);
+  auto s = lab::startRun(unseen, smallConfig(kUnseen), error);
   ASSERT_TRUE(s) << error;
   lab::ReuseOptions options;
   options.from = *runDir_;
@@ -367,7 +367,7 @@ TEST_F(Transfer, ReuseSetsSitsaAndRefusesIncompatibleMaps) {
   EXPECT_GT(nonDecision, 0u);
 
   engine::Map five = loadMap(kFiveColours);
-  auto bad = lab::Session::create(five, smallConfig(kFiveColours), error);
+  auto bad = lab::startRun(five, smallConfig(kFiveColours), error);
   ASSERT_TRUE(bad) << error;
   EXPECT_FALSE(lab::applyReuse(*bad, options, report, error));
   EXPECT_EQ(error.rfind("cannot reuse " + *runDir_ + ": different palette sizes: ", 0), 0u)

@@ -65,7 +65,7 @@ bool pinnedTrainingRun(const lab::TrainConfig& c, const std::string& dir, Traini
                        std::string& error) {
   engine::Map map;
   if (!lab::loadConfigMap(c.map, map, error)) return false;
-  auto session = lab::Session::create(map, c, error);
+  auto session = lab::startRun(map, c, error);
   if (!session) return false;
   const lab::TrainResult r = lab::train(*session);
 

@@ -58,14 +58,31 @@ bool writeMeasures(const std::string& dir, const std::string& json, std::string&
   return engine::writeFileAtomic((fs::path(dir) / "measures.json").string(), json, error);
 }
 
+// The table a tstc or table cell starts from: the source cell's, with theta_F reset for tstc.
+bool warmStartTable(const Cell& cell, const std::string& sourceDir, const engine::Map& map,
+                    std::unique_ptr<rl::Agent>& table, std::string& error) {
+  LoadedRun source;
+  if (!loadReuseSource(sourceDir, cell.config, map, source, error)) return false;
+  table = cell.reuse == Reuse::kTstc ? structureKnowledge(source, error) : std::move(source.agent);
+  return table != nullptr;
+}
+
 bool runTrainCell(const Cell& cell, const std::string& sourceDir, const std::string& partDir,
                   const CellProgress& progress, std::string& error) {
   engine::Map map;
   if (!loadMap(cell, map, error)) return false;
-  auto session = Session::create(map, cell.config, error);
-  if (!session) return false;
   const double cpu0 = threadCpuSeconds();
+  std::unique_ptr<rl::Agent> table;
   std::string reuseText;
+  if (cell.reuse == Reuse::kTstc || cell.reuse == Reuse::kTable) {
+    if (!warmStartTable(cell, sourceDir, map, table, error)) return false;
+    ordered_json j;
+    j["from"] = sourceName(cell);
+    j["reuse"] = reuseName(cell.reuse);
+    reuseText = j.dump(2) + "\n";
+  }
+  auto session = startRun(map, cell.config, error, std::move(table));
+  if (!session) return false;
   if (cell.reuse == Reuse::kSitsa || cell.reuse == Reuse::kApsst) {
     ReuseOptions options;
     options.from = sourceDir;
@@ -76,18 +93,6 @@ bool runTrainCell(const Cell& cell, const std::string& sourceDir, const std::str
     if (!applyReuse(*session, options, report, error)) return false;
     options.from = sourceName(cell);
     reuseText = reuseJson(options, report);
-  } else if (cell.reuse == Reuse::kTstc || cell.reuse == Reuse::kTable) {
-    LoadedRun source;
-    if (!loadReuseSource(sourceDir, *session, source, error)) return false;
-    if (cell.reuse == Reuse::kTstc) {
-      if (!adoptStructureKnowledge(*session, source, error)) return false;
-    } else {
-      session->setAgent(std::move(source.agent));
-    }
-    ordered_json j;
-    j["from"] = sourceName(cell);
-    j["reuse"] = reuseName(cell.reuse);
-    reuseText = j.dump(2) + "\n";
   }
   const long total = cell.config.episodes;
   if (progress) progress(0, total);
@@ -106,33 +111,48 @@ bool runTrainCell(const Cell& cell, const std::string& sourceDir, const std::str
       error);
 }
 
+// The agent an eval cell evaluates greedily (the source cell's table, its structure knowledge for
+// tstc, or a fresh agent), or the structure policy of the source's statistics for apsst.
+bool evaluatedPolicy(const Cell& cell, const std::string& sourceDir, const Perception& perception,
+                     std::unique_ptr<rl::Agent>& agent, PolicyFn& policy, std::string& error) {
+  agent = freshAgent(perception, error);
+  if (!agent) return false;
+  if (cell.policy == EvalPolicy::kUntrained && cell.fromKey.empty()) return true;
+  LoadedRun source;
+  if (!loadReuseSource(sourceDir, perception.config(), perception.map(), source, error))
+    return false;
+  switch (cell.policy) {
+    case EvalPolicy::kGreedy:
+      agent = std::move(source.agent);
+      break;
+    case EvalPolicy::kStructureApsst:
+      policy = structurePolicy(rl::computeApsst(*source.agent));
+      break;
+    case EvalPolicy::kStructureTstc:
+      agent = structureKnowledge(source, error);
+      break;
+    case EvalPolicy::kUntrained:
+      break;  // the fresh agent; the source only checked compatibility
+  }
+  return agent != nullptr;
+}
+
+// An eval cell evaluates a finished cell's table (or none): an evaluator, no training run.
 bool runEvalCell(const Cell& cell, const std::string& sourceDir, const std::string& partDir,
                  const CellProgress& progress, std::string& error) {
   engine::Map map;
   if (!loadMap(cell, map, error)) return false;
-  auto session = Session::create(map, cell.config, error);
-  if (!session) return false;
-  const long starts = static_cast<long>(session->testStarts().size());
+  std::shared_ptr<const Perception> perception = Perception::create(map, cell.config, error);
+  if (!perception) return false;
+  auto evaluator = Evaluator::create(perception, error);
+  if (!evaluator) return false;
+  const long starts = static_cast<long>(evaluator->testStarts().size());
   if (progress) progress(0, starts);
+  std::unique_ptr<rl::Agent> agent;
   PolicyFn policy;
-  if (cell.policy != EvalPolicy::kUntrained || !cell.fromKey.empty()) {
-    LoadedRun source;
-    if (!loadReuseSource(sourceDir, *session, source, error)) return false;
-    switch (cell.policy) {
-      case EvalPolicy::kGreedy:
-        session->setAgent(std::move(source.agent));
-        break;
-      case EvalPolicy::kStructureApsst:
-        policy = structurePolicy(rl::computeApsst(*source.agent));
-        break;
-      case EvalPolicy::kStructureTstc:
-        if (!adoptStructureKnowledge(*session, source, error)) return false;
-        break;
-      case EvalPolicy::kUntrained:
-        break;  // the session's fresh agent; the source only checked compatibility
-    }
-  }
-  const EvalRecord e = session->evaluate(session->testStarts(), policy);
+  if (!evaluatedPolicy(cell, sourceDir, *perception, agent, policy, error)) return false;
+  const EvalRecord e =
+      evaluator->evaluate(EvaluatedPolicy{agent.get(), policy}, evaluator->testStarts());
   ordered_json j;
   j["policy"] = policyName(cell.policy);
   j["from"] = cell.fromKey.empty() ? ordered_json(nullptr) : ordered_json(sourceName(cell));

@@ -64,7 +64,7 @@ TEST(LiveTrainer, StartsFromARunFoldersLearnedTable) {
   c.eval.starts = 5;
   c.eval.every = 200;
   c.method = "plain";
-  auto session = lab::Session::create(smallRoom(), c, error);
+  auto session = lab::startRun(smallRoom(), c, error);
   ASSERT_TRUE(session) << error;
   const lab::TrainResult result = lab::train(*session);
   ASSERT_TRUE(lab::prepareRunFolder(dir, true, error)) << error;

@@ -50,7 +50,7 @@ TrainConfig testConfig() {
 
 std::unique_ptr<Session> makeSession(const TrainConfig& config) {
   std::string error;
-  auto s = Session::create(smallOffice(), config, error);
+  auto s = startRun(smallOffice(), config, error);
   EXPECT_TRUE(s) << error;
   return s;
 }
