@@ -43,7 +43,7 @@ shot le-rlpr-explained --preset le-rlpr-explained --frames 60
 shot live-training --preset q-field --seconds 45
 shot tstc-vs-plain --preset tstc-vs-plain --seconds 45
 # Lecture mode at 1920x1080 (docs/lecture.md), one shot per step of the lecture plan; the
-# presets are the keys 1-5 of lecture mode.
+# presets are keys of lecture mode.
 lecture() {  # lecture NAME ARGS...: lecture mode, 1920x1080, written to $OUT/NAME.png
   local name=$1
   shift
@@ -56,5 +56,26 @@ lecture lecture-3-le-rlpr-explained --preset le-rlpr-explained --frames 60
 lecture lecture-4-le-rlpr-vs-metric --preset le-rlpr-vs-metric --seconds 45
 lecture lecture-5-tstc-vs-plain --preset tstc-vs-plain --seconds 45
 lecture lecture-6-q-field --preset q-field --seconds 45
+
+# The recorded comparisons of docs/lecture.md, from short runs: the last frame of each video.
+last_frame() {  # last_frame VIDEO NAME: the video's last frame as $OUT/NAME.png
+  ffmpeg -loglevel error -y -sseof -0.1 -i "$1" -update 1 -frames:v 1 "$OUT/$2.png"
+}
+"$BIN" train --map maps/office.json --episodes 3000 --seed 1 --quiet --out "$TMP/lerlpr"
+"$BIN" train --map maps/office.json --repr metric --episodes 3000 --seed 1 --quiet --out "$TMP/metric"
+"$BIN" video --run "$TMP/lerlpr" --versus "$TMP/metric" --seconds 10 --size 1920x1080 --scale 1.5 \
+  --quiet --out "$TMP/versus.mp4"
+last_frame "$TMP/versus.mp4" lecture-4-video
+# Transfer (step 6): a run learned on the office, continued on the modified office against
+# learning there from nothing, live (key 8) and recorded.
+"$BIN" train --map maps/office.json --episodes 10000 --seed 1 --quiet --out "$TMP/source"
+lecture lecture-6-transfer --from "$TMP/source" --preset transfer --seconds 45
+"$BIN" train --from "$TMP/source" --init table --map maps/office-modified.json --episodes 3000 \
+  --quiet --out "$TMP/relearn"
+"$BIN" train --map maps/office-modified.json --repr metric --episodes 3000 --quiet \
+  --out "$TMP/metric-modified"
+"$BIN" video --run "$TMP/relearn" --versus "$TMP/metric-modified" --seconds 10 \
+  --size 1920x1080 --scale 1.5 --quiet --out "$TMP/transfer.mp4"
+last_frame "$TMP/transfer.mp4" lecture-6-transfer-video
 echo "screenshots written to $OUT/"
 ls -l "$OUT"

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,6 +23,7 @@
 #include "app/lab/views/frame.h"
 #include "app/lab/views/offscreen.h"
 #include "app/lab/views/plot_view.h"
+#include "engine/map/atomic_file.h"
 
 namespace cli {
 namespace {
@@ -247,6 +250,26 @@ void readEpisodes(const std::string& dir, lab::CompareSide& side) {
   side.expectedSource = path;
 }
 
+// Where the run in `dir` began: its start table (start.bin) if it has one. A run that also
+// learned through a SITSA transform (reuse.json) cannot be replayed: the transform is not kept.
+void readStart(const std::string& dir, lab::CompareSide& side) {
+  namespace fs = std::filesystem;
+  const fs::path reuse = fs::path(dir) / "reuse.json";
+  if (fs::exists(reuse)) {
+    std::string error;
+    const std::optional<std::string> text = engine::readFile(reuse.string(), error);
+    if (!text) fail(error);
+    auto j = nlohmann::json::parse(*text, nullptr, false);
+    if (j.is_discarded() || !j.is_object()) fail(reuse.string() + ": not valid JSON");
+    if (j.value("sitsa", false))
+      fail(dir + ": learned through the SITSA transform of " + j.value("from", std::string("?")) +
+           " (reuse.json), which the video cannot rebuild; compare runs from scratch, a "
+           "transfer's folders or train --init apsst runs");
+  }
+  const fs::path start = fs::path(dir) / lab::kStartTableFile;
+  if (fs::exists(start)) side.startTable = start.string();
+}
+
 // Two run folders learning again side by side, their success curves growing beneath.
 void runCompareVideo(const VideoRequest& f) {
   if (f.run.empty()) fail("video --versus: --run is required (the left run folder)");
@@ -268,6 +291,7 @@ void runCompareVideo(const VideoRequest& f) {
     sides[i].config = run.config;
     sides[i].map = std::move(run.map);
     readEpisodes(dirs[i], sides[i]);
+    readStart(dirs[i], sides[i]);
   }
   // Equal representations and learners (two seeds, two maps) are told apart by their folder.
   if (sides[0].config.repr == sides[1].config.repr &&

@@ -114,13 +114,15 @@ void runTrain(const TrainRequest& request) {
     runResume(flags, ck, quiet);
     return;
   }
-  // Reuse of an earlier run (book ch. 5): --init apsst and/or --method sitsa with --from DIR.
+  // Reuse of an earlier run (book ch. 5): --init and/or --method sitsa with --from DIR.
   lab::ReuseOptions reuse;
   reuse.from = from;
-  reuse.initApsst = init == "apsst";
+  if (!init.empty() && !lab::parseReuseInit(init, reuse.init))
+    fail("--init: unknown '" + init + "' (apsst, structure or table)");
   reuse.sitsa = flags.method == "sitsa";
-  const bool reusing = reuse.initApsst || reuse.sitsa;
-  if (reusing == from.empty()) fail("--from DIR goes with --init apsst or --method sitsa");
+  const bool reusing = reuse.init != lab::ReuseInit::kNone || reuse.sitsa;
+  if (reusing == from.empty())
+    fail("--from DIR goes with --init apsst|structure|table or --method sitsa");
   if (reusing && runs > 1) fail("--from works with a single run (no --runs)");
   if (ck.given() && (runs > 1 || reusing))
     fail("--checkpoint-every and --checkpoint-minutes work with a single run that reuses none "
@@ -161,10 +163,10 @@ void runTrain(const TrainRequest& request) {
     }
     return;
   }
-  auto session = lab::startRun(map, c, error);
-  if (!session) fail(error);
   lab::ReuseReport reused;
-  if (reusing && !lab::applyReuse(*session, reuse, reused, error)) fail(error);
+  auto session = reusing ? lab::startReuseRun(map, c, reuse, reused, error)
+                         : lab::startRun(map, c, error);
+  if (!session || (reusing && !lab::writeStartTable(out, session->agent(), error))) fail(error);
   // A checkpointed run writes config.json, map.json and its checkpoint options first, so that
   // --resume finds them.
   const lab::CheckpointOptions ckOptions = checkpointOptions(ck, out);
@@ -291,9 +293,11 @@ void addTrainCommands(CLI::App& app) {
   train->add_option("--threads", r->threads, "parallel runs (default: cores)")->check(CLI::Range(1, 256));
   train->add_flag("--quiet", r->quiet, "print nothing but errors");
   train->add_flag("--force", r->force, "replace an existing run folder");
-  train->add_option("--init", r->init, "apsst: seed the agent from --from's structure policy")
-      ->check(CLI::IsMember({"apsst"}));
-  train->add_option("--from", r->from, "earlier run for --init apsst or --method sitsa");
+  train->add_option("--init", r->init,
+                    "the table to begin with, from --from's run: apsst (seeded by its structure "
+                    "policy), structure (its TSTC table, task part cleared) or table (as it is)")
+      ->check(CLI::IsMember({"apsst", "structure", "table"}));
+  train->add_option("--from", r->from, "earlier run for --init or --method sitsa");
   CheckpointRequest& ck = r->checkpoint;
   train->add_option("--resume", ck.resume,
                     "continue a killed run in this folder from its checkpoint");

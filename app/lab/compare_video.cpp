@@ -12,6 +12,8 @@
 #include "app/lab/views/scene.h"
 #include "app/lab/views/view_common.h"
 #include "engine/render/draw_list.h"
+#include "app/lab/version.h"
+#include "rl/table_io.h"
 
 namespace lab {
 
@@ -223,12 +225,21 @@ bool startLearners(const std::array<CompareSide, 2>& sides, CompareVideoResult& 
     Learner& l = learners[i];
     l.records = &result.records[i];
     l.session = startRun(sides[i].map, sides[i].config, error);
+    if (l.session && !sides[i].startTable.empty()) {
+      auto start = rl::loadAgent(sides[i].startTable, l.session->agent().schema(), version(), error);
+      if (start) l.session->setAgent(std::move(start));
+      else l.session.reset();
+    }
     if (!l.session) {
       error = (sides[i].label.empty() ? sides[i].config.repr : sides[i].label) + ": " + error;
       return false;
     }
     const TrainConfig& tc = l.session->config();
-    l.label = sides[i].label.empty() ? tc.repr + " · " + rl::methodName(tc.agent.method) : sides[i].label;
+    l.label = sides[i].label;
+    if (l.label.empty()) {
+      l.label = tc.repr + " · " + rl::methodName(tc.agent.method);
+      if (!sides[i].startTable.empty()) l.label += ", from a learned table";
+    }
     result.labels[i] = l.label;
     learners[i].last = learners[i].session->pose();
   }

@@ -22,7 +22,8 @@ namespace lab {
 
 /// One side of the comparison.
 struct CompareSide {
-  std::string label;  ///< caption over its map ("": "REPR · METHOD" of its session)
+  std::string label;  ///< caption over its map ("": "REPR · METHOD" of its session, and
+                      ///< ", from a learned table" with a start table)
   TrainConfig config;
   engine::Map map;
   /// The run's own learning episodes (a run folder's episodes.csv; empty: none): the replay
@@ -30,6 +31,8 @@ struct CompareSide {
   /// that differs (a run that began from a learned agent, or another version, cannot replay).
   std::vector<EpisodeRecord> expected;
   std::string expectedSource;
+  /// The table the run began from (a run folder's start.bin; empty: an empty table).
+  std::string startTable;
 };
 
 /// What the video shows and how it is timed (our choices).
@@ -62,7 +65,7 @@ struct CompareVideoResult {
 /// Called after every learning frame with the episodes done so far.
 using CompareProgressFn = std::function<void(int episodes, const CompareVideoResult&)>;
 
-/// Trains both sides from scratch and writes the side-by-side video to `path` (atomically).
+/// Trains both sides (from an empty table or their start table) and writes the side-by-side video to `path` (atomically).
 /// False with a message on failure (a side that cannot start names its label).
 bool exportCompareVideo(const std::array<CompareSide, 2>& sides, const CompareVideoConfig& config,
                         const std::string& path, CompareVideoResult& result, std::string& error,

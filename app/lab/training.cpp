@@ -106,6 +106,8 @@ bool prepareRunFolder(const std::string& dir, bool overwrite, std::string& error
     error = dir + ": cannot create folder (" + ec.message() + ")";
     return false;
   }
+  // A replaced run's start table would tell a replay the new run began from it.
+  fs::remove(fs::path(dir) / kStartTableFile, ec);
   return true;
 }
 
@@ -234,6 +236,10 @@ bool writeRunFolder(const std::string& dir, const Session& session, const TrainR
          engine::writeFileAtomic((d / "summary.json").string(),
                                  summaryJson(result, session.config(), session.heldOutShare()),
                                  error);
+}
+
+bool writeStartTable(const std::string& dir, const rl::Agent& agent, std::string& error) {
+  return rl::saveAgent(agent, (fs::path(dir) / kStartTableFile).string(), version(), error);
 }
 
 bool loadConfigMap(const std::string& path, engine::Map& map, std::string& error) {

@@ -65,6 +65,14 @@ bool writeRunFolder(const std::string& dir, const Session& session, const TrainR
 /// an interrupted run can be resumed from them.
 bool writeRunStart(const std::string& dir, const Session& session, std::string& error);
 
+/// File of a run folder holding the table the run began from, for a run that did not begin
+/// from an empty table (a transfer's continued learning, `train --from`): a replay of the run
+/// (the side-by-side video) starts from it.
+inline constexpr const char* kStartTableFile = "start.bin";
+
+/// Writes `agent`, the table a run begins with, into `dir` as kStartTableFile (atomically).
+bool writeStartTable(const std::string& dir, const rl::Agent& agent, std::string& error);
+
 /// Writes episodes.csv and eval.csv of `result` (so far) into `dir`.
 bool writeRunRecords(const std::string& dir, const TrainResult& result, std::string& error);
 

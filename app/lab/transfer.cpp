@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <optional>
+#include <utility>
 #include <nlohmann/json.hpp>
 
 #include "app/lab/eval_json.h"
@@ -166,7 +167,13 @@ bool runTransfer(LoadedRun& source, const engine::Map& sourceMap, const TrainCon
     out.zeroShot = transfer->evaluate(starts);
   }
 
-  // Continued learning against learning from scratch, same seed and budget.
+  // Continued learning against learning from scratch, same seed and budget. The transfer's
+  // folder keeps the table it began from, so that its learning can be replayed.
+  const std::string tDir = (fs::path(outDir) / "transfer").string();
+  const std::string sDir = (fs::path(outDir) / "scratch").string();
+  if (!prepareRunFolder(tDir, true, error) || !prepareRunFolder(sDir, true, error) ||
+      !writeStartTable(tDir, transfer->agent(), error))
+    return false;
   out.transfer = train(*transfer);
   out.scratch = train(*scratch);
   out.transferTo80 = episodesTo(out.transfer.evals, kReportLevel);
@@ -174,11 +181,8 @@ bool runTransfer(LoadedRun& source, const engine::Map& sourceMap, const TrainCon
   out.transferTo80Sustained = episodesTo(out.transfer.evals, kReportLevel, kSustainWindow);
   out.scratchTo80Sustained = episodesTo(out.scratch.evals, kReportLevel, kSustainWindow);
 
-  const std::string tDir = (fs::path(outDir) / "transfer").string();
-  const std::string sDir = (fs::path(outDir) / "scratch").string();
-  if (!prepareRunFolder(tDir, true, error) || !writeRunFolder(tDir, *transfer, out.transfer, error))
-    return false;
-  if (!prepareRunFolder(sDir, true, error) || !writeRunFolder(sDir, *scratch, out.scratch, error))
+  if (!writeRunFolder(tDir, *transfer, out.transfer, error) ||
+      !writeRunFolder(sDir, *scratch, out.scratch, error))
     return false;
   nlohmann::ordered_json j;
   j["method"] = options.method;
@@ -231,35 +235,72 @@ bool loadReuseSource(const std::string& dir, const TrainConfig& target,
   return true;
 }
 
-bool applyReuse(Session& session, const ReuseOptions& options, ReuseReport& report,
-                std::string& error) {
+namespace {
+
+constexpr std::pair<ReuseInit, const char*> kReuseInitNames[] = {
+    {ReuseInit::kNone, "none"},
+    {ReuseInit::kApsst, "apsst"},
+    {ReuseInit::kStructure, "structure"},
+    {ReuseInit::kTable, "table"},
+};
+
+}  // namespace
+
+const char* reuseInitName(ReuseInit init) {
+  for (const auto& [value, name] : kReuseInitNames)
+    if (value == init) return name;
+  return "?";
+}
+
+bool parseReuseInit(const std::string& name, ReuseInit& init) {
+  for (const auto& [value, n] : kReuseInitNames)
+    if (name == n) {
+      init = value;
+      return true;
+    }
+  return false;
+}
+
+std::unique_ptr<Session> startReuseRun(const engine::Map& map, const TrainConfig& config,
+                                       const ReuseOptions& options, ReuseReport& report,
+                                       std::string& error) {
   LoadedRun source;
-  if (!loadReuseSource(options.from, session.config(), session.map(), source, error)) return false;
-  rl::ApsstResult apsst = rl::computeApsst(*source.agent);
+  if (!loadReuseSource(options.from, config, map, source, error)) return nullptr;
+  const rl::ApsstResult apsst = rl::computeApsst(*source.agent);
   report.sourceStructures = apsst.structures.size();
   report.sourceConf = apsst.conf;
-  if (options.initApsst && !rl::initFromStructure(session.agent(), apsst, options.apsst)) {
-    error = std::string("cannot seed method ") + rl::methodName(session.config().agent.method) +
-            " from structure statistics";
-    return false;
+  // Decision certainty counts only well-visited observations (n_visit); seeding uses all.
+  std::optional<rl::ApsstResult> wellVisited;
+  if (options.sitsa && options.sitsaConfig.minVisits > 1)
+    wellVisited = rl::sitsaStatistics(*source.agent, options.sitsaConfig);
+  std::unique_ptr<rl::Agent> table;
+  if (options.init == ReuseInit::kStructure) {
+    table = structureKnowledge(source, error);
+    if (!table) return nullptr;
+  } else if (options.init == ReuseInit::kTable) {
+    table = std::move(source.agent);
+  }
+  auto session = startRun(map, config, error, std::move(table));
+  if (!session) return nullptr;
+  if (options.init == ReuseInit::kApsst &&
+      !rl::initFromStructure(session->agent(), apsst, options.apsst)) {
+    error = std::string("cannot seed method ") +
+            rl::methodName(session->config().agent.method) + " from structure statistics";
+    return nullptr;
   }
   if (options.sitsa) {
-    // Decision certainty counts only well-visited observations (n_visit); seeding uses all.
-    std::optional<rl::ApsstResult> wellVisited;
-    if (options.sitsaConfig.minVisits > 1)
-      wellVisited = rl::sitsaStatistics(*source.agent, options.sitsaConfig);
     auto theta = std::make_shared<const rl::SitsaTransform>(
-        session.observer().schema(), wellVisited ? *wellVisited : apsst, options.sitsaConfig);
+        session->observer().schema(), wellVisited ? *wellVisited : apsst, options.sitsaConfig);
     report.nonDecision = theta->nonDecision().size();
-    session.setObservationTransform(std::move(theta));
+    session->setObservationTransform(std::move(theta));
   }
-  return true;
+  return session;
 }
 
 std::string reuseJson(const ReuseOptions& options, const ReuseReport& report) {
   nlohmann::ordered_json j;
   j["from"] = options.from;
-  j["init"] = options.initApsst ? "apsst" : "none";
+  j["init"] = reuseInitName(options.init);
   j["sitsa"] = options.sitsa;
   j["seed_scale"] = options.apsst.seedScale;
   j["cert_threshold"] = options.sitsaConfig.certThreshold;

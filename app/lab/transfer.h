@@ -80,11 +80,26 @@ bool runTransfer(LoadedRun& source, const engine::Map& sourceMap, const TrainCon
                  const engine::Map& targetMap, const TransferOptions& options,
                  const std::string& outDir, TransferOutcome& out, std::string& error);
 
-/// How a new training run reuses an earlier one (train --init apsst / --method sitsa --from DIR).
+/// What table a new training run begins with when it reuses an earlier run (book ch. 5).
+enum class ReuseInit {
+  kNone,       ///< an empty table (SITSA alone)
+  kApsst,      ///< seeded from the earlier run's structure policy (initFromStructure, book §5.4)
+  kStructure,  ///< the earlier TSTC table with its task part cleared (book §5.3.4)
+  kTable,      ///< the earlier table as it is: relearning on a changed map
+};
+
+/// The name of `init` as `train --init` and reuse.json spell it: none, apsst, structure, table.
+const char* reuseInitName(ReuseInit init);
+
+/// Reads a reuseInitName into `init`; false if `name` is none of them.
+bool parseReuseInit(const std::string& name, ReuseInit& init);
+
+/// How a new training run reuses an earlier one (train --from DIR with --init and/or --method
+/// sitsa; the experiment runner's cells with "reuse").
 struct ReuseOptions {
-  std::string from;         ///< the earlier run folder
-  bool initApsst = false;   ///< seed the new agent with initFromStructure (book 5.4)
-  bool sitsa = false;       ///< learn on Theta(O) built from the earlier run's APSST (book 5.6)
+  std::string from;                ///< the earlier run folder
+  ReuseInit init = ReuseInit::kNone;  ///< the table the new run begins with
+  bool sitsa = false;  ///< learn on Theta(O) built from the earlier run's APSST (book 5.6)
   rl::ApsstConfig apsst;    ///< seeding scale
   rl::SitsaConfig sitsaConfig;  ///< theta_cert, n_min
 };
@@ -96,10 +111,12 @@ struct ReuseReport {
   double sourceConf = 0.0;      ///< Conf of the earlier run
 };
 
-/// Applies `options` to a fresh session (before training): loads the earlier run, checks that
-/// it is compatible (transferIncompatibility), seeds the agent and/or sets Theta.
-bool applyReuse(Session& session, const ReuseOptions& options, ReuseReport& report,
-                std::string& error);
+/// Builds a run of `config` on `map` (startRun) that reuses the earlier run options.from:
+/// loads it, checks that it is compatible (loadReuseSource), begins from the table
+/// options.init says and sets SITSA's Theta if asked. nullptr with a message on failure.
+std::unique_ptr<Session> startReuseRun(const engine::Map& map, const TrainConfig& config,
+                                       const ReuseOptions& options, ReuseReport& report,
+                                       std::string& error);
 
 /// reuse.json text for a run folder: the options and the report.
 std::string reuseJson(const ReuseOptions& options, const ReuseReport& report);

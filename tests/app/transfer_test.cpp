@@ -10,6 +10,8 @@
 #include <sstream>
 #include <unistd.h>
 
+#include "app/lab/version.h"
+#include "rl/table_io.h"
 #include "tests/app/stepwise_check.h"
 
 namespace fs = std::filesystem;
@@ -325,14 +327,14 @@ TEST_F(Transfer, StructureActsThroughNonDecisionStates) {
 TEST_F(Transfer, ReuseSeedsTheAgentFromARunFolder) {
   engine::Map unseen = loadMap(kUnseen);
   std::string error;
-  auto seeded = lab::startRun(unseen, smallConfig(kUnseen), error);
-  auto fresh = lab::startRun(unseen, smallConfig(kUnseen), error);
-  ASSERT_TRUE(seeded && fresh) << error;
   lab::ReuseOptions options;
   options.from = *runDir_;
-  options.initApsst = true;
+  options.init = lab::ReuseInit::kApsst;
   lab::ReuseReport report;
-  ASSERT_TRUE(lab::applyReuse(*seeded, options, report, error)) << error;
+  auto seeded = lab::startReuseRun(unseen, smallConfig(kUnseen), options, report, error);
+  ASSERT_TRUE(seeded) << error;
+  auto fresh = lab::startRun(unseen, smallConfig(kUnseen), error);
+  ASSERT_TRUE(fresh) << error;
   EXPECT_EQ(report.sourceStructures, rl::computeApsst(session_->agent()).structures.size());
   EXPECT_EQ(report.nonDecision, 0u);
   lab::EvalRecord a = seeded->evaluate(seeded->testStarts());
@@ -347,13 +349,12 @@ TEST_F(Transfer, ReuseSeedsTheAgentFromARunFolder) {
 TEST_F(Transfer, ReuseSetsSitsaAndRefusesIncompatibleMaps) {
   engine::Map unseen = loadMap(kUnseen);
   std::string error;
-  auto s = lab::startRun(unseen, smallConfig(kUnseen), error);
-  ASSERT_TRUE(s) << error;
   lab::ReuseOptions options;
   options.from = *runDir_;
   options.sitsa = true;
   lab::ReuseReport report;
-  ASSERT_TRUE(lab::applyReuse(*s, options, report, error)) << error;
+  auto s = lab::startReuseRun(unseen, smallConfig(kUnseen), options, report, error);
+  ASSERT_TRUE(s) << error;
   EXPECT_EQ(report.nonDecision, lab::analyzeAgent(session_->agent()).nonDecision);
   rl::SitsaTransform theta(s->observer().schema(), rl::sitsaStatistics(session_->agent(), {}));
   // The first learning episodes already see Theta(O): every stored observation is a fixed point.
@@ -367,11 +368,40 @@ TEST_F(Transfer, ReuseSetsSitsaAndRefusesIncompatibleMaps) {
   EXPECT_GT(nonDecision, 0u);
 
   engine::Map five = loadMap(kFiveColours);
-  auto bad = lab::startRun(five, smallConfig(kFiveColours), error);
-  ASSERT_TRUE(bad) << error;
-  EXPECT_FALSE(lab::applyReuse(*bad, options, report, error));
+  EXPECT_FALSE(lab::startReuseRun(five, smallConfig(kFiveColours), options, report, error));
   EXPECT_EQ(error.rfind("cannot reuse " + *runDir_ + ": different palette sizes: ", 0), 0u)
       << error;
+}
+
+// train --init table|structure --from DIR: the new run begins from the earlier table as it is,
+// or from its structure part with the task part cleared; the names read back.
+TEST_F(Transfer, ReuseBeginsFromTheTableOrItsStructurePart) {
+  engine::Map unseen = loadMap(kUnseen);
+  std::string error;
+  lab::LoadedRun source;
+  ASSERT_TRUE(lab::loadRunFolder(*runDir_, source, error)) << error;
+  const std::string whole = rl::serializeAgent(*source.agent, lab::version());
+  source.agent->resetTaskPart();
+  const std::string structure = rl::serializeAgent(*source.agent, lab::version());
+  ASSERT_NE(whole, structure);
+  for (lab::ReuseInit init : {lab::ReuseInit::kTable, lab::ReuseInit::kStructure}) {
+    lab::ReuseOptions options;
+    options.from = *runDir_;
+    options.init = init;
+    lab::ReuseReport report;
+    auto s = lab::startReuseRun(unseen, smallConfig(kUnseen), options, report, error);
+    ASSERT_TRUE(s) << error;
+    EXPECT_EQ(rl::serializeAgent(s->agent(), lab::version()),
+              init == lab::ReuseInit::kTable ? whole : structure);
+    const std::string name = lab::reuseInitName(init);
+    EXPECT_EQ(nlohmann::json::parse(lab::reuseJson(options, report))["init"], name);
+    lab::ReuseInit back = lab::ReuseInit::kNone;
+    EXPECT_TRUE(lab::parseReuseInit(name, back));
+    EXPECT_EQ(back, init);
+  }
+  lab::ReuseInit unknown = lab::ReuseInit::kTable;
+  EXPECT_FALSE(lab::parseReuseInit("copy", unknown));
+  EXPECT_EQ(unknown, lab::ReuseInit::kTable);
 }
 
 }  // namespace

@@ -58,13 +58,16 @@ bool writeMeasures(const std::string& dir, const std::string& json, std::string&
   return engine::writeFileAtomic((fs::path(dir) / "measures.json").string(), json, error);
 }
 
-// The table a tstc or table cell starts from: the source cell's, with theta_F reset for tstc.
-bool warmStartTable(const Cell& cell, const std::string& sourceDir, const engine::Map& map,
-                    std::unique_ptr<rl::Agent>& table, std::string& error) {
-  LoadedRun source;
-  if (!loadReuseSource(sourceDir, cell.config, map, source, error)) return false;
-  table = cell.reuse == Reuse::kTstc ? structureKnowledge(source, error) : std::move(source.agent);
-  return table != nullptr;
+// The reuse of `cell` (not kNone) from the source run in `sourceDir`.
+ReuseOptions reuseOptions(const Cell& cell, const std::string& sourceDir) {
+  ReuseOptions options;
+  options.from = sourceDir;
+  options.sitsa = cell.reuse == Reuse::kSitsa;
+  options.sitsaConfig = cell.config.sitsa;
+  if (cell.reuse == Reuse::kApsst) options.init = ReuseInit::kApsst;
+  if (cell.reuse == Reuse::kTstc) options.init = ReuseInit::kStructure;
+  if (cell.reuse == Reuse::kTable) options.init = ReuseInit::kTable;
+  return options;
 }
 
 bool runTrainCell(const Cell& cell, const std::string& sourceDir, const std::string& partDir,
@@ -72,28 +75,21 @@ bool runTrainCell(const Cell& cell, const std::string& sourceDir, const std::str
   engine::Map map;
   if (!loadMap(cell, map, error)) return false;
   const double cpu0 = threadCpuSeconds();
-  std::unique_ptr<rl::Agent> table;
+  // A cell that reuses its source run begins from the source's table as `train --from` does,
+  // and keeps that table (start.bin) and what reuse did (reuse.json) in its folder.
   std::string reuseText;
-  if (cell.reuse == Reuse::kTstc || cell.reuse == Reuse::kTable) {
-    if (!warmStartTable(cell, sourceDir, map, table, error)) return false;
-    ordered_json j;
-    j["from"] = sourceName(cell);
-    j["reuse"] = reuseName(cell.reuse);
-    reuseText = j.dump(2) + "\n";
-  }
-  auto session = startRun(map, cell.config, error, std::move(table));
-  if (!session) return false;
-  if (cell.reuse == Reuse::kSitsa || cell.reuse == Reuse::kApsst) {
-    ReuseOptions options;
-    options.from = sourceDir;
-    options.initApsst = cell.reuse == Reuse::kApsst;
-    options.sitsa = cell.reuse == Reuse::kSitsa;
-    options.sitsaConfig = cell.config.sitsa;
+  std::unique_ptr<Session> session;
+  if (cell.reuse == Reuse::kNone) {
+    session = startRun(map, cell.config, error);
+  } else {
+    ReuseOptions options = reuseOptions(cell, sourceDir);
     ReuseReport report;
-    if (!applyReuse(*session, options, report, error)) return false;
+    session = startReuseRun(map, cell.config, options, report, error);
+    if (session && !writeStartTable(partDir, session->agent(), error)) return false;
     options.from = sourceName(cell);
     reuseText = reuseJson(options, report);
   }
+  if (!session) return false;
   const long total = cell.config.episodes;
   if (progress) progress(0, total);
   TrainResult result = train(*session, [&](int ep, const EpisodeRecord&, const EvalRecord*) {

@@ -180,4 +180,64 @@ TEST_F(RenderCli, MovedRunFolderWorksWithoutItsMap) {
   fs::remove_all(moved);
 }
 
+// A run that began from a learned table keeps it (start.bin), so the side-by-side video can
+// replay its learning: a transfer's continued learning against its scratch run, and a run
+// seeded by APSST. Without the start table the replay differs from the run's own episodes and
+// the video says so; a SITSA run, whose transform the folder does not keep, is refused.
+TEST_F(RenderCli, VersusVideoReplaysRunsThatBeganFromALearnedTable) {
+  const std::string source = path("source");
+  CmdResult r = run("train --map " + map_ + " --episodes 80 --seed 4 --set eval.starts=3 "
+                    "--quiet --out " + source);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const std::string t = path("t");
+  r = run("transfer --from " + source + " --map " + map_ + " --episodes 30 --quiet --out " + t);
+  ASSERT_EQ(r.code, 0) << r.out;
+  ASSERT_TRUE(fs::exists(fs::path(t) / "transfer" / "start.bin"));
+  EXPECT_FALSE(fs::exists(fs::path(t) / "scratch" / "start.bin"));
+  const std::string video = " --seconds 0.5 --fps 10 --title-seconds 0.1 --size 320x192 --quiet";
+  r = run("video --run " + t + "/transfer --versus " + t + "/scratch" + video + " --out " +
+          path("transfer.mp4"));
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_TRUE(fs::exists(path("transfer.mp4")));
+
+  const std::string seeded = path("seeded");
+  r = run("train --from " + source + " --init apsst --map " + map_ + " --episodes 30 --quiet "
+          "--set eval.starts=3 --out " + seeded);
+  ASSERT_EQ(r.code, 0) << r.out;
+  r = run("video --run " + seeded + " --versus " + t + "/scratch" + video + " --out " +
+          path("seeded.mp4"));
+  EXPECT_EQ(r.code, 0) << r.out;
+
+  const std::string relearn = path("relearn");
+  r = run("train --from " + source + " --init table --map " + map_ + " --episodes 30 --quiet "
+          "--set eval.starts=3 --out " + relearn);
+  ASSERT_EQ(r.code, 0) << r.out;
+  r = run("video --run " + relearn + " --versus " + seeded + video + " --out " +
+          path("relearn.mp4"));
+  EXPECT_EQ(r.code, 0) << r.out;
+
+  // Without its start table the transfer's learning is not what its folder recorded.
+  fs::remove(fs::path(t) / "transfer" / "start.bin");
+  r = run("video --run " + t + "/transfer --versus " + t + "/scratch" + video + " --out " +
+          path("nostart.mp4"));
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.out.find(t + "/transfer/episodes.csv"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(path("nostart.mp4")));
+
+  const std::string sitsa = path("sitsa");
+  r = run("train --from " + source + " --method sitsa --map " + map_ + " --episodes 10 --quiet "
+          "--set eval.starts=3 --out " + sitsa);
+  ASSERT_EQ(r.code, 0) << r.out;
+  r = run("video --run " + sitsa + " --versus " + t + "/scratch" + video + " --out " +
+          path("sitsa.mp4"));
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.out.find(sitsa + ": learned through the SITSA transform of " + source), std::string::npos)
+      << r.out;
+  // A run replaced by one from scratch loses the start table of the run it replaces.
+  r = run("train --map " + map_ + " --episodes 10 --quiet --force --set eval.starts=3 --out " +
+          seeded);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_FALSE(fs::exists(fs::path(seeded) / "start.bin"));
+}
+
 }  // namespace
