@@ -126,8 +126,8 @@ int main(int argc, char** argv) {
   std::printf(
       "%s, %s on %s, %d episodes, eval %d starts every %d, seed %llu (CPU time, one "
       "thread)\n",
-      c.repr.c_str(), rl::methodName(c.agent.method), c.map.c_str(), c.episodes, c.eval.starts,
-      c.eval.every, static_cast<unsigned long long>(c.seed));
+      rl::observerName(c.repr), rl::methodName(c.agent.method), c.map.c_str(), c.episodes,
+      c.eval.starts, c.eval.every, static_cast<unsigned long long>(c.seed));
   std::printf("%-13s %12s %8s %10s %11s %8s %10s %10s\n", "episodes", "learn acts", "learn s",
               "learn a/s", "eval acts", "eval s", "eval a/s", "obs");
   Block total;

@@ -21,10 +21,13 @@ engine::Map office() {
 void BM_TrainActions(benchmark::State& state, const char* repr, const char* method) {
   engine::Map map = office();
   lab::TrainConfig c;
-  c.repr = repr;
-  c.method = method;
   c.eval.starts = 1;
   std::string error;
+  if (!lab::setConfigValue(c, "repr", repr, error) ||
+      !lab::setConfigValue(c, "method", method, error)) {
+    state.SkipWithError(error.c_str());
+    return;
+  }
   auto s = lab::startRun(map, c, error);
   if (!s) {
     state.SkipWithError(error.c_str());

@@ -269,52 +269,82 @@ void MetricObserver::geometry(const Percept& /*percept*/, ObserverGeometry& out)
 
 // ---- Factory ----------------------------------------------------------------------------------
 
+const std::vector<Named<ObserverKind>>& observerKindNames() {
+  static const std::vector<Named<ObserverKind>> kNames = {
+      {ObserverKind::kLeRlpr, "le-rlpr"},
+      {ObserverKind::kRlpr, "rlpr"},
+      {ObserverKind::kTaskSpace, "task-space"},
+      {ObserverKind::kPointLandmarks, "point-landmarks"},
+      {ObserverKind::kMetric, "metric"}};
+  return kNames;
+}
+
 const std::vector<std::string>& observerNames() {
-  static const std::vector<std::string> names = {"le-rlpr", "rlpr", "task-space", "point-landmarks",
-                                                 "metric"};
+  static const std::vector<std::string> names = namesOf(observerKindNames());
   return names;
 }
 
-std::string validateObserverConfig(const std::string& name, const ObserverConfig& config) {
-  const auto& names = observerNames();
-  if (std::find(names.begin(), names.end(), name) == names.end()) {
-    std::string valid;
-    for (const std::string& n : names) valid += (valid.empty() ? "" : ", ") + n;
-    return "unknown observer '" + name + "' (valid: " + valid + ")";
-  }
-  const std::string who = "observer '" + name + "'";
-  if (name == "metric") return "";
-  if (name == "task-space") return checkColors(who, config, 0);
+namespace {
+
+std::string checkLandmarks(const std::string& who, const ObserverConfig& config, int structure) {
+  if (config.colors < 1 || config.colors > kMaxColors)
+    return who + ": colors must be in 1.." + std::to_string(kMaxColors) + ", got " +
+           std::to_string(config.colors);
+  if (config.sectors < 1 || config.sectors > kMaxDims)
+    return who + ": landmarks.sectors must be in 1.." + std::to_string(kMaxDims) + ", got " +
+           std::to_string(config.sectors);
+  if (config.lMax < 1 || config.lMax > kMaxDims)
+    return who + ": landmarks.l_max must be in 1.." + std::to_string(kMaxDims) + ", got " +
+           std::to_string(config.lMax);
+  if (config.sectors * config.lMax + structure > kMaxDims)
+    return who + ": landmarks.sectors * landmarks.l_max = " +
+           std::to_string(config.sectors * config.lMax) + " plus " + std::to_string(structure) +
+           " RLPR dims exceeds " + std::to_string(kMaxDims) + " dims";
+  return "";
+}
+
+}  // namespace
+
+std::string validateObserverConfig(ObserverKind kind, const ObserverConfig& config) {
+  const std::string who = std::string("observer '") + observerName(kind) + "'";
+  if (kind == ObserverKind::kMetric) return "";
+  if (kind == ObserverKind::kTaskSpace) return checkColors(who, config, 0);
   if (std::string e = checkRlpr(who, config.rlpr); !e.empty()) return e;
   const int structure = rlprDims(config.rlpr);
-  if (name == "rlpr") return "";
-  if (name == "le-rlpr") return checkColors(who, config, structure);
-  if (name == "point-landmarks") {
-    if (config.colors < 1 || config.colors > kMaxColors)
-      return who + ": colors must be in 1.." + std::to_string(kMaxColors) + ", got " +
-             std::to_string(config.colors);
-    if (config.sectors < 1 || config.sectors > kMaxDims)
-      return who + ": landmarks.sectors must be in 1.." + std::to_string(kMaxDims) + ", got " +
-             std::to_string(config.sectors);
-    if (config.lMax < 1 || config.lMax > kMaxDims)
-      return who + ": landmarks.l_max must be in 1.." + std::to_string(kMaxDims) + ", got " +
-             std::to_string(config.lMax);
-    if (config.sectors * config.lMax + structure > kMaxDims)
-      return who + ": landmarks.sectors * landmarks.l_max = " + std::to_string(config.sectors * config.lMax) + " plus " +
-             std::to_string(structure) + " RLPR dims exceeds " + std::to_string(kMaxDims) + " dims";
+  if (kind == ObserverKind::kLeRlpr) return checkColors(who, config, structure);
+  if (kind == ObserverKind::kPointLandmarks) return checkLandmarks(who, config, structure);
+  return "";  // rlpr
+}
+
+std::unique_ptr<Observer> makeObserver(ObserverKind kind, const ObserverConfig& config,
+                                       std::string& error) {
+  error = validateObserverConfig(kind, config);
+  if (!error.empty()) return nullptr;
+  switch (kind) {
+    case ObserverKind::kLeRlpr:
+      return std::make_unique<LeRlprObserver>(config);
+    case ObserverKind::kRlpr:
+      return std::make_unique<RlprObserver>(config.rlpr);
+    case ObserverKind::kTaskSpace:
+      return std::make_unique<ColorViewObserver>(config);
+    case ObserverKind::kPointLandmarks:
+      return std::make_unique<PointLandmarkObserver>(config);
+    case ObserverKind::kMetric:
+      break;
   }
-  return "";
+  return std::make_unique<MetricObserver>();
 }
 
 std::unique_ptr<Observer> makeObserver(const std::string& name, const ObserverConfig& config,
                                        std::string& error) {
-  error = validateObserverConfig(name, config);
-  if (!error.empty()) return nullptr;
-  if (name == "le-rlpr") return std::make_unique<LeRlprObserver>(config);
-  if (name == "rlpr") return std::make_unique<RlprObserver>(config.rlpr);
-  if (name == "task-space") return std::make_unique<ColorViewObserver>(config);
-  if (name == "point-landmarks") return std::make_unique<PointLandmarkObserver>(config);
-  return std::make_unique<MetricObserver>();
+  ObserverKind kind;
+  if (!parseNamed(observerKindNames(), name, kind)) {
+    std::string valid;
+    for (const std::string& n : observerNames()) valid += (valid.empty() ? "" : ", ") + n;
+    error = "unknown observer '" + name + "' (valid: " + valid + ")";
+    return nullptr;
+  }
+  return makeObserver(kind, config, error);
 }
 
 }  // namespace rl

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "rl/names.h"
 #include "rl/observation.h"
 #include "rl/percept.h"
 #include "rl/rlpr.h"
@@ -185,11 +186,24 @@ class MetricObserver : public Observer {
   Schema schema_;
 };
 
+/// The observers a run can perceive with (a configuration's repr).
+enum class ObserverKind { kLeRlpr, kRlpr, kTaskSpace, kPointLandmarks, kMetric };
+
+/// Name table of the observers, in documentation order.
+const std::vector<Named<ObserverKind>>& observerKindNames();
+
+/// The name of an observer (observerKindNames()).
+inline const char* observerName(ObserverKind kind) { return nameOf(observerKindNames(), kind); }
+
 /// The observer names makeObserver accepts, in documentation order.
 const std::vector<std::string>& observerNames();
 
 /// Checks an observer config; returns "" or a message naming the offending field.
-std::string validateObserverConfig(const std::string& name, const ObserverConfig& config);
+std::string validateObserverConfig(ObserverKind kind, const ObserverConfig& config);
+
+/// Builds the observer of `kind`. On an invalid config returns nullptr and sets error.
+std::unique_ptr<Observer> makeObserver(ObserverKind kind, const ObserverConfig& config,
+                                       std::string& error);
 
 /// Builds the observer called `name` (see observerNames()). On an unknown name or an invalid
 /// config returns nullptr and sets error (an unknown name lists the valid ones).

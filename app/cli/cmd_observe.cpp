@@ -92,7 +92,7 @@ void runCensus(const ObserveFlags& f, const lab::TrainConfig& c, const lab::Perc
   if (f.json) {
     nlohmann::ordered_json j;
     j["map"] = c.map;
-    j["repr"] = c.repr;
+    j["repr"] = rl::observerName(c.repr);
     j["cell"] = f.cell;
     j["headings"] = f.headings;
     j["poses"] = census.poses;
@@ -108,8 +108,8 @@ void runCensus(const ObserveFlags& f, const lab::TrainConfig& c, const lab::Perc
       "%s on %s, %zu poses (%.3g m cells x %d headings): %zu distinct observations "
       "(%.1f poses each, %zu seen at one pose only), %zu task-space parts, %zu "
       "structure-space parts\n",
-      c.repr.c_str(), c.map.c_str(), census.poses, f.cell, f.headings, census.distinct, perObs,
-      census.singletons, census.distinctTask, census.distinctStructure);
+      rl::observerName(c.repr), c.map.c_str(), census.poses, f.cell, f.headings, census.distinct,
+      perObs, census.singletons, census.distinctTask, census.distinctStructure);
 }
 
 // --aliasing: how short greedy paths on this representation can be at all: a shortest-path
@@ -126,7 +126,7 @@ void runAliasing(const ObserveFlags& f, const lab::TrainConfig& c, const lab::Ev
   if (f.json) {
     nlohmann::ordered_json j;
     j["map"] = c.map;
-    j["repr"] = c.repr;
+    j["repr"] = rl::observerName(c.repr);
     j["rounds"] = f.aliasingConfig.rounds;
     j["round_starts"] = f.aliasingConfig.starts;
     j["clearance"] = f.aliasingConfig.clearance;
@@ -148,8 +148,8 @@ void runAliasing(const ObserveFlags& f, const lab::TrainConfig& c, const lab::Ev
   std::printf(
       "%s on %s: %d rounds x %d starts, %zu oracle labels in %zu distinct "
       "observations, %.1f %% of them equal to their observation's majority\n",
-      c.repr.c_str(), c.map.c_str(), f.aliasingConfig.rounds, f.aliasingConfig.starts, b.labels,
-      b.distinct, 100.0 * b.agreement);
+      rl::observerName(c.repr), c.map.c_str(), f.aliasingConfig.rounds, f.aliasingConfig.starts,
+      b.labels, b.distinct, 100.0 * b.agreement);
   std::printf("from %d test starts   success  collisions  path ratio\n", b.oracle.starts);
   auto row = [](const char* name, const lab::EvalRecord& e) {
     std::printf("%-20s %7.1f %%  %8.1f %%  %10.2f\n", name, 100.0 * e.successRate,
@@ -170,7 +170,7 @@ void runObserve(const ObserveFlags& f) {
   for (const std::string& a : f.ablations)
     if (!lab::applyAblation(c, a, error)) fail("--ablation: " + error);
   if (!f.map.empty()) c.map = f.map;
-  if (!f.repr.empty()) c.repr = f.repr;
+  if (!f.repr.empty() && !lab::setConfigValue(c, "repr", f.repr, error)) fail(error);
   if (f.aliasing) c.eval.starts = f.starts;
   c.sensors.visibility =
       f.visibility == "all" ? engine::Visibility::kAll : engine::Visibility::kVisible;
@@ -208,7 +208,7 @@ void runObserve(const ObserveFlags& f) {
   nlohmann::ordered_json j;
   j["map"] = c.map;
   j["pose"] = {x, y, thetaDeg};
-  j["repr"] = c.repr;
+  j["repr"] = rl::observerName(c.repr);
   j["colors"] = percept.colors;
   std::vector<int> r(bits.v.begin(), bits.v.begin() + bits.n);
   j["rlpr"] = r;
@@ -236,7 +236,7 @@ void runObserve(const ObserveFlags& f) {
     return;
   }
   std::printf("pose (%.2f, %.2f, %.1f°) on %s, %s\n", x, y, thetaDeg, c.map.c_str(),
-              c.repr.c_str());
+              rl::observerName(c.repr));
   std::printf("colour views c1..c%zu (right to left): ", percept.colors.size());
   for (int v : percept.colors) std::printf("%d ", v);
   std::printf("\nRLPR R1..R13: ");

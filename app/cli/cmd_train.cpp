@@ -35,7 +35,7 @@ engine::Map loadMapOrFail(const std::string& path) {
 }
 
 std::string defaultOut(const lab::TrainConfig& c) {
-  return "runs/" + c.repr + "-" + std::to_string(c.seed);
+  return std::string("runs/") + rl::observerName(c.repr) + "-" + std::to_string(c.seed);
 }
 
 // The checkpoint options of `request` for run folder `dir` (a flag not given counts as 0).

@@ -66,7 +66,7 @@ void runTransferCommand(const TransferFlags& f) {
   const engine::Map& sourceMap = source.map;  // the run folder's own copy
   lab::TrainConfig target = source.config;
   target.map = f.map;
-  if (!f.repr.empty()) target.repr = f.repr;
+  if (!f.repr.empty() && !lab::setConfigValue(target, "repr", f.repr, error)) fail(error);
   if (f.episodes >= 0) target.episodes = f.episodes;
   if (f.seed >= 0) target.seed = static_cast<uint64_t>(f.seed);
   lab::TransferOptions options;

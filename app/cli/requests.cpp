@@ -36,8 +36,8 @@ lab::TrainConfig ConfigRequest::build() const {
   for (const auto& a : ablations)
     if (!lab::applyAblation(c, a, error)) fail("--ablation: " + error);
   if (!map.empty()) c.map = map;
-  if (!repr.empty()) c.repr = repr;
-  if (!method.empty()) c.method = method;
+  if (!repr.empty() && !lab::setConfigValue(c, "repr", repr, error)) fail(error);
+  if (!method.empty() && !lab::setConfigValue(c, "method", method, error)) fail(error);
   if (seed >= 0) c.seed = static_cast<uint64_t>(seed);
   if (episodes >= 0) c.episodes = episodes;
   for (const auto& s : sets)

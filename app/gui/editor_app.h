@@ -45,8 +45,9 @@ struct EditorConfig {
   LectureConfig lectureMode;
   int speed = 0;                       ///< actions per frame (0 = as fast as possible)
   lab::TrainConfig training;           ///< representation, method, seed … of the live view
-  std::string compareRepr = "metric";  ///< the second representation of the side-by-side view
-  std::string compareMethod = "auto";
+  /// The second representation of the side-by-side view.
+  rl::ObserverKind compareRepr = rl::ObserverKind::kMetric;
+  lab::MethodChoice compareMethod;  ///< its method (unset: auto)
   LiveConfig live;
   lab::VideoExportConfig video;        ///< videos of greedy episodes (views and style: the window's)
   LivePlotsConfig plots;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "app/gui/live_trainer.h"
+#include "app/lab/config.h"
 
 namespace gui {
 
@@ -29,8 +30,8 @@ struct GuiOptions {
   /// keeps the CPU the window does not need.
   double maxFps = 60.0;
   std::string captureDir = "runs/captures";
-  std::string repr = "le-rlpr";   ///< live view representation
-  std::string method = "auto";
+  rl::ObserverKind repr = rl::ObserverKind::kLeRlpr;  ///< live view representation
+  lab::MethodChoice method;                           ///< its method (unset: auto)
   uint64_t seed = 1;
   /// Niceness of the live trainers while two runs train side by side (Linux, 0 … 19): the
   /// window's frames come first, training takes the CPU they leave.

@@ -14,8 +14,6 @@ namespace gui {
 
 namespace {
 
-const char* kMethods[] = {"auto", "tstc", "plain", "tiles", "acmac", "grid"};
-
 // A combo over `items`; true if the choice changed.
 bool comboOf(const char* label, std::string& value, const std::vector<std::string>& items) {
   bool changed = false;
@@ -24,6 +22,21 @@ bool comboOf(const char* label, std::string& value, const std::vector<std::strin
       if (ImGui::Selectable(it.c_str(), it == value)) {
         changed = it != value;
         value = it;
+      }
+    ImGui::EndCombo();
+  }
+  return changed;
+}
+
+// A combo over the names of an enum's table; true if the choice changed.
+template <class E>
+bool comboOf(const char* label, E& value, const std::vector<rl::Named<E>>& names) {
+  bool changed = false;
+  if (ImGui::BeginCombo(label, rl::nameOf(names, value))) {
+    for (const rl::Named<E>& n : names)
+      if (ImGui::Selectable(n.name, n.value == value)) {
+        changed = n.value != value;
+        value = n.value;
       }
     ImGui::EndCombo();
   }
@@ -114,15 +127,14 @@ void LivePanel::speed(PanelContext& ctx) {
 
 void LivePanel::choices(PanelContext& ctx) {
   // Representation and learner of each run; a change restarts that run.
-  const std::vector<std::string> methods(std::begin(kMethods), std::end(kMethods));
   auto choose = [&](int i) {
     RunChoice c = ctx.live.choice(i);
     const std::string id = "##" + std::to_string(i);
     ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8.0f);
-    bool changed = comboOf(("repr" + id).c_str(), c.repr, rl::observerNames());
+    bool changed = comboOf(("repr" + id).c_str(), c.repr, rl::observerKindNames());
     ImGui::SameLine();
     ImGui::SetNextItemWidth(ImGui::GetFontSize() * 5.0f);
-    changed |= comboOf(("method" + id).c_str(), c.method, methods);
+    changed |= comboOf(("method" + id).c_str(), c.method, lab::methodChoiceNames());
     if (changed) ctx.live.choose(i, c, ctx.doc);
   };
   choose(0);

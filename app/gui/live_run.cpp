@@ -96,7 +96,7 @@ void LiveRuns::applyPreset(const Preset& p, const Document& doc) {
   stop();
   training_.repr = p.repr;
   training_.method = p.method;
-  if (!p.compareRepr.empty()) compared_.repr = p.compareRepr;
+  if (p.compareRepr) compared_.repr = *p.compareRepr;
   compared_.method = p.compareMethod;
   compare_ = p.compare;
   speed_ = p.speed;

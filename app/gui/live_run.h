@@ -56,8 +56,8 @@ class LiveRun {
 
 /// The representation and learner of one run, as the live panel chooses them.
 struct RunChoice {
-  std::string repr;    ///< observer name
-  std::string method;  ///< auto, tstc, plain, tiles
+  rl::ObserverKind repr = rl::ObserverKind::kLeRlpr;  ///< the observer
+  lab::MethodChoice method;                           ///< the method (unset: auto)
 };
 
 /// The primary run (0) and the compared one (1).

@@ -519,7 +519,7 @@ void LiveTrainer::publish(Work& w, bool force) {
   s.fieldSerial = w.fieldSerial;
   s.videoPath = w.videoPath;
   s.decision = w.decision;
-  s.repr = w.config.repr;
+  s.repr = rl::observerName(w.config.repr);
   s.generation = w.generation;
   if (w.session) describeSession(w, s);
   // Publishing swaps a pointer; the replaced snapshot is freed after unlocking (old outlives lk).

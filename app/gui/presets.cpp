@@ -68,7 +68,7 @@ const std::vector<Preset>& presets() {
         "metric side often leads; le-RLPR's strength is what it carries to a changed office "
         "(preset transfer).";
     metric.compare = true;
-    metric.compareRepr = "metric";
+    metric.compareRepr = rl::ObserverKind::kMetric;
     metric.views = {true, true, false, false, false, false, false};
     metric.train = true;
     v.push_back(metric);
@@ -80,10 +80,10 @@ const std::vector<Preset>& presets() {
         "(left) against plain le-RLPR (right). Measured on this office (docs/results.md): "
         "TSTC above 90 % success within 20 000 episodes, plain le-RLPR near 5 %, still "
         "learning not to hit walls in each of its observations. Watch the success curves.";
-    tstc.method = "tstc";
+    tstc.method = rl::Method::kTstc;
     tstc.compare = true;
-    tstc.compareRepr = "le-rlpr";
-    tstc.compareMethod = "plain";
+    tstc.compareRepr = rl::ObserverKind::kLeRlpr;
+    tstc.compareMethod = rl::Method::kPlain;
     tstc.views = {true, true, false, false, false, false, false};
     tstc.train = true;
     v.push_back(tstc);
@@ -108,7 +108,7 @@ const std::vector<Preset>& presets() {
         "success after about 500 episodes, learning from nothing takes at least 14 800.";
     transfer.map = "maps/office-modified.json";
     transfer.compare = true;
-    transfer.compareRepr = "metric";
+    transfer.compareRepr = rl::ObserverKind::kMetric;
     transfer.views = {true, true, false, false, false, false, false};
     transfer.train = true;
     transfer.fromRun = true;

@@ -1,9 +1,11 @@
 // Classroom presets: one click loads a map, a representation and the views for a lecture demo.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "app/lab/config.h"
 #include "app/lab/grid_world.h"
 #include "app/lab/views/frame.h"
 #include "engine/geom/geometry.h"
@@ -16,11 +18,11 @@ struct Preset {
   std::string title;                   ///< menu text
   std::string description;             ///< tooltip
   std::string map = "maps/office.json";
-  std::string repr = "le-rlpr";
-  std::string method = "auto";
+  rl::ObserverKind repr = rl::ObserverKind::kLeRlpr;
+  lab::MethodChoice method;            ///< unset: auto
   bool compare = false;                ///< a second run side by side
-  std::string compareRepr;
-  std::string compareMethod = "auto";
+  std::optional<rl::ObserverKind> compareRepr;  ///< unset: the compared run's as it is
+  lab::MethodChoice compareMethod;              ///< unset: auto
   lab::views::ViewSet views;
   bool train = false;                  ///< start training
   int speed = 0;                       ///< actions per frame (0 = as fast as possible)

@@ -99,7 +99,8 @@ bool aliasingBound(const Evaluator& evaluator, const AliasingConfig& config, Ali
                    std::string& error) {
   out = AliasingBound{};
   if (evaluator.perception().observer().schema().names.empty()) {
-    error = "aliasing: representation " + evaluator.perception().config().repr +
+    error = std::string("aliasing: representation ") +
+            rl::observerName(evaluator.perception().config().repr) +
             " has no discrete observations to imitate on";
     return false;
   }

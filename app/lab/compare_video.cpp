@@ -231,13 +231,14 @@ bool startLearners(const std::array<CompareSide, 2>& sides, CompareVideoResult& 
       else l.session.reset();
     }
     if (!l.session) {
-      error = (sides[i].label.empty() ? sides[i].config.repr : sides[i].label) + ": " + error;
+      error = (sides[i].label.empty() ? rl::observerName(sides[i].config.repr) : sides[i].label) +
+              ": " + error;
       return false;
     }
     const TrainConfig& tc = l.session->config();
     l.label = sides[i].label;
     if (l.label.empty()) {
-      l.label = tc.repr + " · " + rl::methodName(tc.agent.method);
+      l.label = std::string(rl::observerName(tc.repr)) + " · " + rl::methodName(tc.agent.method);
       if (!sides[i].startTable.empty()) l.label += ", from a learned table";
     }
     result.labels[i] = l.label;

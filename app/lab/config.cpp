@@ -37,20 +37,21 @@ const std::vector<rl::Named<engine::SensorSource>>& sourceNames() {
   return kNames;
 }
 
-// "a, b, c" of a name table.
-template <class E>
-std::string joinNames(const std::vector<rl::Named<E>>& names) {
-  std::string s;
-  for (const rl::Named<E>& n : names) s += (s.empty() ? "" : ", ") + std::string(n.name);
-  return s;
-}
-
 }  // namespace
+
+const std::vector<rl::Named<MethodChoice>>& methodChoiceNames() {
+  static const std::vector<rl::Named<MethodChoice>> kNames = [] {
+    std::vector<rl::Named<MethodChoice>> names = {{std::nullopt, "auto"}};
+    for (const rl::Named<rl::Method>& m : rl::methodNames()) names.push_back({m.value, m.name});
+    return names;
+  }();
+  return kNames;
+}
 
 void visitConfig(TrainConfig& c, ConfigVisitor& v) {
   v.choice("map", c.map, {});  // any path: checked when loaded
-  v.choice("repr", c.repr, rl::observerNames());
-  v.choice("method", c.method, {"auto", "tstc", "plain", "tiles", "acmac", "grid"});
+  enumChoice(v, "repr", c.repr, rl::observerKindNames());
+  enumChoice(v, "method", c.method, methodChoiceNames());
   v.seed("seed", c.seed);
   v.integer("episodes", c.episodes, 0, 100000000);
   v.section("eval", [&] {
@@ -151,14 +152,13 @@ void visitConfig(TrainConfig& c, ConfigVisitor& v) {
 }
 
 bool resolveConfig(TrainConfig& c, std::string& error) {
-  bool metric = c.repr == "metric";
-  bool hasStructure = c.repr == "le-rlpr" || c.repr == "point-landmarks";
-  rl::Method m = metric ? rl::Method::kTiles : (hasStructure ? rl::Method::kTstc : rl::Method::kPlain);
-  if (c.method != "auto" && !rl::parseNamed(rl::methodNames(), c.method, m)) {
-    error = "method: '" + c.method + "' is not one of auto, " + joinNames(rl::methodNames());
-    return false;
-  }
+  const bool metric = c.repr == rl::ObserverKind::kMetric;
+  const bool hasStructure =
+      c.repr == rl::ObserverKind::kLeRlpr || c.repr == rl::ObserverKind::kPointLandmarks;
+  const rl::Method m = c.method.value_or(
+      metric ? rl::Method::kTiles : (hasStructure ? rl::Method::kTstc : rl::Method::kPlain));
   const std::string method = rl::methodName(m);
+  const std::string repr = rl::observerName(c.repr);
   const bool metricMethod = rl::metricMethod(m);
   if (metric && !metricMethod) {
     error = "method " + method +
@@ -166,11 +166,11 @@ bool resolveConfig(TrainConfig& c, std::string& error) {
     return false;
   }
   if (!metric && metricMethod) {
-    error = "method " + method + " needs the continuous repr metric, not " + c.repr;
+    error = "method " + method + " needs the continuous repr metric, not " + repr;
     return false;
   }
   if (m == rl::Method::kTstc && !hasStructure) {
-    error = "method tstc needs both task and structure space; repr " + c.repr +
+    error = "method tstc needs both task and structure space; repr " + repr +
             " has only one of them: use --method plain";
     return false;
   }

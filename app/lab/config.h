@@ -13,8 +13,9 @@
 #include "engine/sim/sensors.h"
 #include "engine/sim/world.h"
 #include "rl/agent.h"
-#include "rl/sitsa.h"
+#include "rl/names.h"
 #include "rl/observers.h"
+#include "rl/sitsa.h"
 
 namespace lab {
 
@@ -35,12 +36,24 @@ struct ExtendedActionConfig {
   int maxRepeat = 8;     ///< most repetitions of one decision
 };
 
+/// The method a configuration asks for, unset for auto: resolveConfig then picks tstc for le-rlpr
+/// and point-landmarks, plain for rlpr and task-space, tiles for metric.
+using MethodChoice = std::optional<rl::Method>;
+
+/// Name table of the method choices: auto (unset), then rl::methodNames().
+const std::vector<rl::Named<MethodChoice>>& methodChoiceNames();
+
+/// The name of a method choice: "auto" or the method's name.
+inline const char* methodChoiceName(MethodChoice method) {
+  return rl::nameOf(methodChoiceNames(), method);
+}
+
 /// Everything needed to reproduce one training run.
 struct TrainConfig {
   std::string map = "maps/office.json";  ///< map file (recorded as given)
-  std::string repr = "le-rlpr";          ///< observer: le-rlpr, rlpr, task-space, point-landmarks, metric
-  /// auto (tstc for le-RLPR, tiles for metric), tstc, plain; on metric: tiles, acmac, grid
-  std::string method = "auto";
+  /// observer: le-rlpr, rlpr, task-space, point-landmarks, metric
+  rl::ObserverKind repr = rl::ObserverKind::kLeRlpr;
+  MethodChoice method;  ///< auto (unset), tstc, plain; on metric: tiles, acmac, grid
   uint64_t seed = 1;                     ///< seed of the run's generator
   int episodes = 20000;                  ///< training episodes
   EvalConfig eval;
@@ -79,6 +92,10 @@ std::string configToJson(const TrainConfig& config);
 /// `source` and the field path (e.g. "run/config.json: agent.alpha: 1.5 is outside [0, 1]").
 /// Fields missing from the JSON keep the values already in `config`.
 bool configFromJson(const std::string& text, const std::string& source, TrainConfig& config,
+                    std::string& error);
+
+/// Sets the field at `path` from its text (e.g. "repr", "metric"); errors name the path.
+bool setConfigValue(TrainConfig& config, const std::string& path, const std::string& value,
                     std::string& error);
 
 /// Sets one field from "path=value" (e.g. "agent.alpha=0.2"); errors name the path.

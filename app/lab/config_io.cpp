@@ -279,26 +279,33 @@ bool configFromJson(const std::string& text, const std::string& source, TrainCon
   return true;
 }
 
+bool setConfigValue(TrainConfig& config, const std::string& path, const std::string& value,
+                    std::string& error) {
+  TrainConfig tmp = config;
+  FieldSetter s(path, value);
+  visitConfig(tmp, s);
+  if (!s.found) {
+    error = "no configuration field '" + path + "' (see --help-config for the list)";
+    return false;
+  }
+  if (!s.check.error.empty()) {
+    error = s.check.error;
+    return false;
+  }
+  config = tmp;
+  return true;
+}
+
 bool setConfigField(TrainConfig& config, const std::string& assignment, std::string& error) {
   size_t eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0) {
     error = "--set: expected PATH=VALUE, got '" + assignment + "'";
     return false;
   }
-  TrainConfig tmp = config;
-  FieldSetter s(assignment.substr(0, eq), assignment.substr(eq + 1));
-  visitConfig(tmp, s);
-  if (!s.found) {
-    error = "--set: no configuration field '" + assignment.substr(0, eq) +
-            "' (see --help-config for the list)";
-    return false;
-  }
-  if (!s.check.error.empty()) {
-    error = "--set: " + s.check.error;
-    return false;
-  }
-  config = tmp;
-  return true;
+  if (setConfigValue(config, assignment.substr(0, eq), assignment.substr(eq + 1), error))
+    return true;
+  error = "--set: " + error;
+  return false;
 }
 
 std::string describeConfig(const TrainConfig& config) {

@@ -13,7 +13,7 @@ namespace lab {
 namespace {
 
 // The perception of representation repr (default settings otherwise) on map.
-std::unique_ptr<Perception> censusPerception(const engine::Map& map, const std::string& repr,
+std::unique_ptr<Perception> censusPerception(const engine::Map& map, rl::ObserverKind repr,
                                              std::string& error) {
   TrainConfig c;
   c.repr = repr;
@@ -38,7 +38,7 @@ bool stateCensus(const engine::Map& map, const GridWorld& world, double cell, in
   out.cell = cell;
   out.headings = headings;
   out.gridCells = static_cast<size_t>(world.mdp.cells());
-  auto leRlpr = censusPerception(map, "le-rlpr", error);
+  auto leRlpr = censusPerception(map, rl::ObserverKind::kLeRlpr, error);
   if (!leRlpr) return false;
   ObservationCensus census;
   if (!observationCensus(*leRlpr, cell, headings, census, error)) return false;
@@ -47,7 +47,7 @@ bool stateCensus(const engine::Map& map, const GridWorld& world, double cell, in
   out.leRlprTask = census.distinctTask;
   out.leRlprStructure = census.distinctStructure;
   // The metric baseline at the same poses (observationCensus visits the same free cells).
-  auto metric = censusPerception(map, "metric", error);
+  auto metric = censusPerception(map, rl::ObserverKind::kMetric, error);
   if (!metric) return false;
   const rl::TileConfig& tiles = metric->config().agent.tiles;
   out.tilings = tiles.numTilings;

@@ -79,7 +79,7 @@ bool observationCensus(const Perception& perception, double cell, int headings,
   out = ObservationCensus{};
   const rl::Schema& schema = perception.observer().schema();
   if (schema.names.empty()) {
-    error = "census: representation " + perception.config().repr +
+    error = std::string("census: representation ") + rl::observerName(perception.config().repr) +
             " has no discrete observations to count";
     return false;
   }

@@ -83,7 +83,7 @@ std::string summaryLine(const TrainResult& result, const TrainConfig& config) {
   std::snprintf(buf, sizeof buf,
                 "%s on %s, seed %llu: %d episodes, greedy success %.1f %% (%d of %d), "
                 "collisions %.1f %%, %s, %zu observations, %.0f actions/s",
-                config.repr.c_str(), config.map.c_str(),
+                rl::observerName(config.repr), config.map.c_str(),
                 static_cast<unsigned long long>(config.seed), config.episodes,
                 100.0 * e.successRate, e.successes, e.starts, 100.0 * e.collisionRate, quality,
                 result.statesSeen,
@@ -155,7 +155,7 @@ std::string summaryJson(const TrainResult& r, const TrainConfig& c, double holdo
   nlohmann::ordered_json j;
   const EvalRecord& e = r.evals.back();
   j["version"] = version();
-  j["repr"] = c.repr;
+  j["repr"] = rl::observerName(c.repr);
   j["method"] = rl::methodName(c.agent.method);
   j["map"] = c.map;
   j["seed"] = c.seed;

@@ -86,8 +86,8 @@ std::string paletteText(const engine::Rgb& c) {
 std::string transferIncompatibility(const TrainConfig& source, const engine::Map& sourceMap,
                                     const TrainConfig& target, const engine::Map& targetMap) {
   if (source.repr != target.repr)
-    return "different representations: the source run uses repr " + source.repr +
-           ", the target uses " + target.repr;
+    return std::string("different representations: the source run uses repr ") +
+           rl::observerName(source.repr) + ", the target uses " + rl::observerName(target.repr);
   const std::string from = source.map + " (" + sourceMap.name + ")";
   const std::string to = target.map + " (" + targetMap.name + ")";
   if (sourceMap.palette.size() != targetMap.palette.size())

@@ -413,7 +413,8 @@ bool exportVideo(Session& session, const VideoExportConfig& config, const std::s
     ex.trail.beginEpisode(Vec2(ep.startPose.x, ep.startPose.y));
     std::vector<std::string> card = {
         "Episode " + std::to_string(e + 1) + " of " + std::to_string(c.episodes),
-        "map " + session.map().name + "   ·   " + tc.repr + ", " + rl::methodName(tc.agent.method),
+        "map " + session.map().name + "   ·   " + rl::observerName(tc.repr) + ", " +
+            rl::methodName(tc.agent.method),
         "greedy policy, test start " + std::to_string(ep.start + 1) + ", " + poseText(ep.startPose),
         speed + (c.goalOnly ? "   ·   test starts whose episode reaches the goal" : "")};
     for (int f = 0; f < result.titleFrames; ++f)

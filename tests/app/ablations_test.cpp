@@ -63,7 +63,7 @@ TEST(Ablations, ViewsSpreadOverTheFrontHalfOrTheFullCircle) {
   EXPECT_NEAR(s->config().observer.viewStep, 120 * deg, 1e-12);
   s = sessionWith("d-rlpr-5");
   EXPECT_EQ(s->config().observer.rlpr.dRlpr, 5.0);
-  EXPECT_EQ(s->config().repr, "le-rlpr");
+  EXPECT_EQ(s->config().repr, rl::ObserverKind::kLeRlpr);
 }
 
 TEST(Ablations, CensusTellsThemApart) {

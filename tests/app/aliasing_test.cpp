@@ -17,10 +17,10 @@ struct Room {
   explicit Room(const std::string& repr = "le-rlpr") {
     lab::TrainConfig c;
     c.map = "tests/app/data/small_room.json";
-    c.repr = repr;
     c.episodes = 0;
     c.eval.starts = 40;
     std::string error;
+    EXPECT_TRUE(lab::setConfigValue(c, "repr", repr, error)) << error;
     EXPECT_TRUE(lab::loadConfigMap(c.map, map, error)) << error;
     session = lab::startRun(map, c, error);
     EXPECT_NE(session, nullptr) << error;

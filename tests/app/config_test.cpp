@@ -34,7 +34,8 @@ TEST(Config, JsonRoundTripKeepsEveryField) {
 
 TEST(Config, DefaultsAreTheSpecDefaults) {
   lab::TrainConfig c;
-  EXPECT_EQ(c.repr, "le-rlpr");
+  EXPECT_EQ(c.repr, rl::ObserverKind::kLeRlpr);
+  EXPECT_EQ(c.method, std::nullopt);  // auto
   EXPECT_DOUBLE_EQ(c.agent.alpha, 0.1);
   EXPECT_DOUBLE_EQ(c.agent.gamma, 0.98);
   EXPECT_DOUBLE_EQ(c.agent.lambda, 0.9);
@@ -64,11 +65,15 @@ TEST_P(ConfigErrors, NameTheFieldAndSource) {
 INSTANTIATE_TEST_SUITE_P(
     All, ConfigErrors,
     ::testing::Values(
-        BadConfig{R"({"agent": {"alpha": 1.5}})", "cfg.json: agent.alpha: 1.5 is outside [1e-09, 1]"},
+        BadConfig{R"({"agent": {"alpha": 1.5}})",
+                  "cfg.json: agent.alpha: 1.5 is outside [1e-09, 1]"},
         BadConfig{R"({"agent": {"alpah": 0.1}})", "cfg.json: agent.alpah: unknown key"},
         BadConfig{R"({"repr": "coords"})",
                   "cfg.json: repr: 'coords' is not one of le-rlpr, rlpr, task-space, "
                   "point-landmarks, metric"},
+        BadConfig{R"({"method": "tsc"})",
+                  "cfg.json: method: 'tsc' is not one of auto, tstc, plain, tiles, acmac, grid"},
+        BadConfig{R"({"method": 3})", "cfg.json: method: expected a string"},
         BadConfig{R"({"episodes": -3})", "cfg.json: episodes: -3 is outside [0, 100000000]"},
         BadConfig{R"({"episodes": 2.5})", "cfg.json: episodes: expected an integer"},
         BadConfig{R"({"motion": 3})", "cfg.json: motion: expected an object"},
@@ -127,27 +132,27 @@ TEST(Config, ResolveChoosesMethodAndRejectsMismatches) {
   lab::TrainConfig c;
   ASSERT_TRUE(lab::resolveConfig(c, error));
   EXPECT_EQ(std::string(rl::methodName(c.agent.method)), "tstc");
-  c.repr = "metric";
+  c.repr = rl::ObserverKind::kMetric;
   ASSERT_TRUE(lab::resolveConfig(c, error));
   EXPECT_EQ(std::string(rl::methodName(c.agent.method)), "tiles");
-  c.method = "tstc";
+  c.method = rl::Method::kTstc;
   EXPECT_FALSE(lab::resolveConfig(c, error));
-  c.repr = "task-space";
+  c.repr = rl::ObserverKind::kTaskSpace;
   EXPECT_FALSE(lab::resolveConfig(c, error));
   EXPECT_NE(error.find("use --method plain"), std::string::npos);
-  c.method = "plain";
+  c.method = rl::Method::kPlain;
   EXPECT_TRUE(lab::resolveConfig(c, error));
   // The metric baselines: tiles, acmac and grid on metric only.
-  c.method = "grid";
+  c.method = rl::Method::kGrid;
   EXPECT_FALSE(lab::resolveConfig(c, error));
   EXPECT_EQ(error, "method grid needs the continuous repr metric, not task-space");
-  c.repr = "metric";
-  for (const char* m : {"tiles", "acmac", "grid"}) {
+  c.repr = rl::ObserverKind::kMetric;
+  for (rl::Method m : {rl::Method::kTiles, rl::Method::kAcmac, rl::Method::kGrid}) {
     c.method = m;
     ASSERT_TRUE(lab::resolveConfig(c, error)) << error;
-    EXPECT_EQ(std::string(rl::methodName(c.agent.method)), m);
+    EXPECT_EQ(c.agent.method, m);
   }
-  c.method = "plain";
+  c.method = rl::Method::kPlain;
   EXPECT_FALSE(lab::resolveConfig(c, error));
   EXPECT_EQ(error,
             "method plain does not fit repr metric (continuous x, y, θ): use tiles, acmac or grid");
@@ -158,6 +163,28 @@ TEST(Config, DescribeListsEveryPath) {
   EXPECT_NE(d.find("agent.alpha = 0.1"), std::string::npos);
   EXPECT_NE(d.find("rlpr.d_rlpr = 2.5"), std::string::npos);
   EXPECT_NE(d.find("sensors.visibility = \"visible\""), std::string::npos);
+}
+
+// repr and method are parsed once, by the field description: their names in, the enums out.
+TEST(Config, SetValueParsesReprAndMethodNames) {
+  lab::TrainConfig c;
+  std::string error;
+  ASSERT_TRUE(lab::setConfigValue(c, "repr", "metric", error)) << error;
+  EXPECT_EQ(c.repr, rl::ObserverKind::kMetric);
+  ASSERT_TRUE(lab::setConfigValue(c, "method", "acmac", error)) << error;
+  EXPECT_EQ(c.method, rl::Method::kAcmac);
+  ASSERT_TRUE(lab::setConfigValue(c, "method", "auto", error)) << error;
+  EXPECT_EQ(c.method, std::nullopt);
+  EXPECT_FALSE(lab::setConfigValue(c, "repr", "coords", error));
+  EXPECT_EQ(error,
+            "repr: 'coords' is not one of le-rlpr, rlpr, task-space, point-landmarks, metric");
+  EXPECT_EQ(c.repr, rl::ObserverKind::kMetric);
+  EXPECT_FALSE(lab::setConfigValue(c, "represent", "metric", error));
+  EXPECT_EQ(error, "no configuration field 'represent' (see --help-config for the list)");
+  for (const auto& n : lab::methodChoiceNames())
+    EXPECT_EQ(lab::methodChoiceName(n.value), std::string(n.name));
+  EXPECT_EQ(rl::namesOf(lab::methodChoiceNames()),
+            (std::vector<std::string>{"auto", "tstc", "plain", "tiles", "acmac", "grid"}));
 }
 
 // config.json and the experiment runner's cell keys (a hash of the resolved configuration's JSON)

@@ -364,7 +364,7 @@ TEST(ExperimentCost, CalibratesFromFinishedCells) {
   index.cells = {costCell("k1", 980), costCell("k2", 1980)};
   index.cells[1].config.map = "maps/other.json";
   ex::Cell metric = costCell("k3", 980);
-  metric.config.repr = "metric";
+  metric.config.repr = rl::ObserverKind::kMetric;
   index.cells.push_back(metric);
   std::string error;
   // k1 took 4 s of CPU for 1000 units: 4 ms per unit on its map (4x the default).

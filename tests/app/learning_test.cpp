@@ -48,10 +48,11 @@ TEST(Learning, SmallRoomIsLearnedQuickly) {
 // The metric baselines on the small room (same budget as above): hashed tiles, the averager
 // CMAC and the tabular grid all learn it.
 TEST(Learning, MetricBaselinesLearnTheSmallRoom) {
-  for (const std::string method : {"tiles", "acmac", "grid"}) {
+  for (const rl::Method m : {rl::Method::kTiles, rl::Method::kAcmac, rl::Method::kGrid}) {
+    const std::string method = rl::methodName(m);
     lab::TrainConfig c;
-    c.repr = "metric";
-    c.method = method;
+    c.repr = rl::ObserverKind::kMetric;
+    c.method = m;
     c.episodes = 1500;
     c.eval.every = 500;
     c.eval.starts = 50;

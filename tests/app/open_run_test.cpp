@@ -72,10 +72,11 @@ TEST(Perception, ObservesAsTheSessionDoes) {
 TEST(Perception, RefusesABadConfigNamingTheField) {
   engine::Map map = smallRoom();
   lab::TrainConfig c = smallConfig();
-  c.repr = "no-such-observer";
+  c.repr = rl::ObserverKind::kPointLandmarks;
+  c.observer.sectors = 0;
   std::string error;
   EXPECT_FALSE(lab::Perception::create(map, c, error));
-  EXPECT_NE(error.find("no-such-observer"), std::string::npos) << error;
+  EXPECT_NE(error.find("landmarks.sectors"), std::string::npos) << error;
 }
 
 TEST(Evaluator, EvaluatesAPolicyWithoutALearner) {

@@ -117,8 +117,8 @@ TEST(Session, RejectsBadCombinations) {
   engine::Map map = smallRoom();
   std::string error;
   lab::TrainConfig c = smallConfig();
-  c.repr = "task-space";
-  c.method = "tstc";
+  c.repr = rl::ObserverKind::kTaskSpace;
+  c.method = rl::Method::kTstc;
   EXPECT_FALSE(lab::startRun(map, c, error));
   EXPECT_NE(error.find("tstc needs both task and structure space"), std::string::npos) << error;
 }
@@ -129,7 +129,7 @@ TEST(Session, SensesOnlyWhatTheObserverReads) {
   engine::Map map = smallRoom();
   ASSERT_FALSE(map.landmarks.empty());
   struct Expect {
-    const char* repr;
+    rl::ObserverKind repr;
     double segmentRange;
     int colorViews;
     bool landmarks;
@@ -137,15 +137,18 @@ TEST(Session, SensesOnlyWhatTheObserverReads) {
   const lab::TrainConfig base = smallConfig();
   const double dRlpr = base.observer.rlpr.dRlpr;
   const int views = base.sensors.numColorRays;
-  for (const Expect& e : {Expect{"le-rlpr", dRlpr, views, false}, Expect{"rlpr", dRlpr, 0, false},
-                          Expect{"task-space", 0.0, views, false},
-                          Expect{"point-landmarks", dRlpr, 0, true},
-                          Expect{"metric", 0.0, 0, false}}) {
-    SCOPED_TRACE(e.repr);
+  using rl::ObserverKind;
+  for (const Expect& e : {Expect{ObserverKind::kLeRlpr, dRlpr, views, false},
+                          Expect{ObserverKind::kRlpr, dRlpr, 0, false},
+                          Expect{ObserverKind::kTaskSpace, 0.0, views, false},
+                          Expect{ObserverKind::kPointLandmarks, dRlpr, 0, true},
+                          Expect{ObserverKind::kMetric, 0.0, 0, false}}) {
+    SCOPED_TRACE(rl::observerName(e.repr));
     lab::TrainConfig c = base;
     c.repr = e.repr;
-    const std::string repr = e.repr;
-    c.method = repr == "le-rlpr" ? "tstc" : repr == "metric" ? "tiles" : "plain";
+    c.method = e.repr == ObserverKind::kLeRlpr   ? rl::Method::kTstc
+               : e.repr == ObserverKind::kMetric ? rl::Method::kTiles
+                                                 : rl::Method::kPlain;
     std::string error;
     auto s = lab::startRun(map, c, error);
     ASSERT_TRUE(s) << error;
@@ -209,7 +212,7 @@ TEST(StartRun, RefusesATableOfAnotherSchema) {
   engine::Map map = smallRoom();
   std::string error;
   lab::TrainConfig metric = smallConfig();
-  metric.repr = "metric";
+  metric.repr = rl::ObserverKind::kMetric;
   auto other = lab::startRun(map, metric, error);
   ASSERT_TRUE(other) << error;
   auto table = std::make_unique<rl::Agent>(other->agent());

@@ -168,7 +168,7 @@ TEST_F(Transfer, StructurePolicyAvoidsWallsInAnUnseenMap) {
 
 TEST_F(Transfer, RefusesADifferentRepresentation) {
   lab::TrainConfig target = smallConfig(kUnseen);
-  target.repr = "rlpr";
+  target.repr = rl::ObserverKind::kRlpr;
   engine::Map unseen = loadMap(kUnseen);
   EXPECT_EQ(lab::transferIncompatibility(session_->config(), *room_, target, unseen),
             "different representations: the source run uses repr le-rlpr, the target uses rlpr");
@@ -199,7 +199,7 @@ TEST_F(Transfer, RefusesADifferentPaletteColour) {
 
 TEST_F(Transfer, RefusesTstcFromAPlainRun) {
   lab::TrainConfig plain = smallConfig(kRoom);
-  plain.method = "plain";
+  plain.method = rl::Method::kPlain;
   plain.episodes = 5;
   std::string error;
   auto s = lab::startRun(*room_, plain, error);

@@ -51,7 +51,7 @@ lab::TrainConfig defaultRunConfig() {
 lab::TrainConfig metricRunConfig() {
   lab::TrainConfig c;
   c.map = "maps/office.json";
-  c.repr = "metric";
+  c.repr = rl::ObserverKind::kMetric;
   c.episodes = 300;
   c.eval.every = 150;
   c.eval.starts = 50;

@@ -47,7 +47,7 @@ double workUnits(const Cell& c) {
 
 double defaultFactor(const Cell& c) {
   if (c.kind == CellKind::kCensus || c.kind == CellKind::kAgreement) return 2.0;
-  return c.config.repr == "metric" ? 2e-3 : 1e-3;
+  return c.config.repr == rl::ObserverKind::kMetric ? 2e-3 : 1e-3;
 }
 
 double seconds(const timeval& t) {
@@ -55,7 +55,7 @@ double seconds(const timeval& t) {
 }
 
 std::string factorKey(const Cell& c) {
-  return std::string(kindName(c.kind)) + " " + c.config.map + " " + c.config.repr;
+  return std::string(kindName(c.kind)) + " " + c.config.map + " " + rl::observerName(c.config.repr);
 }
 
 std::string duration(double s) {

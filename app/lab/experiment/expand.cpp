@@ -202,9 +202,11 @@ bool expandCells(const Spec& spec, int seeds, bool quick, std::vector<Cell>& cel
           c.fromKey = from.key;
           c.stage = from.stage + 1;
           if (from.config.repr != cfg.repr) {
-            error = condition + ": repr " + cfg.repr + " (from " + provenanceOf(where, "repr") +
-                    ") differs from the source's repr " + from.config.repr + " (group " + g.from +
-                    "); the agent it reads observes with " + from.config.repr;
+            const std::string repr = rl::observerName(cfg.repr);
+            const std::string source = rl::observerName(from.config.repr);
+            error = condition + ": repr " + repr + " (from " + provenanceOf(where, "repr") +
+                    ") differs from the source's repr " + source + " (group " + g.from +
+                    "); the agent it reads observes with " + source;
             return false;
           }
           // TSTC transfer and table reuse go on with the source's agent, learning parameters

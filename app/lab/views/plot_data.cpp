@@ -89,7 +89,7 @@ std::string configLabel(const fs::path& configPath) {
   std::string ignored;
   if (!readRunConfig(configPath.string(), c, nullptr, ignored) || !resolveConfig(c, ignored))
     return "";
-  return c.repr + ", " + rl::methodName(c.agent.method);
+  return std::string(rl::observerName(c.repr)) + ", " + rl::methodName(c.agent.method);
 }
 
 // Mean ± sd over several runs' eval.csv (rows aligned by index, as eval_summary.csv), over the

@@ -100,7 +100,7 @@ TEST_F(LiveTest, EditingTheMapRestartsTrainingWithANotice) {
   // A new run: the plots start again from episode 1, on the edited map.
   ASSERT_TRUE(g.waitFor([&] { return !g.app().episodes().empty(); }, 30.0));
   EXPECT_EQ(g.app().episodes().front().episode, 1);
-  EXPECT_EQ(g.app().trainer()->config().repr, "le-rlpr");
+  EXPECT_EQ(g.app().trainer()->config().repr, rl::ObserverKind::kLeRlpr);
 }
 
 TEST_F(LiveTest, CompareRunsTwoRepresentationsSideBySide) {

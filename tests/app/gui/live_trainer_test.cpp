@@ -63,7 +63,7 @@ TEST(LiveTrainer, StartsFromARunFoldersLearnedTable) {
   c.episodes = 200;
   c.eval.starts = 5;
   c.eval.every = 200;
-  c.method = "plain";
+  c.method = rl::Method::kPlain;
   auto session = lab::startRun(smallRoom(), c, error);
   ASSERT_TRUE(session) << error;
   const lab::TrainResult result = lab::train(*session);
@@ -167,7 +167,7 @@ TEST(LiveTrainer, InspectDriveAndRestart) {
   EXPECT_EQ(s.notice, "the map was edited: training restarted");
   // Another representation restarts it.
   lab::TrainConfig metric;
-  metric.repr = "metric";
+  metric.repr = rl::ObserverKind::kMetric;
   t.setMap(smallRoom());
   t.setConfig(metric);
   ASSERT_TRUE(waitSnap(t, s, [](const LiveSnapshot& x) { return x.ready && x.repr == "metric"; },

@@ -32,8 +32,9 @@ void write(const fs::path& p, const std::string& text) {
 // A run folder's config.json of representation repr and method.
 std::string runConfig(const std::string& repr, const std::string& method) {
   TrainConfig c;
-  c.repr = repr;
-  c.method = method;
+  std::string error;
+  EXPECT_TRUE(setConfigValue(c, "repr", repr, error)) << error;
+  EXPECT_TRUE(setConfigValue(c, "method", method, error)) << error;
   return runConfigJson(c, "0");
 }
 

@@ -331,9 +331,9 @@ int countNear(const std::vector<uint8_t>& rgb, int width, int x0, int x1, int y0
 TEST(CompareVideo, TwoRunsLearnSideBySideWithTheirCurvesGrowing) {
   std::array<CompareSide, 2> sides;
   sides[0].config = views::test::testConfig();
-  sides[0].config.method = "tstc";
+  sides[0].config.method = rl::Method::kTstc;
   sides[1].config = views::test::testConfig();
-  sides[1].config.method = "plain";
+  sides[1].config.method = rl::Method::kPlain;
   for (CompareSide& s : sides) {
     s.config.episode.maxSteps = 60;
     s.map = views::test::smallOffice();
@@ -421,13 +421,13 @@ TEST(CompareVideo, RefusesBadSizesAndSidesThatCannotStart) {
             "video size 642x1080: the width must be a multiple of 4 and the height even, "
             "both at least 64");
   vc.width = 640;
-  sides[1].config.repr = "no-such-repr";
+  sides[1].config.method = rl::Method::kGrid;  // not on le-rlpr
   sides[1].label = "right";
   EXPECT_FALSE(exportCompareVideo(sides, vc, "unused.mp4", result, error));
   EXPECT_EQ(error.rfind("right: ", 0), 0u) << error;
   EXPECT_FALSE(fs::exists("unused.mp4"));
   // A run whose own episodes the replay does not repeat (it began from a learned agent).
-  sides[1].config.repr = "le-rlpr";
+  sides[1].config.method = rl::Method::kPlain;
   vc.width = 128;
   vc.height = 64;
   vc.episodes = 2;
