@@ -83,9 +83,12 @@ TEST(LiveTrainer, StartsFromARunFoldersLearnedTable) {
 
   live.fromRun = dir + "-missing";
   LiveTrainer bad(smallRoom(), lab::TrainConfig{}, live);
-  ASSERT_TRUE(waitSnap(bad, s, [](const LiveSnapshot& x) { return !x.error.empty(); }, 30.0));
-  EXPECT_FALSE(s.ready);
-  EXPECT_EQ(s.error.rfind("--from " + dir + "-missing: ", 0), 0u) << s.error;
+  // A snapshot of its own: snapshot() copies only a serial newer than the one it holds, and
+  // both trainers count from 1.
+  LiveSnapshot b;
+  ASSERT_TRUE(waitSnap(bad, b, [](const LiveSnapshot& x) { return !x.error.empty(); }, 30.0));
+  EXPECT_FALSE(b.ready);
+  EXPECT_EQ(b.error.rfind("--from " + dir + "-missing: ", 0), 0u) << b.error;
   std::filesystem::remove_all(dir);
 }
 
