@@ -70,6 +70,14 @@ class Transfer : public ::testing::Test {
     r.agent = std::make_unique<rl::Agent>(session_->agent());
     return r;
   }
+  // Reuse of the suite's source run: options.from is its folder.
+  static lab::ReuseOptions reuseOfSource(lab::ReuseInit init, bool sitsa = false) {
+    lab::ReuseOptions options;
+    options.from = *runDir_;
+    options.init = init;
+    options.sitsa = sitsa;
+    return options;
+  }
   static engine::Map* room_;
   static lab::Session* session_;
   static std::string* runDir_;
@@ -327,9 +335,7 @@ TEST_F(Transfer, StructureActsThroughNonDecisionStates) {
 TEST_F(Transfer, ReuseSeedsTheAgentFromARunFolder) {
   engine::Map unseen = loadMap(kUnseen);
   std::string error;
-  lab::ReuseOptions options;
-  options.from = *runDir_;
-  options.init = lab::ReuseInit::kApsst;
+  const lab::ReuseOptions options = reuseOfSource(lab::ReuseInit::kApsst);
   lab::ReuseReport report;
   auto seeded = lab::startReuseRun(unseen, smallConfig(kUnseen), options, report, error);
   ASSERT_TRUE(seeded) << error;
@@ -349,9 +355,7 @@ TEST_F(Transfer, ReuseSeedsTheAgentFromARunFolder) {
 TEST_F(Transfer, ReuseSetsSitsaAndRefusesIncompatibleMaps) {
   engine::Map unseen = loadMap(kUnseen);
   std::string error;
-  lab::ReuseOptions options;
-  options.from = *runDir_;
-  options.sitsa = true;
+  const lab::ReuseOptions options = reuseOfSource(lab::ReuseInit::kNone, true);
   lab::ReuseReport report;
   auto s = lab::startReuseRun(unseen, smallConfig(kUnseen), options, report, error);
   ASSERT_TRUE(s) << error;
@@ -385,9 +389,7 @@ TEST_F(Transfer, ReuseBeginsFromTheTableOrItsStructurePart) {
   const std::string structure = rl::serializeAgent(*source.agent, lab::version());
   ASSERT_NE(whole, structure);
   for (lab::ReuseInit init : {lab::ReuseInit::kTable, lab::ReuseInit::kStructure}) {
-    lab::ReuseOptions options;
-    options.from = *runDir_;
-    options.init = init;
+    const lab::ReuseOptions options = reuseOfSource(init);
     lab::ReuseReport report;
     auto s = lab::startReuseRun(unseen, smallConfig(kUnseen), options, report, error);
     ASSERT_TRUE(s) << error;

@@ -194,44 +194,42 @@ TEST_F(RenderCli, VersusVideoReplaysRunsThatBeganFromALearnedTable) {
   ASSERT_EQ(r.code, 0) << r.out;
   ASSERT_TRUE(fs::exists(fs::path(t) / "transfer" / "start.bin"));
   EXPECT_FALSE(fs::exists(fs::path(t) / "scratch" / "start.bin"));
-  const std::string video = " --seconds 0.5 --fps 10 --title-seconds 0.1 --size 320x192 --quiet";
-  r = run("video --run " + t + "/transfer --versus " + t + "/scratch" + video + " --out " +
-          path("transfer.mp4"));
+  // `video --versus` of two folders into NAME.mp4, and `train --from source` with FLAGS.
+  auto versus = [&](const std::string& left, const std::string& right, const std::string& name) {
+    return run("video --run " + left + " --versus " + right + " --seconds 0.5 --fps 10 "
+               "--title-seconds 0.1 --size 320x192 --quiet --out " + path(name + ".mp4"));
+  };
+  auto trainFrom = [&](const std::string& name, const std::string& flags) {
+    return run("train --from " + source + " " + flags + " --map " + map_ + " --episodes 30 "
+               "--quiet --set eval.starts=3 --out " + path(name));
+  };
+  r = versus(t + "/transfer", t + "/scratch", "transfer");
   EXPECT_EQ(r.code, 0) << r.out;
   EXPECT_TRUE(fs::exists(path("transfer.mp4")));
-
   const std::string seeded = path("seeded");
-  r = run("train --from " + source + " --init apsst --map " + map_ + " --episodes 30 --quiet "
-          "--set eval.starts=3 --out " + seeded);
+  r = trainFrom("seeded", "--init apsst");
   ASSERT_EQ(r.code, 0) << r.out;
-  r = run("video --run " + seeded + " --versus " + t + "/scratch" + video + " --out " +
-          path("seeded.mp4"));
+  r = versus(seeded, t + "/scratch", "seeded");
   EXPECT_EQ(r.code, 0) << r.out;
-
-  const std::string relearn = path("relearn");
-  r = run("train --from " + source + " --init table --map " + map_ + " --episodes 30 --quiet "
-          "--set eval.starts=3 --out " + relearn);
+  r = trainFrom("relearn", "--init table");
   ASSERT_EQ(r.code, 0) << r.out;
-  r = run("video --run " + relearn + " --versus " + seeded + video + " --out " +
-          path("relearn.mp4"));
+  r = versus(path("relearn"), seeded, "relearn");
   EXPECT_EQ(r.code, 0) << r.out;
 
   // Without its start table the transfer's learning is not what its folder recorded.
   fs::remove(fs::path(t) / "transfer" / "start.bin");
-  r = run("video --run " + t + "/transfer --versus " + t + "/scratch" + video + " --out " +
-          path("nostart.mp4"));
+  r = versus(t + "/transfer", t + "/scratch", "nostart");
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.out.find(t + "/transfer/episodes.csv"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(path("nostart.mp4")));
 
   const std::string sitsa = path("sitsa");
-  r = run("train --from " + source + " --method sitsa --map " + map_ + " --episodes 10 --quiet "
-          "--set eval.starts=3 --out " + sitsa);
+  r = trainFrom("sitsa", "--method sitsa");
   ASSERT_EQ(r.code, 0) << r.out;
-  r = run("video --run " + sitsa + " --versus " + t + "/scratch" + video + " --out " +
-          path("sitsa.mp4"));
+  r = versus(sitsa, t + "/scratch", "sitsa");
   EXPECT_NE(r.code, 0);
-  EXPECT_NE(r.out.find(sitsa + ": learned through the SITSA transform of " + source), std::string::npos)
+  EXPECT_NE(r.out.find(sitsa + ": learned through the SITSA transform of " + source),
+            std::string::npos)
       << r.out;
   // A run replaced by one from scratch loses the start table of the run it replaces.
   r = run("train --map " + map_ + " --episodes 10 --quiet --force --set eval.starts=3 --out " +
