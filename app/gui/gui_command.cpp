@@ -10,6 +10,23 @@
 #include "app/gui/presets.h"
 
 namespace cli {
+namespace {
+
+// --repr and --method of the live view, parsed by their name tables (IsMember runs first).
+void addLiveChoices(CLI::App* cmd, const std::shared_ptr<gui::GuiOptions>& o) {
+  cmd->add_option_function<std::string>(
+         "--repr",
+         [o](const std::string& s) { rl::parseNamed(rl::observerKindNames(), s, o->repr); },
+         "Representation of the live view")
+      ->check(CLI::IsMember(rl::observerNames()));
+  cmd->add_option_function<std::string>(
+         "--method",
+         [o](const std::string& s) { rl::parseNamed(lab::methodChoiceNames(), s, o->method); },
+         "Learner of the live view: auto, tstc, plain, tiles")
+      ->check(CLI::IsMember(rl::namesOf(lab::methodChoiceNames())));
+}
+
+}  // namespace
 
 void addGuiCommand(CLI::App& app) {
   auto o = std::make_shared<gui::GuiOptions>();
@@ -46,12 +63,7 @@ void addGuiCommand(CLI::App& app) {
       ->check(CLI::Range(0.5f, 4.0f));
   cmd->add_option("--size", *size, "Window size WIDTHxHEIGHT in screen coordinates");
   cmd->add_option("--captures", o->captureDir, "Folder for screenshots (F12) and videos");
-  auto repr = std::make_shared<std::string>(rl::observerName(o->repr));
-  auto method = std::make_shared<std::string>(lab::methodChoiceName(o->method));
-  cmd->add_option("--repr", *repr, "Representation of the live view")
-      ->check(CLI::IsMember(rl::observerNames()));
-  cmd->add_option("--method", *method, "Learner of the live view: auto, tstc, plain, tiles")
-      ->check(CLI::IsMember(rl::namesOf(lab::methodChoiceNames())));
+  addLiveChoices(cmd, o);
   cmd->add_option("--seed", o->seed, "Seed of the live training run");
   cmd->add_option("--from", o->fromRun,
                   "Run folder the live run starts from: its configuration and learned table, on "
@@ -63,10 +75,8 @@ void addGuiCommand(CLI::App& app) {
       ->check(CLI::Range(0, 19));
   auto noVsync = std::make_shared<bool>(false);
   cmd->add_flag("--no-vsync", *noVsync, "Do not wait for vertical sync");
-  cmd->callback([o, size, repr, method, noVsync, maxFps] {
+  cmd->callback([o, size, noVsync, maxFps] {
     o->vsync = !*noVsync;
-    rl::parseNamed(rl::observerKindNames(), *repr, o->repr);  // checked by IsMember
-    rl::parseNamed(lab::methodChoiceNames(), *method, o->method);
     // The benchmark measures what the window can do, unless asked to run at a given rate.
     if (o->benchmarkSeconds > 0.0 && maxFps->count() == 0) o->maxFps = 0.0;
     if (std::sscanf(size->c_str(), "%dx%d", &o->width, &o->height) != 2 || o->width < 320 ||

@@ -125,6 +125,29 @@ std::string resolvedMethod(const TrainConfig& config) {
 // The success level whose first crossing transfer.json reports.
 constexpr double kReportLevel = 0.8;
 
+// transfer.json: what was transferred where, the zero-shot numbers and both runs' learning.
+std::string transferJson(const LoadedRun& source, const TrainConfig& target,
+                         const TransferOptions& options, size_t testStarts,
+                         const TransferOutcome& out) {
+  nlohmann::ordered_json j;
+  j["method"] = options.method;
+  j["from_map"] = source.config.map;
+  j["map"] = target.map;
+  j["seed"] = target.seed;
+  j["episodes"] = target.episodes;
+  j["test_starts"] = testStarts;
+  j["zero_shot"]["transferred"] = evalJson(out.zeroShot);
+  j["zero_shot"]["untrained"] = evalJson(out.untrained);
+  j["episodes_to_80"]["transfer"] = out.transferTo80;
+  j["episodes_to_80"]["scratch"] = out.scratchTo80;
+  j["episodes_to_80_sustained"]["window"] = kSustainWindow;
+  j["episodes_to_80_sustained"]["transfer"] = out.transferTo80Sustained;
+  j["episodes_to_80_sustained"]["scratch"] = out.scratchTo80Sustained;
+  j["mean_success"]["transfer"] = meanSuccess(out.transfer.evals);
+  j["mean_success"]["scratch"] = meanSuccess(out.scratch.evals);
+  return j.dump(2) + "\n";
+}
+
 }  // namespace
 
 bool runTransfer(LoadedRun& source, const engine::Map& sourceMap, const TrainConfig& target,
@@ -184,24 +207,8 @@ bool runTransfer(LoadedRun& source, const engine::Map& sourceMap, const TrainCon
   if (!writeRunFolder(tDir, *transfer, out.transfer, error) ||
       !writeRunFolder(sDir, *scratch, out.scratch, error))
     return false;
-  nlohmann::ordered_json j;
-  j["method"] = options.method;
-  j["from_map"] = source.config.map;
-  j["map"] = target.map;
-  j["seed"] = target.seed;
-  j["episodes"] = target.episodes;
-  j["test_starts"] = starts.size();
-  j["zero_shot"]["transferred"] = evalJson(out.zeroShot);
-  j["zero_shot"]["untrained"] = evalJson(out.untrained);
-  j["episodes_to_80"]["transfer"] = out.transferTo80;
-  j["episodes_to_80"]["scratch"] = out.scratchTo80;
-  j["episodes_to_80_sustained"]["window"] = kSustainWindow;
-  j["episodes_to_80_sustained"]["transfer"] = out.transferTo80Sustained;
-  j["episodes_to_80_sustained"]["scratch"] = out.scratchTo80Sustained;
-  j["mean_success"]["transfer"] = meanSuccess(out.transfer.evals);
-  j["mean_success"]["scratch"] = meanSuccess(out.scratch.evals);
-  return engine::writeFileAtomic((fs::path(outDir) / "transfer.json").string(), j.dump(2) + "\n",
-                                 error);
+  return engine::writeFileAtomic((fs::path(outDir) / "transfer.json").string(),
+                                 transferJson(source, target, options, starts.size(), out), error);
 }
 
 PolicyFn structurePolicy(rl::ApsstResult apsst, const rl::ApsstConfig& config) {
