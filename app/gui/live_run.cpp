@@ -21,8 +21,8 @@ LiveEvent LiveRun::poll() {
     e.notice = snapshot_.notice;
   }
   notice_ = snapshot_.notice;
-  // A session that cannot be built (a map without a goal, an unknown representation) is told
-  // once per reason.
+  // A session that cannot be built (a map without a goal, a method the representation cannot
+  // learn with) is told once per reason.
   const std::string failure = snapshot_.ready ? "" : snapshot_.error;
   if (!failure.empty() && failure != failure_)
     e.failure = "the live run (" + snapshot_.repr + ") cannot train: " + failure;

@@ -84,7 +84,7 @@ struct LiveSnapshot {
   int lastAction = -1;         ///< the action that led here (-1: none yet)
   int greedyAction = 0;        ///< argmax_a Q (the lowest on ties)
   rl::Schema schema;           ///< names of the observation dimensions
-  std::string repr;            ///< observer name
+  std::string repr;            ///< observer name (rl::observerName)
   std::string method;          ///< learner (tstc, plain, tiles)
   std::string from;            ///< the run folder it started from ("" = from nothing)
   std::shared_ptr<const lab::views::QField> field;  ///< latest sampled Q field (may be null)
