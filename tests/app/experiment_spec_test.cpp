@@ -727,11 +727,18 @@ namespace {
 
 // Every shipped experiment (experiments/*.json, and the benchmark's in bench/) parses and
 // expands, with and without --quick.
-TEST(ShippedExperiments, ParseAndExpand) {
+// The shipped experiment files (experiments/*.json, bench/*.json), sorted.
+std::vector<std::filesystem::path> shippedExperimentFiles() {
   std::vector<std::filesystem::path> files;
   for (const char* dir : {"experiments", "bench"})
     for (const auto& e : std::filesystem::directory_iterator(dir))
       if (e.path().extension() == ".json") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+TEST(ShippedExperiments, ParseAndExpand) {
+  const std::vector<std::filesystem::path> files = shippedExperimentFiles();
   ASSERT_GE(files.size(), 8u);
   for (const auto& f : files) {
     std::string error;
@@ -752,13 +759,8 @@ TEST(ShippedExperiments, ParseAndExpand) {
 // JSON: every key of every shipped experiment (experiments/*.json, bench/*.json, with and without
 // --quick) stays the same, so folders already run are found again. SHA-256 of the keys, pinned.
 TEST(ShippedExperiments, CellKeysArePinned) {
-  std::vector<std::filesystem::path> files;
-  for (const char* dir : {"experiments", "bench"})
-    for (const auto& e : std::filesystem::directory_iterator(dir))
-      if (e.path().extension() == ".json") files.push_back(e.path());
-  std::sort(files.begin(), files.end());
   std::string keys;
-  for (const auto& f : files) {
+  for (const auto& f : shippedExperimentFiles()) {
     std::string error;
     auto text = engine::readFile(f.string(), error);
     ASSERT_TRUE(text) << error;
