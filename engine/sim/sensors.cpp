@@ -101,6 +101,8 @@ bool hiddenPart(const Vec2& p0, const Vec2& p1, const Occluder& q, double& lo, d
 
 // Relative margin of surelyUnhidden, far above the rounding of hiddenPart's products.
 constexpr double kSureMargin = 1e-9;
+// Relative margin of the line test below: a thousand times the rounding of its cross products.
+constexpr double kLineMargin = 1e-12;
 
 // True if hiddenPart is false for every piece of the wall [a, b] (far: a bound of its farthest
 // point from the eye): both ends lie clearly outside one of the three half-planes hiddenPart
@@ -111,8 +113,13 @@ bool surelyUnhidden(const Vec2& a, const Vec2& b, double far, const Occluder& q)
   if (cross(q.q0, a) < -m0 && cross(q.q0, b) < -m0) return true;
   const double m1 = kSureMargin * q.b1 * far;
   if (cross(a, q.q1) < -m1 && cross(b, q.q1) < -m1) return true;
-  // kBehindSlack * be bounds the slack from above.
-  const double me = kBehindSlack * q.be + kSureMargin * q.be * (far + q.b0);
+  // Behind the occluder's line means cross(e, p - q0) <= -slack, and the slack is at least
+  // kBehindSlack * be / sqrt(2) (be bounds |e| by its 1-norm). Both ends above -1/4 of
+  // kBehindSlack * be (less the rounding margin) keep every point of the wall, and so both ends
+  // of any piece, more than 0.45 kBehindSlack * be short of "behind": hiddenPart's line
+  // condition fails on every piece. This settles a wall meeting the occluder at a corner seen
+  // from inside (the shared end lies on the occluder's line, the other end on the eye's side).
+  const double me = -0.25 * kBehindSlack * q.be + kLineMargin * q.be * (far + q.b0 + 1.0);
   return cross(q.e, a - q.q0) > me && cross(q.e, b - q.q0) > me;
 }
 

@@ -225,6 +225,75 @@ void compareOn(const std::string& path, uint64_t seed, int poses) {
   EXPECT_GT(pieces, 4L * poses);  // the scenes are not empty
 }
 
+// Random scenes of walls joined at corners: rotated rooms, polylines turning by random, tiny,
+// zero and right angles (a nearly or exactly collinear neighbour is the boundary case of the
+// occluder-line test), and T-junctions; eyes at random, on wall lines and near corners.
+Map cornerScene(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Map map;
+  auto add = [&](const Vec2& a, const Vec2& b) {
+    map.walls.push_back({a, b, 1 + static_cast<int>(map.walls.size() % 3)});
+  };
+  const double turns[] = {0.0, 1e-9, -1e-9, 1e-6, -1e-3, engine::kPi / 2.0, -engine::kPi / 2.0};
+  for (int room = 0; room < 2; ++room) {
+    const Vec2 c(1.0 + 6.0 * u(rng), 1.0 + 6.0 * u(rng));
+    const double w = 0.5 + 3.0 * u(rng), h = 0.5 + 3.0 * u(rng), phi = 2.0 * engine::kPi * u(rng);
+    const Vec2 ax(std::cos(phi), std::sin(phi)), ay(-ax.y(), ax.x());
+    const Vec2 corners[4] = {c - w * ax - h * ay, c + w * ax - h * ay, c + w * ax + h * ay,
+                             c - w * ax + h * ay};
+    for (int k = 0; k < 4; ++k) add(corners[k], corners[(k + 1) % 4]);
+  }
+  for (int line = 0; line < 3; ++line) {
+    Vec2 p(8.0 * u(rng), 8.0 * u(rng));
+    double heading = 2.0 * engine::kPi * u(rng);
+    for (int k = 0; k < 4; ++k) {
+      const Vec2 q = p + (0.3 + 2.5 * u(rng)) * Vec2(std::cos(heading), std::sin(heading));
+      add(p, q);
+      p = q;
+      heading += u(rng) < 0.5 ? turns[static_cast<size_t>(u(rng) * 7.0) % 7]
+                              : 2.0 * engine::kPi * u(rng);
+    }
+  }
+  // T-junctions: a wall from a point along another one.
+  for (int t = 0; t < 2; ++t) {
+    const engine::Wall w = map.walls[static_cast<size_t>(u(rng) * 8.0) % map.walls.size()];
+    const Vec2 p = w.a + u(rng) * (w.b - w.a);
+    const Vec2 n(-(w.b - w.a).y(), (w.b - w.a).x());
+    add(p, p + (0.5 + u(rng)) * n.normalized());
+  }
+  return map;
+}
+
+TEST(SensingReference, CornerScenesAreThePlainComputationBitForBit) {
+  std::mt19937_64 rng(13);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  long pieces = 0;
+  for (int scene = 0; scene < 200; ++scene) {
+    const Map map = cornerScene(rng);
+    const World world(map, engine::MotionConfig{});
+    for (const double range : {2.5, 10.0}) {
+      SensorConfig config;
+      config.segmentRange = range;
+      config.pointLandmarks = false;
+      for (int k = 0; k < 60; ++k) {
+        Pose pose{8.0 * u(rng), 8.0 * u(rng), engine::kPi * (2.0 * u(rng) - 1.0)};
+        const engine::Wall& w = map.walls[static_cast<size_t>(k) % map.walls.size()];
+        if (k % 3 == 1) {  // on the wall's line, before, on or beyond the wall
+          const Vec2 q = w.a + (3.0 * u(rng) - 1.0) * (w.b - w.a);
+          pose.x = q.x();
+          pose.y = q.y();
+        } else if (k % 3 == 2) {  // near a corner
+          pose.x = w.a.x() + 0.4 * (u(rng) - 0.5);
+          pose.y = w.a.y() + 0.4 * (u(rng) - 0.5);
+        }
+        check(world, pose, config, pieces);
+        if (::testing::Test::HasFatalFailure()) return;
+      }
+    }
+  }
+  EXPECT_GT(pieces, 4L * 200 * 60);  // the scenes are not empty
+}
+
 TEST(SensingReference, OfficeIsThePlainComputationBitForBit) {
   compareOn("maps/office.json", 11, 6000);
 }
