@@ -14,6 +14,10 @@ namespace {
 using Bound = RlprBound;
 using RegionBounds = RlprRegionBounds;
 
+// Margin of RlprGrid's box tests, metres: far above the rounding of the clipped ends and of
+// the crossings overlapsOn computes, far below any region's extent.
+constexpr double kGridMargin = 1e-9;
+
 // The five interval kinds of the region table (docs/method.md) along one axis.
 enum class Band { kPos, kMid, kNeg, kNearPos, kNearNeg };
 
@@ -224,6 +228,11 @@ RlprGrid::RlprGrid(const RlprConfig& config) : config_(config) {
   for (int k = 0; k < 5; ++k)
     bandRange(config, static_cast<Band>(k), kInf, bandBoxes_[static_cast<size_t>(k)][0],
               bandBoxes_[static_cast<size_t>(k)][1]);
+  for (size_t r = 0; r < regions_.size(); ++r) {
+    const auto& x = bandBoxes_[static_cast<size_t>(kRegionBands[r][0])];
+    const auto& y = bandBoxes_[static_cast<size_t>(kRegionBands[r][1])];
+    inner_[r] = {x[0] + kGridMargin, x[1] - kGridMargin, y[0] + kGridMargin, y[1] - kGridMargin};
+  }
 }
 
 namespace {
@@ -244,10 +253,13 @@ constexpr std::array<unsigned, 5> kYBandRegions = bandRegions(1);
 // tested again). The clipped segment's box against the region's box rejects most pairs; the
 // margin keeps the reject from deciding a boundary case. The box test is decided per band and
 // axis (a region's box is the product of its two bands' extents), and only the regions it
-// passes are visited, in ascending order.
+// passes are visited, in ascending order. A region that holds an end of the clipped segment by
+// more than the margin on every side overlaps it: overlapsOn's interval keeps that end (each
+// bound's crossing lies beyond the margin along the segment, far above the rounding of the end
+// and of the crossing), so it is counted without overlapsOn's division per bound.
 void RlprGrid::countRegions(std::span<const Segment> segments,
                             const std::array<int, kRlprRegions>& cap, RlprCounts& counts) const {
-  constexpr double kMargin = 1e-9;  // metres
+  constexpr double kMargin = kGridMargin;
   counts.fill(0);
   unsigned open = 0;  // regions below their cap
   for (size_t r = 0; r < regions_.size(); ++r)
@@ -267,7 +279,12 @@ void RlprGrid::countRegions(std::span<const Segment> segments,
     }
     for (unsigned todo = xr & yr & open; todo != 0; todo &= todo - 1) {
       const auto r = static_cast<size_t>(std::countr_zero(todo));
-      if (overlapsOn(regions_[r], s, t0, t1) && ++counts[r] >= cap[r]) open &= ~(1u << r);
+      const auto& in = inner_[r];
+      auto holds = [&in](const Vec2& p) {
+        return p.x() > in[0] && p.x() < in[1] && p.y() > in[2] && p.y() < in[3];
+      };
+      const bool overlaps = holds(p0) || holds(p1) || overlapsOn(regions_[r], s, t0, t1);
+      if (overlaps && ++counts[r] >= cap[r]) open &= ~(1u << r);
     }
   }
 }

@@ -84,6 +84,9 @@ class RlprGrid {
   std::array<RlprRegionBounds, kRlprRegions> regions_{};
   /// Closed extent (lo, hi) of each of the five bands along either axis (infinite far sides).
   std::array<std::array<double, 2>, 5> bandBoxes_{};
+  /// Each region's box shrunk by the grid's margin (x lo, x hi, y lo, y hi): an end strictly
+  /// inside lies in the region whatever the rounding.
+  std::array<std::array<double, 4>, kRlprRegions> inner_{};
   std::array<int, kRlprRegions> kept_{};  ///< kept region numbers 1..13, output order
   int keptCount_ = 0;
 };

@@ -246,8 +246,14 @@ TEST(Rlpr, GridCountsAreThePlainPerRegionTests) {
     c.noBack = trial % 11 == 0;
     c.farOnly = trial % 13 == 0;
     const double edges[] = {0.0, c.b, -c.b, c.b + c.dNear, -c.b - c.dNear, c.dRlpr};
+    // On a band edge, within a few metres, or just beside an edge (an end held by a region
+    // within or beyond the grid's margin).
+    const double beside[] = {1e-12, -1e-12, 1e-10, -1e-10, 3e-9, -3e-9, 1e-6, -1e-6};
     auto coord = [&] {
-      const int k = base::uniformInt(rng, 0, 9);
+      const int k = base::uniformInt(rng, 0, 11);
+      if (k >= 10)
+        return edges[static_cast<size_t>(base::uniformInt(rng, 0, 5))] +
+               beside[static_cast<size_t>(base::uniformInt(rng, 0, 7))];
       return k < 6 ? edges[static_cast<size_t>(k)] : u(-3.0, 3.0);
     };
     std::vector<Segment> scene;
