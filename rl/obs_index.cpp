@@ -1,6 +1,5 @@
 #include "rl/obs_index.h"
 
-#include <algorithm>
 #include <cassert>
 
 namespace rl {
@@ -12,7 +11,6 @@ namespace {
 constexpr int kPackedDims = 24;
 constexpr int kPackedBits = 5;
 constexpr int kPackedLow = -1;  // kBottom
-constexpr int kPackedHigh = kPackedLow + (1 << kPackedBits) - 1;
 
 // SplitMix64 finaliser.
 uint64_t mix64(uint64_t x) {
@@ -41,24 +39,20 @@ Observation projectDims(const Observation& o, const std::vector<int>& dims) {
 ObsIndex::Key ObsIndex::keyOf(const Observation& o) {
   Key k;
   if (o.n <= kPackedDims) {
-    // 128 bits as one bit string: n in bits 0..5, value i in bits 6 + 5i .. 10 + 5i. The range
-    // check first, then the packing without a test per value.
-    int lowest = kPackedLow, highest = kPackedLow;
-    for (int i = 0; i < o.n; ++i) {
-      lowest = std::min<int>(lowest, o.v[static_cast<size_t>(i)]);
-      highest = std::max<int>(highest, o.v[static_cast<size_t>(i)]);
+    // 128 bits as one bit string: n in bits 0..5, value i in bits 6 + 5i .. 10 + 5i, built from
+    // the last value down by 5-bit shifts of the pair (hi, lo). A value outside the packed range
+    // sets a bit above the low five of its offset, which `spill` collects.
+    uint64_t lo = 0, hi = 0;
+    uint32_t spill = 0;
+    for (int i = o.n - 1; i >= 0; --i) {
+      const auto u = static_cast<uint32_t>(o.v[static_cast<size_t>(i)] - kPackedLow);
+      spill |= u;
+      hi = (hi << kPackedBits) | (lo >> (64 - kPackedBits));
+      lo = (lo << kPackedBits) | u;
     }
-    if (lowest >= kPackedLow && highest <= kPackedHigh) {
-      uint64_t lo = static_cast<uint64_t>(o.n), hi = 0;
-      for (int i = 0; i < o.n; ++i) {
-        const auto u = static_cast<uint64_t>(o.v[static_cast<size_t>(i)] - kPackedLow);
-        const int bit = 6 + kPackedBits * i;
-        if (bit < 64) lo |= u << bit;
-        if (bit >= 64) hi |= u << (bit - 64);
-        else if (bit > 64 - kPackedBits) hi |= u >> (64 - bit);
-      }
-      k.lo = lo;
-      k.hi = hi | (uint64_t{1} << 63);
+    if ((spill >> kPackedBits) == 0) {
+      k.hi = (hi << 6) | (lo >> 58) | (uint64_t{1} << 63);
+      k.lo = (lo << 6) | static_cast<uint64_t>(o.n);
       return k;
     }
   }
