@@ -5,12 +5,15 @@
 #include <fstream>
 #include <thread>
 
+#include "rlpr_paths.h"
+
 namespace gui::test {
 
 namespace fs = std::filesystem;
 
 std::string tempDir(const std::string& name) {
-  fs::path d = fs::temp_directory_path() / ("rlpr_gui_" + name);
+  // Inside the build tree, so that two checkouts running their tests at once do not share it.
+  fs::path d = fs::path(RLPR_BINARY_DIR) / "test-output" / "gui" / name;
   fs::remove_all(d);
   fs::create_directories(d);
   return d.string();
