@@ -264,7 +264,7 @@ void readStart(const std::string& dir, lab::CompareSide& side) {
     if (j.value("sitsa", false))
       fail(dir + ": learned through the SITSA transform of " + j.value("from", std::string("?")) +
            " (reuse.json), which the video cannot rebuild; compare runs from scratch, a "
-           "transfer's folders or train --init apsst runs");
+           "transfer's folders or train --from --init runs");
   }
   const fs::path start = fs::path(dir) / lab::kStartTableFile;
   if (fs::exists(start)) side.startTable = start.string();

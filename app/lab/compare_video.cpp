@@ -6,13 +6,13 @@
 #include <limits>
 #include <memory>
 
+#include "app/lab/version.h"
 #include "app/lab/views/offscreen.h"
 #include "app/lab/views/plot_view.h"
 #include "app/lab/views/robot_view.h"
 #include "app/lab/views/scene.h"
 #include "app/lab/views/view_common.h"
 #include "engine/render/draw_list.h"
-#include "app/lab/version.h"
 #include "rl/table_io.h"
 
 namespace lab {
