@@ -120,208 +120,399 @@ Vec2 toCell(const OccupancyGrid& g, const Vec2& p) {
   return Vec2(local.x() / g.resolution - 0.5, g.height - 1 - (local.y() / g.resolution - 0.5));
 }
 
-}  // namespace
+// The image on the padded grid: its free cells, and the blocked ones (not free, or padding).
+struct PaddedImage {
+  Padded pad;
+  int n = 0;  // cells of the padded grid
+  std::vector<uint8_t> free, blocked;
+};
 
-std::optional<Map> cleanOccupancyToMap(const OccupancyGrid& grid, const std::string& name,
-                                       const BuildingImportOptions& options,
-                                       BuildingImportReport& report, std::string& error) {
-  report = BuildingImportReport{};
+// The range checks of the options and the grid (the errors of the public comment).
+bool checkCleanInput(const OccupancyGrid& grid, const BuildingImportOptions& options,
+                     std::string& error) {
   if (!(options.robotRadius > 0.0) || !std::isfinite(options.robotRadius)) {
     error = "robot-radius: must be a finite number > 0, got " + formatShortest(options.robotRadius);
-    return std::nullopt;
+    return false;
   }
   if (!(options.tolerance >= 0.0) || !std::isfinite(options.tolerance)) {
     error = "tolerance: must be a finite number >= 0, got " + formatShortest(options.tolerance);
-    return std::nullopt;
+    return false;
   }
   if (!(options.maxClutterSize >= 0.0) || !std::isfinite(options.maxClutterSize)) {
     error = "clutter: must be a finite size >= 0, got " + formatShortest(options.maxClutterSize);
-    return std::nullopt;
+    return false;
   }
   if (grid.width <= 0 || grid.height <= 0 || !(grid.resolution > 0.0) ||
       grid.cells.size() != static_cast<size_t>(grid.width) * static_cast<size_t>(grid.height)) {
     error = "image: empty occupancy grid";
-    return std::nullopt;
+    return false;
   }
   if (static_cast<int64_t>(grid.width) * grid.height > kMaxCleanCells) {
     error = "image: " + std::to_string(grid.width) + " x " + std::to_string(grid.height) +
             " cells is more than the cleaning import takes (" + std::to_string(kMaxCleanCells) +
             "); crop the map, or use --walls centre";
-    return std::nullopt;
+    return false;
   }
-  const Padded pad{grid.width + 2, grid.height + 2};
-  const int w = pad.w, h = pad.h, n = w * h;
-  std::vector<uint8_t> free(static_cast<size_t>(n), 0), blocked(static_cast<size_t>(n), 1);
+  return true;
+}
+
+// The image with one blocked cell of padding all round; counts its cells of each kind.
+PaddedImage padImage(const OccupancyGrid& grid, BuildingImportReport& report) {
+  PaddedImage img;
+  img.pad = Padded{grid.width + 2, grid.height + 2};
+  img.n = img.pad.w * img.pad.h;
+  img.free.assign(static_cast<size_t>(img.n), 0);
+  img.blocked.assign(static_cast<size_t>(img.n), 1);
   for (int row = 0; row < grid.height; ++row) {
     for (int col = 0; col < grid.width; ++col) {
       const Occupancy o = grid.cells[col + static_cast<size_t>(row) * grid.width];
       report.freeCells += o == Occupancy::kFree;
       report.occupiedCells += o == Occupancy::kOccupied;
       report.unknownCells += o == Occupancy::kUnknown;
-      free[pad.at(col, row)] = o == Occupancy::kFree;
-      blocked[pad.at(col, row)] = o != Occupancy::kFree;
+      img.free[img.pad.at(col, row)] = o == Occupancy::kFree;
+      img.blocked[img.pad.at(col, row)] = o != Occupancy::kFree;
     }
   }
+  return img;
+}
 
-  // 1. Where the disc fits: the centre at least radius + half a cell from every blocked centre.
-  const double reach = options.robotRadius / grid.resolution + 0.5;
-  const double reach2 = reach * reach;
-  const std::vector<double> toBlocked = squaredDistance(blocked, w, h);
-  std::vector<uint8_t> fits(static_cast<size_t>(n), 0);
-  for (int c = 0; c < n; ++c) fits[c] = free[c] && toBlocked[c] >= reach2;
-  std::vector<int> fitSizes;
-  const std::vector<int> fitComp = components(fits, w, h, false, fitSizes);
+// Where the disc's centre fits, on the padded grid.
+struct DiscPlaces {
+  double reach = 0.0;             // robot radius + half a cell, cells
+  double reach2 = 0.0;            // reach², cells²
+  std::vector<double> toBlocked;  // squared distance to the nearest blocked centre, cells²
+  std::vector<uint8_t> fits;      // the disc fits with its centre here
+  std::vector<int> comp, sizes;   // 4-connected components of `fits`, cells in each
+};
+
+// 1. Where the disc fits: the centre at least radius + half a cell from every blocked centre.
+DiscPlaces findDiscPlaces(const OccupancyGrid& grid, double robotRadius, const PaddedImage& img) {
+  DiscPlaces disc;
+  disc.reach = robotRadius / grid.resolution + 0.5;
+  disc.reach2 = disc.reach * disc.reach;
+  disc.toBlocked = squaredDistance(img.blocked, img.pad.w, img.pad.h);
+  disc.fits.assign(static_cast<size_t>(img.n), 0);
+  for (int c = 0; c < img.n; ++c) disc.fits[c] = img.free[c] && disc.toBlocked[c] >= disc.reach2;
+  disc.comp = components(disc.fits, img.pad.w, img.pad.h, false, disc.sizes);
+  return disc;
+}
+
+// The component of the place nearest `options.inside` within the inside radius (at least the
+// robot radius); -1 with `error` set if there is none.
+int seedNearInside(const OccupancyGrid& grid, const BuildingImportOptions& options,
+                   const Padded& pad, const DiscPlaces& disc, std::string& error) {
   int seed = -1;
-  if (options.inside) {
-    const Vec2 p = toCell(grid, *options.inside);
-    const double radius = std::max(options.insideRadius, options.robotRadius) / grid.resolution;
-    double best = std::numeric_limits<double>::infinity();
-    const int c0 = static_cast<int>(std::floor(p.x() - radius)),
-              c1 = static_cast<int>(std::ceil(p.x() + radius));
-    const int r0 = static_cast<int>(std::floor(p.y() - radius)),
-              r1 = static_cast<int>(std::ceil(p.y() + radius));
-    for (int row = std::max(r0, 0); row <= std::min(r1, grid.height - 1); ++row) {
-      for (int col = std::max(c0, 0); col <= std::min(c1, grid.width - 1); ++col) {
-        const double d = (Vec2(col, row) - p).norm();
-        if (d <= radius && d < best && fits[pad.at(col, row)]) {
-          best = d;
-          seed = fitComp[pad.at(col, row)];
-        }
+  const Vec2 p = toCell(grid, *options.inside);
+  const double radius = std::max(options.insideRadius, options.robotRadius) / grid.resolution;
+  double best = std::numeric_limits<double>::infinity();
+  const int c0 = static_cast<int>(std::floor(p.x() - radius)),
+            c1 = static_cast<int>(std::ceil(p.x() + radius));
+  const int r0 = static_cast<int>(std::floor(p.y() - radius)),
+            r1 = static_cast<int>(std::ceil(p.y() + radius));
+  for (int row = std::max(r0, 0); row <= std::min(r1, grid.height - 1); ++row) {
+    for (int col = std::max(c0, 0); col <= std::min(c1, grid.width - 1); ++col) {
+      const double d = (Vec2(col, row) - p).norm();
+      if (d <= radius && d < best && disc.fits[pad.at(col, row)]) {
+        best = d;
+        seed = disc.comp[pad.at(col, row)];
       }
-    }
-    if (seed < 0) {
-      error = "inside: (" + formatShortest(options.inside->x()) + ", " +
-              formatShortest(options.inside->y()) + ") has no place for the robot (radius " +
-              formatShortest(options.robotRadius) + " m) within " +
-              formatShortest(radius * grid.resolution) + " m in the free cells of the image";
-      return std::nullopt;
-    }
-  } else {
-    for (int k = 0; k < static_cast<int>(fitSizes.size()); ++k) {
-      if (seed < 0 || fitSizes[k] > fitSizes[seed]) seed = k;
-    }
-    if (seed < 0) {
-      error = "image: no free space wide enough for the robot (radius " +
-              formatShortest(options.robotRadius) + " m)";
-      return std::nullopt;
     }
   }
+  if (seed < 0) {
+    error = "inside: (" + formatShortest(options.inside->x()) + ", " +
+            formatShortest(options.inside->y()) + ") has no place for the robot (radius " +
+            formatShortest(options.robotRadius) + " m) within " +
+            formatShortest(radius * grid.resolution) + " m in the free cells of the image";
+  }
+  return seed;
+}
 
-  // 2. The free space the disc sweeps from there.
-  std::vector<uint8_t> centres(static_cast<size_t>(n), 0);
-  for (int c = 0; c < n; ++c) centres[c] = fitComp[c] == seed;
-  const std::vector<double> toCentres = squaredDistance(centres, w, h);
-  std::vector<uint8_t> region(static_cast<size_t>(n), 0);
-  for (int c = 0; c < n; ++c) region[c] = free[c] && toCentres[c] < reach2;
+// The largest component of places (the first of equal ones); -1 with `error` set if the disc
+// fits nowhere.
+int largestPlace(const DiscPlaces& disc, double robotRadius, std::string& error) {
+  int seed = -1;
+  for (int k = 0; k < static_cast<int>(disc.sizes.size()); ++k) {
+    if (seed < 0 || disc.sizes[k] > disc.sizes[seed]) seed = k;
+  }
+  if (seed < 0) {
+    error = "image: no free space wide enough for the robot (radius " +
+            formatShortest(robotRadius) + " m)";
+  }
+  return seed;
+}
 
-  // The disc reaches into a hole in a thin wall from both sides and would bridge it. A cell is a
-  // bridge if the disc centres that reach it are not connected near it (through centres within
-  // two cells more than the reach): the robot reaches it from two places, but cannot pass.
-  {
-    const int span = static_cast<int>(std::ceil(reach)) + 2;
-    const double link2 = (reach + 2.0) * (reach + 2.0);
-    std::vector<int> stamp(static_cast<size_t>(n), -1), owners, queue;
-    std::vector<int> bridges;
-    for (int c = 0; c < n; ++c) {
-      // Far from obstacles every centre around is connected (a disc of centres).
-      if (!region[c] || toBlocked[c] >= 4.0 * reach2) continue;
-      const int cx = c % w, cy = c / w;
-      owners.clear();
-      for (int dy = std::max(-span, -cy); dy <= std::min(span, h - 1 - cy); ++dy) {
-        for (int dx = std::max(-span, -cx); dx <= std::min(span, w - 1 - cx); ++dx) {
-          const int x = cx + dx, y = cy + dy;
-          if (centres[x + y * w] && dx * dx + dy * dy < reach2) owners.push_back(x + y * w);
+// The disc reaches into a hole in a thin wall from both sides and would bridge it. A cell is a
+// bridge if the disc centres that reach it are not connected near it (through centres within
+// two cells more than the reach): the robot reaches it from two places, but cannot pass.
+std::vector<int> holeBridges(const PaddedImage& img, const DiscPlaces& disc,
+                             const std::vector<uint8_t>& centres,
+                             const std::vector<uint8_t>& region) {
+  const int w = img.pad.w, h = img.pad.h, n = img.n;
+  const double reach = disc.reach, reach2 = disc.reach2;
+  const int span = static_cast<int>(std::ceil(reach)) + 2;
+  const double link2 = (reach + 2.0) * (reach + 2.0);
+  std::vector<int> stamp(static_cast<size_t>(n), -1), owners, queue;
+  std::vector<int> bridges;
+  for (int c = 0; c < n; ++c) {
+    // Far from obstacles every centre around is connected (a disc of centres).
+    if (!region[c] || disc.toBlocked[c] >= 4.0 * reach2) continue;
+    const int cx = c % w, cy = c / w;
+    owners.clear();
+    for (int dy = std::max(-span, -cy); dy <= std::min(span, h - 1 - cy); ++dy) {
+      for (int dx = std::max(-span, -cx); dx <= std::min(span, w - 1 - cx); ++dx) {
+        const int x = cx + dx, y = cy + dy;
+        if (centres[x + y * w] && dx * dx + dy * dy < reach2) owners.push_back(x + y * w);
+      }
+    }
+    if (owners.size() < 2) continue;
+    stamp[owners[0]] = c;
+    queue.assign(1, owners[0]);
+    for (size_t q = 0; q < queue.size(); ++q) {
+      const int e = queue[q];
+      for (int d = 0; d < 4; ++d) {
+        const int x = e % w + kDx4[d], y = e / w + kDy4[d];
+        const int dx = x - cx, dy = y - cy;
+        if (dx * dx + dy * dy >= link2) continue;
+        const int ne = x + y * w;
+        if (centres[ne] && stamp[ne] != c) {
+          stamp[ne] = c;
+          queue.push_back(ne);
         }
       }
-      if (owners.size() < 2) continue;
-      stamp[owners[0]] = c;
-      queue.assign(1, owners[0]);
-      for (size_t q = 0; q < queue.size(); ++q) {
-        const int e = queue[q];
+    }
+    for (int o : owners) {
+      if (stamp[o] != c) {
+        bridges.push_back(c);
+        break;
+      }
+    }
+  }
+  return bridges;
+}
+
+// The disc centre each region cell is reached from: breadth first through the region from all
+// centres at once (in cell order), -1 for cells no centre reaches.
+std::vector<int> sourceCentres(const std::vector<uint8_t>& centres,
+                               const std::vector<uint8_t>& region, int w, int n) {
+  std::vector<int> source(static_cast<size_t>(n), -1), queue;
+  for (int c = 0; c < n; ++c) {
+    if (centres[c]) {
+      source[c] = c;
+      queue.push_back(c);
+    }
+  }
+  for (size_t q = 0; q < queue.size(); ++q) {
+    const int c = queue[q];
+    for (int d = 0; d < 4; ++d) {
+      const int nc = c + kDx4[d] + kDy4[d] * w;
+      if (region[nc] && source[nc] < 0) {
+        source[nc] = source[c];
+        queue.push_back(nc);
+      }
+    }
+  }
+  return source;
+}
+
+// Whether two disc centres are connected by a short walk through centres (3 times their
+// distance + 6 steps), remembered per pair.
+class NearCentres {
+ public:
+  NearCentres(const std::vector<uint8_t>& centres, int w)
+      : centres_(centres), w_(w), walkStamp_(centres.size(), -1) {}
+
+  bool connected(int a, int b) {
+    const auto key = std::pair{std::min(a, b), std::max(a, b)};
+    if (auto it = near_.find(key); it != near_.end()) return it->second;
+    const double gap = std::hypot(a % w_ - b % w_, a / w_ - b / w_);
+    const int steps = static_cast<int>(std::ceil(3.0 * gap)) + 6;
+    ++walk_;
+    frontier_.assign(1, a);
+    walkStamp_[a] = walk_;
+    bool found = false;
+    for (int step = 0; step < steps && !frontier_.empty() && !found; ++step) {
+      next_.clear();
+      for (int c : frontier_) {
         for (int d = 0; d < 4; ++d) {
-          const int x = e % w + kDx4[d], y = e / w + kDy4[d];
-          const int dx = x - cx, dy = y - cy;
-          if (dx * dx + dy * dy >= link2) continue;
-          const int ne = x + y * w;
-          if (centres[ne] && stamp[ne] != c) {
-            stamp[ne] = c;
-            queue.push_back(ne);
+          const int nc = c + kDx4[d] + kDy4[d] * w_;
+          if (!centres_[nc] || walkStamp_[nc] == walk_) continue;
+          walkStamp_[nc] = walk_;
+          found = found || nc == b;
+          next_.push_back(nc);
+        }
+      }
+      frontier_.swap(next_);
+    }
+    near_[key] = found;
+    return found;
+  }
+
+ private:
+  const std::vector<uint8_t>& centres_;
+  int w_;
+  std::map<std::pair<int, int>, bool> near_;  // (centre, centre) -> connected within a short walk
+  std::vector<int> walkStamp_, frontier_, next_;
+  int walk_ = 0;
+};
+
+// Where the parts of the region reached from either side of a hole meet, neighbouring cells
+// come from disc centres that are close but not connected nearby (the way round is through
+// a doorway): such a seam is a bridge too, so a hole never stays open along its edge.
+void addSeamBridges(const PaddedImage& img, const std::vector<uint8_t>& centres,
+                    const std::vector<uint8_t>& region, std::vector<int>& bridges) {
+  const int w = img.pad.w, n = img.n;
+  const std::vector<int> source = sourceCentres(centres, region, w, n);
+  NearCentres near(centres, w);
+  for (int c = 0; c < n; ++c) {
+    if (!region[c] || source[c] < 0) continue;
+    for (int d : {0, 2}) {  // right and down neighbours
+      const int nc = c + kDx4[d] + kDy4[d] * w;
+      if (!region[nc] || source[nc] < 0) continue;
+      const int a = source[c], b = source[nc];
+      if (std::hypot(a % w - b % w, a / w - b / w) < 3.0 || near.connected(a, b)) continue;
+      bridges.push_back(c);
+      bridges.push_back(nc);
+    }
+  }
+}
+
+// 2. The free space the disc sweeps from the seed's centres, without the cells that bridge holes.
+std::vector<uint8_t> sweptRegion(const PaddedImage& img, const DiscPlaces& disc, int seed) {
+  const int n = img.n;
+  std::vector<uint8_t> centres(static_cast<size_t>(n), 0);
+  for (int c = 0; c < n; ++c) centres[c] = disc.comp[c] == seed;
+  const std::vector<double> toCentres = squaredDistance(centres, img.pad.w, img.pad.h);
+  std::vector<uint8_t> region(static_cast<size_t>(n), 0);
+  for (int c = 0; c < n; ++c) region[c] = img.free[c] && toCentres[c] < disc.reach2;
+  // Both kinds of bridge are found on the whole swept region before any is cut.
+  std::vector<int> bridges = holeBridges(img, disc, centres, region);
+  addSeamBridges(img, centres, region, bridges);
+  for (int c : bridges) region[c] = 0;
+  return region;
+}
+
+// Where one cut-off piece meets the region.
+struct PieceContact {
+  std::vector<int> touching;  // region cells next to the piece, in order of first contact
+  bool hidesSpace = false;    // the disc fits somewhere in the piece
+  double depth2 = 0.0;        // largest squared distance of its cells from the region, cells²
+};
+
+// The places where cut-off pieces meet the region, one piece after another; the marks are kept
+// between pieces so each piece costs only its own cells.
+class PieceContacts {
+ public:
+  PieceContacts(const std::vector<uint8_t>& region, int w, int n, double reach)
+      : region_(region),
+        w_(w),
+        n_(n),
+        walkSteps_(static_cast<int>(std::ceil(2.0 * reach)) + 2),
+        contact_(static_cast<size_t>(n), 0),
+        walked_(static_cast<size_t>(n), 0) {}
+
+  // The region cells touching `cells` (marked until places() is called), and what the piece holds.
+  PieceContact touch(const std::vector<int>& cells, const std::vector<uint8_t>& fits,
+                     const std::vector<double>& toRegion) {
+    PieceContact pc;
+    for (int c : cells) {
+      pc.hidesSpace = pc.hidesSpace || fits[c];
+      pc.depth2 = std::max(pc.depth2, toRegion[c]);
+      for (int d = 0; d < 4; ++d) {
+        const int nc = c + kDx4[d] + kDy4[d] * w_;
+        if (region_[nc] && !contact_[nc]) {
+          contact_[nc] = 1;
+          pc.touching.push_back(nc);
+        }
+      }
+    }
+    return pc;
+  }
+
+  // Places where the piece meets the region: 8-connected groups of touching region cells,
+  // and groups a short walk apart inside the region are one place (both sides of a corner).
+  // Clears the marks of `touching`.
+  int places(const std::vector<int>& touching) {
+    const std::vector<std::vector<int>> groups = contactGroups(touching);
+    int count = static_cast<int>(groups.size());
+    if (count >= 2) count = placesApart(groups);
+    for (int t : touching) contact_[t] = 0;
+    return count;
+  }
+
+ private:
+  // The 8-connected groups of the touching cells (marks 1 become 2).
+  std::vector<std::vector<int>> contactGroups(const std::vector<int>& touching) {
+    std::vector<std::vector<int>> groups;
+    std::vector<int> queue;
+    for (int t : touching) {
+      if (contact_[t] != 1) continue;
+      contact_[t] = 2;
+      queue.assign(1, t);
+      for (size_t q = 0; q < queue.size(); ++q) {
+        const int c = queue[q];
+        for (int dy = -1; dy <= 1; ++dy) {
+          for (int dx = -1; dx <= 1; ++dx) {
+            const int nc = c + dx + dy * w_;
+            if (contact_[nc] == 1) {
+              contact_[nc] = 2;
+              queue.push_back(nc);
+            }
           }
         }
       }
-      for (int o : owners) {
-        if (stamp[o] != c) {
-          bridges.push_back(c);
-          break;
-        }
-      }
+      groups.push_back(queue);
     }
-    // Where the parts of the region reached from either side of a hole meet, neighbouring cells
-    // come from disc centres that are close but not connected nearby (the way round is through
-    // a doorway): such a seam is a bridge too, so a hole never stays open along its edge.
-    std::vector<int> source(static_cast<size_t>(n), -1);
-    queue.clear();
-    for (int c = 0; c < n; ++c) {
-      if (centres[c]) {
-        source[c] = c;
-        queue.push_back(c);
-      }
-    }
-    for (size_t q = 0; q < queue.size(); ++q) {
-      const int c = queue[q];
-      for (int d = 0; d < 4; ++d) {
-        const int nc = c + kDx4[d] + kDy4[d] * w;
-        if (region[nc] && source[nc] < 0) {
-          source[nc] = source[c];
-          queue.push_back(nc);
-        }
-      }
-    }
-    std::map<std::pair<int, int>, bool> near;  // (centre, centre) -> connected within a short walk
-    std::vector<int> walkStamp(static_cast<size_t>(n), -1), frontier, next;
-    int walk = 0;
-    auto connectedNear = [&](int a, int b) {
-      const auto key = std::pair{std::min(a, b), std::max(a, b)};
-      if (auto it = near.find(key); it != near.end()) return it->second;
-      const double gap = std::hypot(a % w - b % w, a / w - b / w);
-      const int steps = static_cast<int>(std::ceil(3.0 * gap)) + 6;
-      ++walk;
-      frontier.assign(1, a);
-      walkStamp[a] = walk;
-      bool found = false;
-      for (int step = 0; step < steps && !frontier.empty() && !found; ++step) {
+    return groups;
+  }
+
+  // A walk this long inside the region joins the two sides of a corner, never the two sides of
+  // a hole in a wall (the way round is through a doorway, far away): groups it joins count once.
+  int placesApart(const std::vector<std::vector<int>>& groups) {
+    int count = 0;
+    std::vector<int> groupOf(static_cast<size_t>(n_), -1);
+    for (int g = 0; g < static_cast<int>(groups.size()); ++g)
+      for (int c : groups[g]) groupOf[c] = g;
+    std::vector<char> placed(groups.size(), 0);
+    for (int g = 0; g < static_cast<int>(groups.size()); ++g) {
+      if (placed[g]) continue;
+      ++count;
+      placed[g] = 1;
+      ++walkId_;
+      std::vector<int> frontier = groups[g], next;
+      for (int c : frontier) walked_[c] = walkId_;
+      for (int step = 0; step < walkSteps_ && !frontier.empty(); ++step) {
         next.clear();
         for (int c : frontier) {
           for (int d = 0; d < 4; ++d) {
-            const int nc = c + kDx4[d] + kDy4[d] * w;
-            if (!centres[nc] || walkStamp[nc] == walk) continue;
-            walkStamp[nc] = walk;
-            found = found || nc == b;
+            const int nc = c + kDx4[d] + kDy4[d] * w_;
+            if (!region_[nc] || walked_[nc] == walkId_) continue;
+            walked_[nc] = walkId_;
+            if (groupOf[nc] >= 0) placed[groupOf[nc]] = 1;
             next.push_back(nc);
           }
         }
         frontier.swap(next);
       }
-      near[key] = found;
-      return found;
-    };
-    for (int c = 0; c < n; ++c) {
-      if (!region[c] || source[c] < 0) continue;
-      for (int d : {0, 2}) {  // right and down neighbours
-        const int nc = c + kDx4[d] + kDy4[d] * w;
-        if (!region[nc] || source[nc] < 0) continue;
-        const int a = source[c], b = source[nc];
-        if (std::hypot(a % w - b % w, a / w - b / w) < 3.0 || connectedNear(a, b)) continue;
-        bridges.push_back(c);
-        bridges.push_back(nc);
-      }
     }
-    for (int c : bridges) region[c] = 0;
+    return count;
   }
 
-  // 3. The free cells cut off next to the region: gaps, corners or spikes.
+  const std::vector<uint8_t>& region_;
+  int w_, n_;
+  int walkSteps_;                 // steps of the corner walk
+  std::vector<uint8_t> contact_;  // 1 touching the piece, 2 grouped, 0 otherwise
+  std::vector<int> walked_;       // id of the last walk through the cell
+  int walkId_ = 0;
+};
+
+// 3. The free cells cut off next to the region: gaps (closed), corners the disc cannot reach
+// (given back to the region) or spikes (dropped); pieces touching nothing are unreachable.
+void sortCutPieces(const OccupancyGrid& grid, double robotRadius, const PaddedImage& img,
+                   const DiscPlaces& disc, std::vector<uint8_t>& region,
+                   BuildingImportReport& report) {
+  const int w = img.pad.w, h = img.pad.h, n = img.n;
   std::vector<uint8_t> cut(static_cast<size_t>(n), 0);
-  for (int c = 0; c < n; ++c) cut[c] = free[c] && !region[c];
+  for (int c = 0; c < n; ++c) cut[c] = img.free[c] && !region[c];
   std::vector<int> cutSizes;
   const std::vector<int> cutComp = components(cut, w, h, false, cutSizes);
   const std::vector<double> toRegion = squaredDistance(region, w, h);
@@ -332,92 +523,20 @@ std::optional<Map> cleanOccupancyToMap(const OccupancyGrid& grid, const std::str
   }
   // A corner the disc cannot reach is (sqrt 2 - 1) radius deep; two cells more for wall noise
   // in the corner.
-  const double cornerDepth = (std::sqrt(2.0) - 1.0) * options.robotRadius / grid.resolution + 2.0;
-  std::vector<uint8_t> contact(static_cast<size_t>(n), 0);
+  const double cornerDepth = (std::sqrt(2.0) - 1.0) * robotRadius / grid.resolution + 2.0;
+  PieceContacts contacts(region, w, n, disc.reach);
   std::vector<int> restore;
-  int keptFree = 0;
-  // A walk this long inside the region joins the two sides of a corner, never the two sides of
-  // a hole in a wall (the way round is through a doorway, far away).
-  const int walkSteps = static_cast<int>(std::ceil(2.0 * reach)) + 2;
-  std::vector<int> walked(static_cast<size_t>(n), 0);
-  int walkId = 0;
   for (int k = 0; k < pieces; ++k) {
-    std::vector<int> touching;
-    bool hidesSpace = false;
-    double depth2 = 0.0;
-    for (int c : cellsOf[k]) {
-      hidesSpace = hidesSpace || fits[c];
-      depth2 = std::max(depth2, toRegion[c]);
-      for (int d = 0; d < 4; ++d) {
-        const int nc = c + kDx4[d] + kDy4[d] * w;
-        if (region[nc] && !contact[nc]) {
-          contact[nc] = 1;
-          touching.push_back(nc);
-        }
-      }
-    }
-    if (touching.empty()) {
+    const PieceContact pc = contacts.touch(cellsOf[k], disc.fits, toRegion);
+    if (pc.touching.empty()) {
       report.unreachableCells += cutSizes[k];
       continue;
     }
-    // Places where the piece meets the region: 8-connected groups of touching region cells,
-    // and groups a short walk apart inside the region are one place (both sides of a corner).
-    std::vector<std::vector<int>> groups;
-    std::vector<int> queue;
-    for (int t : touching) {
-      if (contact[t] != 1) continue;
-      contact[t] = 2;
-      queue.assign(1, t);
-      for (size_t q = 0; q < queue.size(); ++q) {
-        const int c = queue[q];
-        for (int dy = -1; dy <= 1; ++dy) {
-          for (int dx = -1; dx <= 1; ++dx) {
-            const int nc = c + dx + dy * w;
-            if (contact[nc] == 1) {
-              contact[nc] = 2;
-              queue.push_back(nc);
-            }
-          }
-        }
-      }
-      groups.push_back(queue);
-    }
-    int places = static_cast<int>(groups.size());
-    if (places >= 2) {
-      places = 0;
-      std::vector<int> groupOf(static_cast<size_t>(n), -1);
-      for (int g = 0; g < static_cast<int>(groups.size()); ++g)
-        for (int c : groups[g]) groupOf[c] = g;
-      std::vector<char> placed(groups.size(), 0);
-      for (int g = 0; g < static_cast<int>(groups.size()); ++g) {
-        if (placed[g]) continue;
-        ++places;
-        placed[g] = 1;
-        ++walkId;
-        std::vector<int> frontier = groups[g], next;
-        for (int c : frontier) walked[c] = walkId;
-        for (int step = 0; step < walkSteps && !frontier.empty(); ++step) {
-          next.clear();
-          for (int c : frontier) {
-            for (int d = 0; d < 4; ++d) {
-              const int nc = c + kDx4[d] + kDy4[d] * w;
-              if (!region[nc] || walked[nc] == walkId) continue;
-              walked[nc] = walkId;
-              if (groupOf[nc] >= 0) placed[groupOf[nc]] = 1;
-              next.push_back(nc);
-            }
-          }
-          frontier.swap(next);
-        }
-      }
-      for (int g = 0; g < static_cast<int>(groups.size()); ++g)
-        for (int c : groups[g]) groupOf[c] = -1;
-    }
-    for (int t : touching) contact[t] = 0;
-    if (places >= 2 || hidesSpace) {
+    const int places = contacts.places(pc.touching);
+    if (places >= 2 || pc.hidesSpace) {
       ++report.gapsClosed;
       report.gapCells += cutSizes[k];
-    } else if (depth2 <= cornerDepth * cornerDepth) {
+    } else if (pc.depth2 <= cornerDepth * cornerDepth) {
       restore.insert(restore.end(), cellsOf[k].begin(), cellsOf[k].end());
     } else {
       ++report.spikesDropped;
@@ -425,8 +544,13 @@ std::optional<Map> cleanOccupancyToMap(const OccupancyGrid& grid, const std::str
     }
   }
   for (int c : restore) region[c] = 1;
+}
 
-  // 4. Obstacles enclosed by the region: small ones are clutter.
+// 4. Obstacles enclosed by the region: small ones are clutter (filled into the region). Counts
+// the free cells kept.
+void dropClutter(const OccupancyGrid& grid, double maxClutterSize, const PaddedImage& img,
+                 std::vector<uint8_t>& region, BuildingImportReport& report) {
+  const int w = img.pad.w, h = img.pad.h, n = img.n;
   std::vector<uint8_t> outside(static_cast<size_t>(n), 0);
   for (int c = 0; c < n; ++c) outside[c] = !region[c];
   std::vector<int> holeSizes;
@@ -440,7 +564,7 @@ std::optional<Map> cleanOccupancyToMap(const OccupancyGrid& grid, const std::str
     b = {std::min(b[0], c % w), std::min(b[1], c / w), std::max(b[2], c % w),
          std::max(b[3], c / w)};
   }
-  const double clutterCells = options.maxClutterSize / grid.resolution;
+  const double clutterCells = maxClutterSize / grid.resolution;
   std::vector<char> fill(holeSizes.size(), 0);
   for (int k = 0; k < static_cast<int>(holeSizes.size()); ++k) {
     if (k == border) continue;
@@ -453,18 +577,23 @@ std::optional<Map> cleanOccupancyToMap(const OccupancyGrid& grid, const std::str
       ++report.obstaclesKept;
     }
   }
+  int keptFree = 0;
   for (int c = 0; c < n; ++c) {
     if (holeComp[c] >= 0 && fill[holeComp[c]]) region[c] = 1;
-    keptFree += region[c] && free[c];
+    keptFree += region[c] && img.free[c];
   }
   report.keptCells = keptFree;
+}
 
-  // 5. The boundary, simplified, as walls.
+// 5. The boundary of the region, simplified, as the walls of a map without goals.
+Map regionWalls(const OccupancyGrid& grid, const std::string& name,
+                const BuildingImportOptions& options, const Padded& pad,
+                const std::vector<uint8_t>& region, BuildingImportReport& report) {
   Map map;
   map.name = name;
   map.robot.radius = options.robotRadius;
   const double tol = options.tolerance / grid.resolution;
-  for (const std::vector<Vec2>& loop : traceBoundary(region, w, h)) {
+  for (const std::vector<Vec2>& loop : traceBoundary(region, pad.w, pad.h)) {
     report.wallsBefore += static_cast<int>(loop.size());
     const std::vector<Vec2> kept = simplifyLoop(loop, tol);
     for (size_t i = 0; i < kept.size(); ++i) {
@@ -479,6 +608,25 @@ std::optional<Map> cleanOccupancyToMap(const OccupancyGrid& grid, const std::str
   }
   report.wallsAfter = static_cast<int>(map.walls.size());
   return map;
+}
+
+}  // namespace
+
+std::optional<Map> cleanOccupancyToMap(const OccupancyGrid& grid, const std::string& name,
+                                       const BuildingImportOptions& options,
+                                       BuildingImportReport& report, std::string& error) {
+  report = BuildingImportReport{};
+  if (!checkCleanInput(grid, options, error)) return std::nullopt;
+  const PaddedImage img = padImage(grid, report);
+  const DiscPlaces disc = findDiscPlaces(grid, options.robotRadius, img);
+  // The seed: the part of the places at the goal, or the largest.
+  const int seed = options.inside ? seedNearInside(grid, options, img.pad, disc, error)
+                                  : largestPlace(disc, options.robotRadius, error);
+  if (seed < 0) return std::nullopt;
+  std::vector<uint8_t> region = sweptRegion(img, disc, seed);
+  sortCutPieces(grid, options.robotRadius, img, disc, region, report);
+  dropClutter(grid, options.maxClutterSize, img, region, report);
+  return regionWalls(grid, name, options, img.pad, region, report);
 }
 
 std::vector<uint8_t> drawWallsOverGrid(const OccupancyGrid& grid, const std::vector<Wall>& walls,
