@@ -357,6 +357,38 @@ TEST(ExperimentCommand, AllRunsEveryClaimFileIntoOneFolderAndSharesTheirCells) {
       << indexText;
 }
 
+// A discussion written after the cells finished reaches the report; any other change to the
+// file does not (the folder's copy is what ran).
+TEST(ExperimentCommand, ReportTakesADiscussionWrittenAfterTheRun) {
+  const std::string dir = tempDir("discussion");
+  fs::create_directories(dir + "/experiments");
+  fs::create_directories(dir + "/tests/app/data");
+  fs::copy("tests/app/data/small_room.json", dir + "/tests/app/data/small_room.json");
+  const auto file = [](const std::string& episodes, const std::string& discussion) {
+    return R"({"format": "rlpr-experiment", "version": 1, "name": "d", "title": "t", "seeds": 1,
+      "set": {"map": "tests/app/data/small_room.json", "episodes": )" +
+           episodes + R"(, "eval.starts": 3}, "groups": [{"name": "learn"}])" + discussion + "}";
+  };
+  std::string error;
+  const std::string path = dir + "/experiments/d.json";
+  ASSERT_TRUE(engine::writeFileAtomic(path, file("30", ""), error)) << error;
+  ASSERT_EQ(clitest::run("experiment run d --out out", "", dir).code, 0);
+  const auto report = [&] {
+    clitest::CmdResult r = clitest::run("experiment report out --no-figures", "", dir);
+    EXPECT_EQ(r.code, 0) << r.out;
+    std::string text;
+    if (auto t = engine::readFile(dir + "/out/report.md", error)) text = *t;
+    return text;
+  };
+  EXPECT_EQ(report().find("## Discussion"), std::string::npos);
+  const std::string later = R"(, "discussion": ["Measured on {{n learn}} cell(s)."])";
+  ASSERT_TRUE(engine::writeFileAtomic(path, file("30", later), error)) << error;
+  EXPECT_NE(report().find("## Discussion\n\nMeasured on 1 cell(s)."), std::string::npos);
+  // The same discussion in a file that now computes something else: the folder's copy stands.
+  ASSERT_TRUE(engine::writeFileAtomic(path, file("40", later), error)) << error;
+  EXPECT_EQ(report().find("## Discussion"), std::string::npos);
+}
+
 TEST(ExperimentCommand, UnknownExperimentIsAnError) {
   clitest::CmdResult r = clitest::run("experiment run no-such-claim");
   EXPECT_EQ(r.code, 1);

@@ -3,8 +3,10 @@
 #include "app/lab/experiment/folder_report.h"
 
 #include <filesystem>
+#include <optional>
 #include <nlohmann/json.hpp>
 
+#include "app/lab/data_dir.h"
 #include "app/lab/experiment/cell_index.h"
 #include "app/lab/experiment/suite_report.h"
 #include "engine/map/atomic_file.h"
@@ -13,6 +15,26 @@ namespace fs = std::filesystem;
 
 namespace lab::experiment {
 namespace {
+
+// The discussion is the one part of an experiment file that computes nothing: when the file the
+// folder was run from now differs from the folder's copy only there, the report takes the file's
+// paragraphs, so a conclusion can be written after the cells are finished (docs/experiments.md).
+void takeNewerDiscussion(const std::string& ranText, Spec& spec) {
+  const std::string file = resolveDataPath(spec.source);
+  std::string error;
+  const std::optional<std::string> now = engine::readFile(file, error);
+  if (!now || *now == ranText) return;
+  const auto withoutDiscussion = [](const std::string& text) {
+    nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+    if (j.is_object()) j.erase("discussion");
+    return j;
+  };
+  const nlohmann::json current = withoutDiscussion(*now);
+  if (current.is_discarded() || current != withoutDiscussion(ranText)) return;
+  Spec newer;
+  if (!parseSpec(*now, spec.source, newer, error)) return;
+  spec.discussion = std::move(newer.discussion);
+}
 
 // The specs of experiment.json, in its order.
 bool loadSpecs(const std::string& dir, std::vector<Spec>& specs, std::string& error) {
@@ -37,6 +59,7 @@ bool loadSpecs(const std::string& dir, std::vector<Spec>& specs, std::string& er
       error = stamp + ": " + error;
       return false;
     }
+    takeNewerDiscussion(e["text"].get<std::string>(), spec);
     specs.push_back(std::move(spec));
   }
   return true;
