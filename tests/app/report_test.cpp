@@ -525,13 +525,43 @@ TEST(SuiteReport, IndexListsEveryVerdictAndLinksTheReports) {
   b.name = "claim2";
   b.verdicts = {{"claim2", Outcome::kInconclusive, "claim2: inconclusive (missing 3 cells)"}};
   std::string md = suiteIndex({a, b}, {"reports/claim1/report.md", "reports/claim2/report.md"},
-                              {"0.9.0", 10, false, "rlpr-lab experiment run all"});
+                              {"0.9.0", 10, false, "rlpr-lab experiment run all"},
+                              {5, 6, 9000.0, 0.0});
   EXPECT_NE(md.find("| claim1: le-RLPR against coordinates | §7.2.2 | claim1: holds | "
                     "[reports/claim1/report.md](reports/claim1/report.md) |\n"),
             std::string::npos)
       << md;
   EXPECT_NE(md.find("- claim2: inconclusive (missing 3 cells)\n"), std::string::npos);
   EXPECT_NE(md.find("| reproduce | `rlpr-lab experiment run all` |"), std::string::npos);
+  EXPECT_NE(md.find("| cells | 5 of 6 done (a cell shared by experiments counted once) |\n"
+                    "| CPU time | 2.50 h (sum over the cells) |\n| wall time | – "),
+            std::string::npos)
+      << md;
+}
+
+// A cell two experiments share costs once; unfinished cells count in the total only; the wall
+// time runs from the earliest start (end minus run time) to the latest end.
+TEST(SuiteReport, FolderTimeCountsASharedCellOnce) {
+  const auto cell = [](const std::string& key, bool done, double cpu, double end, double ran) {
+    SeedResult s;
+    s.key = key;
+    s.done = done;
+    if (done) s.measures["cpu_seconds"] = stats::Value::number(cpu);
+    s.finishedAt = end;
+    s.seconds = ran;
+    return s;
+  };
+  ExperimentResults a, b;
+  a.conditions.resize(1);
+  a.conditions[0].seeds = {cell("k1", true, 100.0, 1000.0, 150.0), cell("k2", false, 0, 0, 0)};
+  b.conditions.resize(2);
+  b.conditions[0].seeds = {cell("k1", true, 100.0, 1000.0, 150.0)};
+  b.conditions[1].seeds = {cell("k3", true, 40.0, 2000.0, 0.0)};
+  const FolderTime t = folderTime({a, b});
+  EXPECT_EQ(t.cellsDone, 2);
+  EXPECT_EQ(t.cellsTotal, 3);
+  EXPECT_DOUBLE_EQ(t.cpuSeconds, 140.0);
+  EXPECT_DOUBLE_EQ(t.wallSeconds, 2000.0 - 850.0);
 }
 
 TEST(SuiteReport, ResultsPageEmbedsReportsAndCopiesTheirFigures) {
@@ -546,7 +576,7 @@ TEST(SuiteReport, ResultsPageEmbedsReportsAndCopiesTheirFigures) {
                                     (d / "out").string(), rep, error))
       << error;
   fs::path page = d / "docs" / "results.md";
-  ASSERT_TRUE(writeResultsPage({rep}, page.string(),
+  ASSERT_TRUE(writeResultsPage({rep}, folderTime({r}), page.string(),
                                "rlpr-lab experiment report DIR --docs docs/results.md", error))
       << error;
   std::ifstream in(page);
@@ -557,6 +587,7 @@ TEST(SuiteReport, ResultsPageEmbedsReportsAndCopiesTheirFigures) {
                     "holds, claim3: does not hold |\n"),
             std::string::npos)
       << md;
+  EXPECT_NE(md.find("| CPU time | "), std::string::npos) << md;  // the whole folder's cost
   EXPECT_NE(md.find("\n## tiny: a tiny experiment\n"), std::string::npos);  // one level down
   EXPECT_NE(md.find("\n### Verdicts\n"), std::string::npos);
   EXPECT_NE(md.find("![curves](figures/tiny-curves.png)"), std::string::npos);

@@ -83,6 +83,7 @@ bool writeFolderReport(const std::string& dir, const ReportOptions& options,
   const RunInfo info{index.programVersion, index.seeds, index.quick, reproduceCommand(index)};
   const bool suite = specs.size() > 1;
   std::vector<std::string> paths;
+  std::vector<ExperimentResults> all;
   for (const Spec& spec : specs) {
     std::vector<Cell> cells;
     for (const Cell& c : index.cells)
@@ -96,12 +97,14 @@ bool writeFolderReport(const std::string& dir, const ReportOptions& options,
     if (!writeExperimentReport(results, info, one, out.string(), report, error)) return false;
     reports.push_back(std::move(report));
     paths.push_back("reports/" + spec.name + "/report.md");
+    all.push_back(std::move(results));
   }
+  const FolderTime time = folderTime(all);
   if (suite && !engine::writeFileAtomic((fs::path(dir) / "report.md").string(),
-                                        suiteIndex(reports, paths, info), error))
+                                        suiteIndex(reports, paths, info, time), error))
     return false;
   if (!options.docs.empty() &&
-      !writeResultsPage(reports, options.docs,
+      !writeResultsPage(reports, time, options.docs,
                         "rlpr-lab experiment report " + dir + " --docs " + options.docs, error))
     return false;
   return true;

@@ -103,7 +103,9 @@ std::string tableCell(const Condition& c, const stats::Stratum& values,
   return s;
 }
 
-std::string hours(double seconds) {
+}  // namespace
+
+std::string formatDuration(double seconds) {
   char buf[64];
   if (seconds < 10.0)
     std::snprintf(buf, sizeof buf, "%.1f s", seconds);
@@ -115,6 +117,8 @@ std::string hours(double seconds) {
     std::snprintf(buf, sizeof buf, "%.2f h", seconds / 3600.0);
   return buf;
 }
+
+namespace {
 
 const char* kindTitle(CellKind k) {
   switch (k) {
@@ -264,8 +268,8 @@ bool composeReport(const ExperimentResults& results, const RunInfo& info,
         (info.quick ? " (quick: a smoke test, not evidence)" : "") + " |\n";
   md += "| cells | " + std::to_string(results.cellsDone) + " of " +
         std::to_string(results.cellsTotal) + " done |\n";
-  md += "| CPU time | " + hours(results.cpuSeconds) + " (sum over the cells) |\n";
-  md += "| wall time | " + (results.wallSeconds > 0.0 ? hours(results.wallSeconds) : "–") +
+  md += "| CPU time | " + formatDuration(results.cpuSeconds) + " (sum over the cells) |\n";
+  md += "| wall time | " + (results.wallSeconds > 0.0 ? formatDuration(results.wallSeconds) : "–") +
         " (first cell started to last cell finished) |\n";
   md += "| reproduce | `" + info.command + "` |\n\n";
   if (results.cellsDone < results.cellsTotal)

@@ -50,6 +50,9 @@ struct ExperimentReport {
   std::vector<FigureFile> figures;
 };
 
+/// A duration as the reports print it: "8.4 s", "41 s", "41.4 min", "2.27 h".
+std::string formatDuration(double seconds);
+
 /// The table rows of one group: "| condition | seeds | measure… |" with IQM [95 % CI] cells.
 bool groupTable(const ExperimentResults& results, const Group& group, std::string& out,
                 std::string& error);

@@ -10,16 +10,30 @@
 
 namespace lab::experiment {
 
+/// What a whole folder cost: its distinct cells (a cell that several experiments share counts
+/// once), their CPU time summed, and the wall time from the first cell's start to the last's end.
+struct FolderTime {
+  int cellsDone = 0, cellsTotal = 0;
+  double cpuSeconds = 0.0;   ///< sum of cpu_seconds over the distinct finished cells
+  double wallSeconds = 0.0;  ///< 0 if unknown
+};
+
+/// The FolderTime of the experiments of one folder (their cells matched by key).
+FolderTime folderTime(const std::vector<ExperimentResults>& results);
+
 /// The index report.md of a suite: what made the folder, and per experiment its title, book
 /// section, cells, verdict lines and a link to its report (`paths`: relative to the index).
 std::string suiteIndex(const std::vector<ExperimentReport>& reports,
-                       const std::vector<std::string>& paths, const RunInfo& info);
+                       const std::vector<std::string>& paths, const RunInfo& info,
+                       const FolderTime& time);
 
 /// The results page from the reports: a summary table of every verdict, then each report with
 /// its headings one level down and its figures copied to FIGURES/NAME-FIGURE.png, where FIGURES
 /// is the folder `figures` beside `docsFile`. `command` is the command that regenerates the
-/// page. Written atomically; false with a message naming the file that failed.
-bool writeResultsPage(const std::vector<ExperimentReport>& reports, const std::string& docsFile,
-                      const std::string& command, std::string& error);
+/// page, `time` what the whole folder cost. Written atomically; false with a message naming the
+/// file that failed.
+bool writeResultsPage(const std::vector<ExperimentReport>& reports, const FolderTime& time,
+                      const std::string& docsFile, const std::string& command,
+                      std::string& error);
 
 }  // namespace lab::experiment
