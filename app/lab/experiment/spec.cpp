@@ -309,16 +309,8 @@ bool readGrid(Object& o, bool measuring, const std::string& kind, std::optional<
   return true;
 }
 
-bool readGroup(const ordered_json& j, const std::string& path, Group& g, Errors& e) {
-  Object o(j, path, e);
-  if (!o.isObject()) return false;
-  if (!o.string("name", g.name, true) || !checkName(g.name, o.at("name"), e)) return false;
-  std::string kind = "train";
-  if (!o.choice("kind", kind, kKinds, false)) return false;
-  g.kind = kind == "train"       ? CellKind::kTrain
-           : kind == "eval"      ? CellKind::kEval
-           : kind == "agreement" ? CellKind::kAgreement
-                                 : CellKind::kCensus;
+// The group's optional axes, each name once in the group.
+bool readAxes(Object& o, Group& g, Errors& e) {
   if (const ordered_json* axes = o.array("axes", false)) {
     for (size_t i = 0; i < axes->size(); ++i) {
       Axis a;
@@ -329,9 +321,22 @@ bool readGroup(const ordered_json& j, const std::string& path, Group& g, Errors&
                         "axis \"" + a.name + "\" is named twice in group " + g.name);
       g.axes.push_back(std::move(a));
     }
-  } else if (!e.ok()) {
-    return false;
+    return true;
   }
+  return e.ok();  // absent, or not an array
+}
+
+bool readGroup(const ordered_json& j, const std::string& path, Group& g, Errors& e) {
+  Object o(j, path, e);
+  if (!o.isObject()) return false;
+  if (!o.string("name", g.name, true) || !checkName(g.name, o.at("name"), e)) return false;
+  std::string kind = "train";
+  if (!o.choice("kind", kind, kKinds, false)) return false;
+  g.kind = kind == "train"       ? CellKind::kTrain
+           : kind == "eval"      ? CellKind::kEval
+           : kind == "agreement" ? CellKind::kAgreement
+                                 : CellKind::kCensus;
+  if (!readAxes(o, g, e)) return false;
   if (!readAssignments(o, "set", g.set, e)) return false;
   if (!readFrom(o, g, e)) return false;
   std::string reuse, policy;
@@ -681,6 +686,80 @@ bool checkFrom(const Spec& s, size_t gi, Errors& e) {
   return true;
 }
 
+// The top-level fields before the groups: format, version, name, title, claim, book, seeds, set.
+bool readHeader(Object& o, Spec& s, Errors& e) {
+  std::string format;
+  int version = 0;
+  if (!o.isObject() || !o.string("format", format, true)) return false;
+  if (format != "rlpr-experiment")
+    return e.fail("format", "'" + format + "' is not rlpr-experiment");
+  return o.integer("version", version, 1, 1, true) && o.string("name", s.name, true) &&
+         checkName(s.name, "name", e) && o.string("title", s.title, true) &&
+         o.string("claim", s.claim, false) && o.string("book", s.book, false) &&
+         o.integer("seeds", s.seeds, 1, 100000, false) && readAssignments(o, "set", s.set, e);
+}
+
+// The experiment's quick block, if any: seeds, episodes_scale (> 0), set.
+bool readQuick(Object& o, Spec& s, Errors& e) {
+  const ordered_json* q = o.get("quick");
+  if (!q) return true;
+  Object qo(*q, "quick", e);
+  if (!qo.isObject() || !qo.integer("seeds", s.quick.seeds, 1, 100000, false) ||
+      !qo.number("episodes_scale", s.quick.episodesScale, false) ||
+      !readAssignments(qo, "set", s.quick.set, e))
+    return false;
+  if (!(s.quick.episodesScale > 0.0)) return e.fail("quick.episodes_scale", "must be > 0");
+  return qo.done();
+}
+
+// The groups (at least one, each name once), then every group's from.
+bool readGroups(Object& o, Spec& s, Errors& e) {
+  const ordered_json* groups = o.array("groups", true);
+  if (!groups) return false;
+  if (groups->empty()) return e.fail("groups", "an experiment needs at least one group");
+  for (size_t i = 0; i < groups->size(); ++i) {
+    Group g;
+    if (!readGroup((*groups)[i], indexPath("groups", i), g, e)) return false;
+    if (findGroup(s, g.name))
+      return e.fail(indexPath("groups", i) + ".name", "group \"" + g.name + "\" is named twice");
+    s.groups.push_back(std::move(g));
+  }
+  for (size_t i = 0; i < s.groups.size(); ++i)
+    if (!checkFrom(s, i, e)) return false;
+  return true;
+}
+
+// An optional array of named items under `key` ("figures", "claims"), each read by
+// `read(json, path, item)`, each name once (`what` names an item in the message).
+template <typename T, typename Read>
+bool readNamedList(Object& o, const std::string& key, const std::string& what,
+                   std::vector<T>& items, Read read, Errors& e) {
+  if (const ordered_json* list = o.array(key, false)) {
+    for (size_t i = 0; i < list->size(); ++i) {
+      T item;
+      if (!read((*list)[i], indexPath(key, i), item)) return false;
+      for (const T& other : items)
+        if (other.name == item.name)
+          return e.fail(indexPath(key, i) + ".name",
+                        what + " \"" + item.name + "\" is named twice");
+      items.push_back(std::move(item));
+    }
+  }
+  return e.ok();
+}
+
+// The optional discussion: an array of strings.
+bool readDiscussion(Object& o, Spec& s, Errors& e) {
+  if (const ordered_json* discussion = o.array("discussion", false)) {
+    for (size_t i = 0; i < discussion->size(); ++i) {
+      if (!(*discussion)[i].is_string())
+        return e.fail(indexPath("discussion", i), "expected a string");
+      s.discussion.push_back((*discussion)[i].get<std::string>());
+    }
+  }
+  return e.ok();
+}
+
 }  // namespace
 
 const char* kindName(CellKind k) {
@@ -740,91 +819,20 @@ bool parseSpec(const std::string& text, const std::string& source, Spec& out, st
   s.source = source;
   s.text = text;
   Object o(root, "", e);
-  std::string format;
-  int version = 0;
-  auto finish = [&]() {
-    error = e.error();
-    if (error.empty()) out = std::move(s);
-    return error.empty();
+  // In file order; reading stops at the first error, and unknown keys are checked last.
+  const auto figure = [&](const ordered_json& j, const std::string& path, Figure& f) {
+    return readFigure(s, j, path, f, e);
   };
-  if (!o.isObject()) return finish();
-  if (!o.string("format", format, true)) return finish();
-  if (format != "rlpr-experiment") {
-    e.fail("format", "'" + format + "' is not rlpr-experiment");
-    return finish();
-  }
-  if (!o.integer("version", version, 1, 1, true) || !o.string("name", s.name, true) ||
-      !checkName(s.name, "name", e) || !o.string("title", s.title, true) ||
-      !o.string("claim", s.claim, false) || !o.string("book", s.book, false) ||
-      !o.integer("seeds", s.seeds, 1, 100000, false) || !readAssignments(o, "set", s.set, e))
-    return finish();
-  if (const ordered_json* q = o.get("quick")) {
-    Object qo(*q, "quick", e);
-    if (!qo.isObject() || !qo.integer("seeds", s.quick.seeds, 1, 100000, false) ||
-        !qo.number("episodes_scale", s.quick.episodesScale, false) ||
-        !readAssignments(qo, "set", s.quick.set, e))
-      return finish();
-    if (!(s.quick.episodesScale > 0.0)) {
-      e.fail("quick.episodes_scale", "must be > 0");
-      return finish();
-    }
-    if (!qo.done()) return finish();
-  }
-  const ordered_json* groups = o.array("groups", true);
-  if (!groups) return finish();
-  if (groups->empty()) {
-    e.fail("groups", "an experiment needs at least one group");
-    return finish();
-  }
-  for (size_t i = 0; i < groups->size(); ++i) {
-    Group g;
-    if (!readGroup((*groups)[i], indexPath("groups", i), g, e)) return finish();
-    if (findGroup(s, g.name)) {
-      e.fail(indexPath("groups", i) + ".name", "group \"" + g.name + "\" is named twice");
-      return finish();
-    }
-    s.groups.push_back(std::move(g));
-  }
-  for (size_t i = 0; i < s.groups.size(); ++i)
-    if (!checkFrom(s, i, e)) return finish();
-  if (const ordered_json* figures = o.array("figures", false)) {
-    for (size_t i = 0; i < figures->size(); ++i) {
-      Figure f;
-      if (!readFigure(s, (*figures)[i], indexPath("figures", i), f, e)) return finish();
-      for (const Figure& other : s.figures)
-        if (other.name == f.name) {
-          e.fail(indexPath("figures", i) + ".name", "figure \"" + f.name + "\" is named twice");
-          return finish();
-        }
-      s.figures.push_back(std::move(f));
-    }
-  }
-  if (!e.ok()) return finish();
-  if (const ordered_json* claims = o.array("claims", false)) {
-    for (size_t i = 0; i < claims->size(); ++i) {
-      Claim c;
-      if (!readClaim(s, (*claims)[i], indexPath("claims", i), c, e)) return finish();
-      for (const Claim& other : s.claims)
-        if (other.name == c.name) {
-          e.fail(indexPath("claims", i) + ".name", "claim \"" + c.name + "\" is named twice");
-          return finish();
-        }
-      s.claims.push_back(std::move(c));
-    }
-  }
-  if (!e.ok()) return finish();
-  if (const ordered_json* discussion = o.array("discussion", false)) {
-    for (size_t i = 0; i < discussion->size(); ++i) {
-      if (!(*discussion)[i].is_string()) {
-        e.fail(indexPath("discussion", i), "expected a string");
-        return finish();
-      }
-      s.discussion.push_back((*discussion)[i].get<std::string>());
-    }
-  }
-  if (!e.ok()) return finish();
-  o.done();
-  return finish();
+  const auto claim = [&](const ordered_json& j, const std::string& path, Claim& c) {
+    return readClaim(s, j, path, c, e);
+  };
+  if (readHeader(o, s, e) && readQuick(o, s, e) && readGroups(o, s, e) &&
+      readNamedList(o, "figures", "figure", s.figures, figure, e) &&
+      readNamedList(o, "claims", "claim", s.claims, claim, e) && readDiscussion(o, s, e))
+    o.done();
+  error = e.error();
+  if (error.empty()) out = std::move(s);
+  return error.empty();
 }
 
 }  // namespace lab::experiment
