@@ -32,101 +32,137 @@ bool sampleAt(const ExperimentResults& r, const std::string& path, const std::st
          sampleOf(r, conds, measure, s, error);
 }
 
+// The placeholder has lo..hi arguments after its kind; else `error` shows its form.
+bool arity(const std::vector<std::string>& w, size_t lo, size_t hi, const char* form,
+           std::string& error) {
+  if (w.size() - 1 >= lo && w.size() - 1 <= hi) return true;
+  error = std::string("expected {{") + form + "}}";
+  return false;
+}
+
+// Seeds of the conditions whose cells have finished.
+int finishedSeeds(const std::vector<const Condition*>& conds) {
+  int done = 0;
+  for (const Condition* c : conds) done += static_cast<int>(c->seeds.size()) - c->missing();
+  return done;
+}
+
+// {{verdict CLAIM}}: the claim's outcome.
+bool expandVerdict(const std::map<std::string, Outcome>& verdicts,
+                   const std::vector<std::string>& w, std::string& out, std::string& error) {
+  if (!arity(w, 1, 1, "verdict CLAIM", error)) return false;
+  auto it = verdicts.find(w[1]);
+  if (it == verdicts.end()) {
+    error = "no claim \"" + w[1] + "\"";
+    return false;
+  }
+  out = outcomeText(it->second);
+  return true;
+}
+
+// {{n CONDITION}}: the finished seeds of the condition.
+bool expandCount(const ExperimentResults& r, const std::vector<std::string>& w, std::string& out,
+                 std::string& error) {
+  if (!arity(w, 1, 1, "n CONDITION", error)) return false;
+  Selector sel;
+  std::vector<const Condition*> conds;
+  if (!parseConditionPath(r, w[1], sel, error) || !selectConditions(r, sel, conds, error))
+    return false;
+  out = std::to_string(finishedSeeds(conds));
+  return true;
+}
+
+// {{iqm CONDITION MEASURE}} and {{ci CONDITION MEASURE}}: the interquartile mean, alone or with
+// its interval.
+bool expandEstimate(const ExperimentResults& r, const std::vector<std::string>& w, std::string& out,
+                    std::string& error) {
+  const std::string& kind = w[0];
+  if (!arity(w, 2, 2, kind == "iqm" ? "iqm CONDITION MEASURE" : "ci CONDITION MEASURE", error))
+    return false;
+  stats::Sample s;
+  std::vector<const Condition*> conds;
+  Selector sel;
+  if (!sampleAt(r, w[1], w[2], s, conds, sel, error)) return false;
+  stats::Estimate e = stats::estimateIqm(s, kVerdictBootstrap);
+  // No value is a result (an unfinished suite, a path ratio without a success), not an error.
+  if (!e.defined) {
+    const int done = finishedSeeds(conds);
+    out = done == 0 ? "– (no finished cell yet)" : "– (" + e.why + ")";
+    return true;
+  }
+  out = kind == "ci" ? formatEstimate(e) : stats::boundPrefix(e.bound) + formatNumber(e.value);
+  return true;
+}
+
+// The estimate of {{poi A B MEASURE [lower|higher]}}: the better direction given or known.
+bool poiEstimate(const ExperimentResults& r, const std::vector<std::string>& w, stats::Estimate& e,
+                 std::string& error) {
+  Selector sa, sb;
+  if (!parseConditionPath(r, w[1], sa, error) || !parseConditionPath(r, w[2], sb, error))
+    return false;
+  bool lower = true;
+  if (w.size() == 5) {
+    if (w[4] != "lower" && w[4] != "higher") {
+      error = "better is \"lower\" or \"higher\", not \"" + w[4] + "\"";
+      return false;
+    }
+    lower = w[4] == "lower";
+  } else if (!defaultDirection(w[3], lower)) {
+    error =
+        "say whether lower or higher " + w[3] + " is better: {{poi A B " + w[3] + " lower|higher}}";
+    return false;
+  }
+  // Paired as a check pairs them: a claim and its discussion give the same number.
+  Check check;
+  check.statistic = Statistic::kProbabilityOfImprovement;
+  check.measure = w[3];
+  check.lowerIsBetter = lower;
+  check.a = sa;
+  check.b = sb;
+  check.where = "poi";
+  CheckOutcome c;
+  if (!evaluateCheck(r, check, "", "", c, error)) return false;
+  e = c.estimate;
+  return true;
+}
+
+// {{diff A B MEASURE}}, {{ratio A B MEASURE}}, {{poi A B MEASURE [lower|higher]}}: an estimate
+// with its interval.
+bool expandComparison(const ExperimentResults& r, const std::vector<std::string>& w,
+                      std::string& out, std::string& error) {
+  const std::string& kind = w[0];
+  bool poi = kind == "poi";
+  if (!arity(w, 3, poi ? 4 : 3, poi ? "poi A B MEASURE [lower|higher]" : "diff|ratio A B MEASURE",
+             error))
+    return false;
+  stats::Estimate e;
+  if (poi) {
+    if (!poiEstimate(r, w, e, error)) return false;
+  } else {
+    Selector sa, sb;
+    stats::Sample a, b;
+    std::vector<const Condition*> ca, cb;
+    if (!sampleAt(r, w[1], w[3], a, ca, sa, error) || !sampleAt(r, w[2], w[3], b, cb, sb, error))
+      return false;
+    e = kind == "diff" ? stats::estimateIqmDifference(a, b, kVerdictBootstrap)
+                       : stats::estimateIqmRatio(a, b, kVerdictBootstrap);
+  }
+  if (!e.defined) {
+    out = "– (" + e.why + ")";
+    return true;
+  }
+  out = formatEstimate(e);
+  return true;
+}
+
 // One placeholder's text from its words; false with a message.
 bool expand(const ExperimentResults& r, const std::map<std::string, Outcome>& verdicts,
             const std::vector<std::string>& w, std::string& out, std::string& error) {
   const std::string& kind = w[0];
-  auto arity = [&](size_t lo, size_t hi, const char* form) {
-    if (w.size() - 1 >= lo && w.size() - 1 <= hi) return true;
-    error = std::string("expected {{") + form + "}}";
-    return false;
-  };
-  if (kind == "verdict") {
-    if (!arity(1, 1, "verdict CLAIM")) return false;
-    auto it = verdicts.find(w[1]);
-    if (it == verdicts.end()) {
-      error = "no claim \"" + w[1] + "\"";
-      return false;
-    }
-    out = outcomeText(it->second);
-    return true;
-  }
-  if (kind == "n") {
-    if (!arity(1, 1, "n CONDITION")) return false;
-    Selector sel;
-    std::vector<const Condition*> conds;
-    if (!parseConditionPath(r, w[1], sel, error) || !selectConditions(r, sel, conds, error))
-      return false;
-    int done = 0;
-    for (const Condition* c : conds) done += static_cast<int>(c->seeds.size()) - c->missing();
-    out = std::to_string(done);
-    return true;
-  }
-  if (kind == "iqm" || kind == "ci") {
-    if (!arity(2, 2, kind == "iqm" ? "iqm CONDITION MEASURE" : "ci CONDITION MEASURE"))
-      return false;
-    stats::Sample s;
-    std::vector<const Condition*> conds;
-    Selector sel;
-    if (!sampleAt(r, w[1], w[2], s, conds, sel, error)) return false;
-    stats::Estimate e = stats::estimateIqm(s, kVerdictBootstrap);
-    // No value is a result (an unfinished suite, a path ratio without a success), not an error.
-    if (!e.defined) {
-      int done = 0;
-      for (const Condition* c : conds) done += static_cast<int>(c->seeds.size()) - c->missing();
-      out = done == 0 ? "– (no finished cell yet)" : "– (" + e.why + ")";
-      return true;
-    }
-    out = kind == "ci" ? formatEstimate(e) : stats::boundPrefix(e.bound) + formatNumber(e.value);
-    return true;
-  }
-  if (kind == "diff" || kind == "ratio" || kind == "poi") {
-    bool poi = kind == "poi";
-    if (!arity(3, poi ? 4 : 3, poi ? "poi A B MEASURE [lower|higher]" : "diff|ratio A B MEASURE"))
-      return false;
-    Selector sa, sb;
-    stats::Estimate e;
-    if (poi) {
-      if (!parseConditionPath(r, w[1], sa, error) || !parseConditionPath(r, w[2], sb, error))
-        return false;
-      bool lower = true;
-      if (w.size() == 5) {
-        if (w[4] != "lower" && w[4] != "higher") {
-          error = "better is \"lower\" or \"higher\", not \"" + w[4] + "\"";
-          return false;
-        }
-        lower = w[4] == "lower";
-      } else if (!defaultDirection(w[3], lower)) {
-        error = "say whether lower or higher " + w[3] + " is better: {{poi A B " + w[3] +
-                " lower|higher}}";
-        return false;
-      }
-      // Paired as a check pairs them: a claim and its discussion give the same number.
-      Check check;
-      check.statistic = Statistic::kProbabilityOfImprovement;
-      check.measure = w[3];
-      check.lowerIsBetter = lower;
-      check.a = sa;
-      check.b = sb;
-      check.where = "poi";
-      CheckOutcome c;
-      if (!evaluateCheck(r, check, "", "", c, error)) return false;
-      e = c.estimate;
-    } else {
-      stats::Sample a, b;
-      std::vector<const Condition*> ca, cb;
-      if (!sampleAt(r, w[1], w[3], a, ca, sa, error) || !sampleAt(r, w[2], w[3], b, cb, sb, error))
-        return false;
-      e = kind == "diff" ? stats::estimateIqmDifference(a, b, kVerdictBootstrap)
-                         : stats::estimateIqmRatio(a, b, kVerdictBootstrap);
-    }
-    if (!e.defined) {
-      out = "– (" + e.why + ")";
-      return true;
-    }
-    out = formatEstimate(e);
-    return true;
-  }
+  if (kind == "verdict") return expandVerdict(verdicts, w, out, error);
+  if (kind == "n") return expandCount(r, w, out, error);
+  if (kind == "iqm" || kind == "ci") return expandEstimate(r, w, out, error);
+  if (kind == "diff" || kind == "ratio" || kind == "poi") return expandComparison(r, w, out, error);
   error = std::string("unknown placeholder (known: ") + kKnown + ")";
   return false;
 }
