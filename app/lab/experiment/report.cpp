@@ -250,19 +250,12 @@ bool claimSection(const ExperimentResults& results, const Claim& claim, std::str
   return true;
 }
 
-bool composeReport(const ExperimentResults& results, const RunInfo& info,
-                   const std::vector<FigureFile>& figures, ExperimentReport& out,
-                   std::string& error) {
-  const Spec& spec = results.spec;
-  out = ExperimentReport{};
-  out.name = spec.name;
-  out.title = spec.title;
-  out.book = spec.book;
-  out.figures = figures;
-  std::string& md = out.markdown;
-  md = "# " + spec.name + ": " + spec.title + "\n\n";
-  md += "Claim (book " + spec.book + "): " + spec.claim + "\n\n";
-  md += "| | |\n|---|---|\n";
+namespace {
+
+// The table of the run (program, seeds, cells, CPU and wall time, the command that reproduces
+// it), and a warning if cells are missing.
+std::string runTable(const ExperimentResults& results, const RunInfo& info) {
+  std::string md = "| | |\n|---|---|\n";
   md += "| program | rlpr-lab " + info.programVersion + " |\n";
   md += "| seeds | 1 … " + std::to_string(info.seeds) +
         (info.quick ? " (quick: a smoke test, not evidence)" : "") + " |\n";
@@ -275,49 +268,90 @@ bool composeReport(const ExperimentResults& results, const RunInfo& info,
   if (results.cellsDone < results.cellsTotal)
     md += "**Incomplete:** " + std::to_string(results.cellsTotal - results.cellsDone) +
           " cells missing; claims on incomplete conditions are inconclusive.\n\n";
+  return md;
+}
 
-  // Claims first: the verdicts go to the top, the discussion may name them.
-  std::string claims;
-  std::map<std::string, Outcome> outcomes;
-  for (const Claim& c : spec.claims) {
+// Every claim decided: its section appended to `claims`, its outcome by name and its verdict.
+bool decideClaims(const ExperimentResults& results, std::string& claims,
+                  std::map<std::string, Outcome>& outcomes, std::vector<Verdict>& verdicts,
+                  std::string& error) {
+  for (const Claim& c : results.spec.claims) {
     std::string section;
     Verdict v;
     if (!claimSection(results, c, section, v, error)) return false;
     claims += section + "\n";
     outcomes[v.claim] = v.outcome;
-    out.verdicts.push_back(v);
+    verdicts.push_back(v);
   }
-  if (!out.verdicts.empty()) {
-    md += "## Verdicts\n\n";
-    for (const Verdict& v : out.verdicts)
-      md += "- `" + v.claim + ": " + outcomeText(v.outcome) + "`\n";
-    md += "\n";
-  }
+  return true;
+}
+
+// The verdicts as a list ("" without claims).
+std::string verdictList(const std::vector<Verdict>& verdicts) {
+  if (verdicts.empty()) return {};
+  std::string md = "## Verdicts\n\n";
+  for (const Verdict& v : verdicts) md += "- `" + v.claim + ": " + outcomeText(v.outcome) + "`\n";
+  return md + "\n";
+}
+
+// The results: what a value is, then one table per group.
+bool resultsSection(const ExperimentResults& results, std::string& md, std::string& error) {
   md +=
       "## Results\n\nEach value is the interquartile mean over seeds with its 95 % bootstrap "
       "interval (docs/experiments.md, Statistics); `≥` marks a lower bound from censored "
       "values, \"k of n > B\" counts seeds that did not reach the event within the budget B.\n\n";
-  for (const Group& g : spec.groups) {
+  for (const Group& g : results.spec.groups) {
     std::string table;
     if (!groupTable(results, g, table, error)) return false;
     md += "### " + g.name + " (" + kindTitle(g.kind) + ")\n\n" + table + "\n";
   }
+  return true;
+}
+
+// The discussion paragraphs with their placeholders filled (none: nothing).
+bool discussionSection(const ExperimentResults& results,
+                       const std::map<std::string, Outcome>& outcomes, std::string& md,
+                       std::string& error) {
+  const Spec& spec = results.spec;
+  if (spec.discussion.empty()) return true;
+  md += "## Discussion\n\n";
+  for (size_t i = 0; i < spec.discussion.size(); ++i) {
+    std::string text;
+    if (!fillPlaceholders(results, outcomes, spec.discussion[i],
+                          spec.source + ": discussion[" + std::to_string(i) + "]", text, error))
+      return false;
+    md += text + "\n\n";
+  }
+  return true;
+}
+
+}  // namespace
+
+bool composeReport(const ExperimentResults& results, const RunInfo& info,
+                   const std::vector<FigureFile>& figures, ExperimentReport& out,
+                   std::string& error) {
+  const Spec& spec = results.spec;
+  out = ExperimentReport{};
+  out.name = spec.name;
+  out.title = spec.title;
+  out.book = spec.book;
+  out.figures = figures;
+  std::string& md = out.markdown;
+  md = "# " + spec.name + ": " + spec.title + "\n\n";
+  md += "Claim (book " + spec.book + "): " + spec.claim + "\n\n";
+  md += runTable(results, info);
+  // Claims first: the verdicts go to the top, the discussion may name them.
+  std::string claims;
+  std::map<std::string, Outcome> outcomes;
+  if (!decideClaims(results, claims, outcomes, out.verdicts, error)) return false;
+  md += verdictList(out.verdicts);
+  if (!resultsSection(results, md, error)) return false;
   if (!figures.empty()) {
     md += "## Figures\n\n";
     for (const FigureFile& f : figures) md += "![" + f.name + "](" + f.path + ")\n\n";
   }
   if (!claims.empty()) md += "## Claims\n\n" + claims;
-  if (!spec.discussion.empty()) {
-    md += "## Discussion\n\n";
-    for (size_t i = 0; i < spec.discussion.size(); ++i) {
-      std::string text;
-      if (!fillPlaceholders(results, outcomes, spec.discussion[i],
-                            spec.source + ": discussion[" + std::to_string(i) + "]", text, error))
-        return false;
-      md += text + "\n\n";
-    }
-  }
-  return true;
+  return discussionSection(results, outcomes, md, error);
 }
 
 bool writeExperimentReport(const ExperimentResults& results, const RunInfo& info,
