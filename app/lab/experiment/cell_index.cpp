@@ -25,6 +25,32 @@ bool enumFromName(const std::string& name, E& out, const std::vector<E>& all,
   return false;
 }
 
+// The condition levels, seed, stage and grid parameters of a cells.json entry; `fail(key,
+// what)` reports the first that is wrong.
+template <typename Fail>
+bool readCellCondition(const ordered_json& j, Cell& c, const Fail& fail) {
+  auto levels = j.find("levels");
+  if (levels == j.end() || !levels->is_object()) return fail("levels", "expected an object");
+  for (auto it = levels->begin(); it != levels->end(); ++it) {
+    if (!it.value().is_string()) return fail("levels." + it.key(), "expected a string");
+    c.levels.emplace_back(it.key(), it.value().get<std::string>());
+  }
+  auto seed = j.find("seed");
+  if (seed == j.end() || !seed->is_number_unsigned()) return fail("seed", "expected a seed");
+  c.seed = seed->get<uint64_t>();
+  auto stage = j.find("stage");
+  if (stage == j.end() || !stage->is_number_integer()) return fail("stage", "expected an integer");
+  c.stage = stage->get<int>();
+  auto params = j.find("params");
+  if (params == j.end() || !params->is_object() || !params->contains("cell") ||
+      !params->contains("headings") || !(*params)["cell"].is_number() ||
+      !(*params)["headings"].is_number_integer())
+    return fail("params", "expected {\"cell\": number, \"headings\": integer}");
+  c.cell = (*params)["cell"].get<double>();
+  c.headings = (*params)["headings"].get<int>();
+  return true;
+}
+
 // Reads one cell entry; `path` is its JSON path for messages.
 bool readCell(const ordered_json& j, const std::string& source, const std::string& path, Cell& c,
               std::string& error) {
@@ -60,25 +86,7 @@ bool readCell(const ordered_json& j, const std::string& source, const std::strin
                      EvalPolicy::kUntrained},
                     policyName))
     return fail("policy", "'" + policy + "' is not a policy");
-  auto levels = j.find("levels");
-  if (levels == j.end() || !levels->is_object()) return fail("levels", "expected an object");
-  for (auto it = levels->begin(); it != levels->end(); ++it) {
-    if (!it.value().is_string()) return fail("levels." + it.key(), "expected a string");
-    c.levels.emplace_back(it.key(), it.value().get<std::string>());
-  }
-  auto seed = j.find("seed");
-  if (seed == j.end() || !seed->is_number_unsigned()) return fail("seed", "expected a seed");
-  c.seed = seed->get<uint64_t>();
-  auto stage = j.find("stage");
-  if (stage == j.end() || !stage->is_number_integer()) return fail("stage", "expected an integer");
-  c.stage = stage->get<int>();
-  auto params = j.find("params");
-  if (params == j.end() || !params->is_object() || !params->contains("cell") ||
-      !params->contains("headings") || !(*params)["cell"].is_number() ||
-      !(*params)["headings"].is_number_integer())
-    return fail("params", "expected {\"cell\": number, \"headings\": integer}");
-  c.cell = (*params)["cell"].get<double>();
-  c.headings = (*params)["headings"].get<int>();
+  if (!readCellCondition(j, c, fail)) return false;
   auto config = j.find("config");
   if (config == j.end() || !config->is_object()) return fail("config", "expected an object");
   if (!configFromJson(config->dump(), source + ": " + path + ".config", c.config, error) ||

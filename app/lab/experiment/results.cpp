@@ -102,6 +102,23 @@ bool parseMeasures(const std::string& text, const std::string& source,
   return true;
 }
 
+namespace {
+
+// The cell's condition: same group, same level on every axis (the last such), or nullptr.
+Condition* conditionOf(std::vector<Condition>& conditions, const Cell& cell) {
+  Condition* cond = nullptr;
+  for (Condition& c : conditions) {
+    if (c.group != cell.group || c.levels.size() != cell.levels.size()) continue;
+    bool same = true;
+    for (size_t i = 0; i < c.levels.size() && same; ++i)
+      same = cell.levels[i].first == c.axes[i] && cell.levels[i].second == c.levels[i];
+    if (same) cond = &c;
+  }
+  return cond;
+}
+
+}  // namespace
+
 bool loadResults(const Spec& spec, const std::vector<Cell>& cells, const std::string& dir,
                  ExperimentResults& out, std::string& error) {
   out = ExperimentResults{};
@@ -112,15 +129,7 @@ bool loadResults(const Spec& spec, const std::vector<Cell>& cells, const std::st
   double first = std::numeric_limits<double>::infinity(), last = 0.0;
   for (const Cell& cell : cells) {
     if (cell.experiment != spec.name) continue;
-    // The cell's condition: same group, same level on every axis.
-    Condition* cond = nullptr;
-    for (Condition& c : out.conditions) {
-      if (c.group != cell.group || c.levels.size() != cell.levels.size()) continue;
-      bool same = true;
-      for (size_t i = 0; i < c.levels.size() && same; ++i)
-        same = cell.levels[i].first == c.axes[i] && cell.levels[i].second == c.levels[i];
-      if (same) cond = &c;
-    }
+    Condition* cond = conditionOf(out.conditions, cell);
     if (!cond) {
       error = dir + "/cells.json: cell " + cell.key + " names no condition of " + spec.source;
       return false;

@@ -313,11 +313,15 @@ std::vector<const Cell*> pendingCells(const std::string& dir, const CellIndex& i
   return out;
 }
 
-bool folderStatus(const std::string& dir, FolderStatus& status, std::string& text,
-                  std::string& error) {
-  CellIndex index;
-  if (!loadCellIndex(dir, index, error)) return false;
-  status = FolderStatus{};
+namespace {
+
+// Cells of one experiment and group in each state, a row of the status table.
+struct StatusRow {
+  size_t cells = 0, done = 0, running = 0, stopped = 0;
+};
+
+// The state of each .part folder by key; the message of each failed one goes to status.errors.
+std::map<std::string, PartState> readParts(const std::string& dir, FolderStatus& status) {
   std::map<std::string, PartState> parts;
   for (const PartFolder& p : partFolders(dir)) {
     parts[p.key] = p.state;
@@ -329,22 +333,51 @@ bool folderStatus(const std::string& dir, FolderStatus& status, std::string& tex
       status.errors.push_back(line);
     }
   }
+  return parts;
+}
+
+// The status table: a row per experiment and group, the totals, the failures.
+std::string statusTable(const std::vector<std::pair<std::string, StatusRow>>& rows,
+                        const FolderStatus& status) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "%-32s %7s %7s %8s %8s %7s\n", "experiment group", "cells", "done",
+                "running", "stopped", "left");
+  std::string text = buf;
+  for (const auto& [name, r] : rows) {
+    std::snprintf(buf, sizeof buf, "%-32s %7zu %7zu %8zu %8zu %7zu\n", name.c_str(), r.cells,
+                  r.done, r.running, r.stopped, r.cells - r.done - r.running - r.stopped);
+    text += buf;
+  }
+  std::snprintf(buf, sizeof buf,
+                "%zu cells: %zu done, %zu running, %zu killed, %zu failed, %zu left\n",
+                status.cells, status.done, status.running, status.killed, status.failed,
+                status.cells - status.done - status.running - status.killed - status.failed);
+  text += buf;
+  for (const std::string& e : status.errors) text += "failed: " + e + "\n";
+  return text;
+}
+
+}  // namespace
+
+bool folderStatus(const std::string& dir, FolderStatus& status, std::string& text,
+                  std::string& error) {
+  CellIndex index;
+  if (!loadCellIndex(dir, index, error)) return false;
+  status = FolderStatus{};
+  const std::map<std::string, PartState> parts = readParts(dir, status);
   // Per experiment and group: cells, done, running, killed or failed, left.
-  struct Row {
-    size_t cells = 0, done = 0, running = 0, stopped = 0;
-  };
-  std::vector<std::pair<std::string, Row>> rows;
+  std::vector<std::pair<std::string, StatusRow>> rows;
   std::set<std::string> counted;
   for (const Cell& c : index.cells) {
     const std::string name = c.experiment + " " + c.group;
     auto it =
         std::find_if(rows.begin(), rows.end(), [&](const auto& r) { return r.first == name; });
     if (it == rows.end()) {
-      rows.push_back({name, Row{}});
+      rows.push_back({name, StatusRow{}});
       it = rows.end() - 1;
     }
     const bool first = counted.insert(c.key).second;
-    Row& r = it->second;
+    StatusRow& r = it->second;
     ++r.cells;
     const bool done = fs::is_directory(cellDir(dir, c.key));
     auto part = parts.find(c.key);
@@ -360,21 +393,7 @@ bool folderStatus(const std::string& dir, FolderStatus& status, std::string& tex
     status.killed += stopped && part->second == PartState::kStale;
     status.failed += stopped && part->second == PartState::kFailed;
   }
-  char buf[256];
-  std::snprintf(buf, sizeof buf, "%-32s %7s %7s %8s %8s %7s\n", "experiment group", "cells", "done",
-                "running", "stopped", "left");
-  text = buf;
-  for (const auto& [name, r] : rows) {
-    std::snprintf(buf, sizeof buf, "%-32s %7zu %7zu %8zu %8zu %7zu\n", name.c_str(), r.cells,
-                  r.done, r.running, r.stopped, r.cells - r.done - r.running - r.stopped);
-    text += buf;
-  }
-  std::snprintf(buf, sizeof buf,
-                "%zu cells: %zu done, %zu running, %zu killed, %zu failed, %zu left\n",
-                status.cells, status.done, status.running, status.killed, status.failed,
-                status.cells - status.done - status.running - status.killed - status.failed);
-  text += buf;
-  for (const std::string& e : status.errors) text += "failed: " + e + "\n";
+  text = statusTable(rows, status);
   return true;
 }
 

@@ -115,6 +115,35 @@ bool meetsRule(const stats::Estimate& e, const Rule& r) {
   return (e.bound == Bound::kExact || e.bound == Bound::kUpper) && e.hi < r.x;
 }
 
+namespace {
+
+// The outcome of a computed check and what decided it. Incomplete conditions never decide: the
+// missing seeds could change the interval.
+void decideOutcome(const Check& check, CheckOutcome& out) {
+  const stats::Estimate& e = out.estimate;
+  if (out.missingCells > 0) {
+    out.outcome = Outcome::kInconclusive;
+    out.reason = "missing " + std::to_string(out.missingCells) + " cell" +
+                 (out.missingCells == 1 ? "" : "s");
+  } else if (!e.defined) {
+    out.outcome = Outcome::kInconclusive;
+    out.reason = e.why;
+  } else if (meetsRule(e, check.holdsIf)) {
+    out.outcome = Outcome::kHolds;
+    out.reason = metText(e, check.holdsIf);
+  } else if (meetsRule(e, check.failsIf)) {
+    out.outcome = Outcome::kFails;
+    out.reason = metText(e, check.failsIf);
+  } else {
+    out.outcome = Outcome::kInconclusive;
+    out.reason = "neither " + ruleText(check.holdsIf) + " (holds) nor " + ruleText(check.failsIf) +
+                 " (fails)";
+    if (e.bound != stats::Bound::kExact) out.reason += " (censored values bound the statistic)";
+  }
+}
+
+}  // namespace
+
 bool evaluateCheck(const ExperimentResults& results, const Check& check, const std::string& axis,
                    const std::string& level, CheckOutcome& out, std::string& error) {
   out.level = level;
@@ -153,27 +182,7 @@ bool evaluateCheck(const ExperimentResults& results, const Check& check, const s
       out.estimate = stats::estimateImprovement(a, b, check.lowerIsBetter, o);
       break;
   }
-  // Incomplete conditions never decide: the missing seeds could change the interval.
-  const stats::Estimate& e = out.estimate;
-  if (out.missingCells > 0) {
-    out.outcome = Outcome::kInconclusive;
-    out.reason = "missing " + std::to_string(out.missingCells) + " cell" +
-                 (out.missingCells == 1 ? "" : "s");
-  } else if (!e.defined) {
-    out.outcome = Outcome::kInconclusive;
-    out.reason = e.why;
-  } else if (meetsRule(e, check.holdsIf)) {
-    out.outcome = Outcome::kHolds;
-    out.reason = metText(e, check.holdsIf);
-  } else if (meetsRule(e, check.failsIf)) {
-    out.outcome = Outcome::kFails;
-    out.reason = metText(e, check.failsIf);
-  } else {
-    out.outcome = Outcome::kInconclusive;
-    out.reason = "neither " + ruleText(check.holdsIf) + " (holds) nor " + ruleText(check.failsIf) +
-                 " (fails)";
-    if (e.bound != stats::Bound::kExact) out.reason += " (censored values bound the statistic)";
-  }
+  decideOutcome(check, out);
   return true;
 }
 
