@@ -14,7 +14,7 @@ set(LAB_TRAIN_SOURCES
   app/lab/version.cpp
 )
 list(TRANSFORM LAB_TRAIN_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/)
-rlpr_library(lab_train SOURCES ${LAB_TRAIN_SOURCES} DEPS rl engine_map engine_sim
+rlpr_library(lab_train SOURCES ${LAB_TRAIN_SOURCES} DEPS rl engine_io engine_map engine_sim
   nlohmann_json::nlohmann_json OpenSSL::Crypto Threads::Threads)
 target_compile_definitions(lab_train PRIVATE RLPR_VERSION="${RLPR_VERSION}")
 set_source_files_properties(${PROJECT_SOURCE_DIR}/app/lab/data_dir.cpp PROPERTIES

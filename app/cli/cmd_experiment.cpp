@@ -13,7 +13,7 @@
 #include "app/lab/experiment/compare.h"
 #include "app/lab/experiment/folder_report.h"
 #include "app/lab/experiment/runner.h"
-#include "engine/map/atomic_file.h"
+#include "engine/io/atomic_file.h"
 
 namespace fs = std::filesystem;
 

@@ -23,7 +23,7 @@
 #include "app/lab/views/frame.h"
 #include "app/lab/views/offscreen.h"
 #include "app/lab/views/plot_view.h"
-#include "engine/map/atomic_file.h"
+#include "engine/io/atomic_file.h"
 
 namespace cli {
 namespace {

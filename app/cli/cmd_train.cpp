@@ -20,7 +20,7 @@
 #include "app/lab/trace.h"
 #include "app/lab/training.h"
 #include "app/lab/transfer.h"
-#include "engine/map/atomic_file.h"
+#include "engine/io/atomic_file.h"
 
 namespace fs = std::filesystem;
 

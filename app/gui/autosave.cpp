@@ -8,7 +8,7 @@
 
 #include "app/gui/document.h"
 #include "app/lab/sha256.h"
-#include "engine/map/atomic_file.h"
+#include "engine/io/atomic_file.h"
 #include "engine/map/map_io.h"
 
 namespace gui {

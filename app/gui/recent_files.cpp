@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "engine/map/atomic_file.h"
+#include "engine/io/atomic_file.h"
 
 namespace gui {
 

@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/lab/version.h"
-#include "engine/map/atomic_file.h"
+#include "engine/io/atomic_file.h"
 #include "rl/table_io.h"
 
 namespace fs = std::filesystem;

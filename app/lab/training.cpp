@@ -15,7 +15,7 @@
 #include "app/lab/eval_json.h"
 #include "app/lab/sha256.h"
 #include "app/lab/version.h"
-#include "engine/map/atomic_file.h"
+#include "engine/io/atomic_file.h"
 #include "engine/map/map_io.h"
 #include "rl/table_io.h"
 

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/lab/eval_json.h"
-#include "engine/map/atomic_file.h"
+#include "engine/io/atomic_file.h"
 #include "engine/sim/episode.h"
 #include "engine/sim/sensors.h"
 #include "engine/sim/world.h"

@@ -1,6 +1,5 @@
 # engine_map: the map model, its formats (rlpr-map JSON, ROS map_server, SVG) and free space.
 set(ENGINE_MAP_SOURCES
-  atomic_file.cpp
   auto_landmarks.cpp
   building_import.cpp
   free_space.cpp
@@ -16,7 +15,7 @@ set(ENGINE_MAP_SOURCES
   wall_extraction.cpp
 )
 list(TRANSFORM ENGINE_MAP_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
-rlpr_library(engine_map SOURCES ${ENGINE_MAP_SOURCES} DEPS base Eigen3::Eigen)
+rlpr_library(engine_map SOURCES ${ENGINE_MAP_SOURCES} DEPS base engine_io Eigen3::Eigen)
 # nlohmann-json and libpng are implementation details: no public header includes them.
 target_link_libraries(engine_map PRIVATE nlohmann_json::nlohmann_json PNG::PNG)
 

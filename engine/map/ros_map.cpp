@@ -7,7 +7,7 @@
 #include <map>
 #include <sstream>
 
-#include "engine/map/atomic_file.h"
+#include "engine/io/atomic_file.h"
 #include "engine/map/gray_image.h"
 #include "engine/map/number_text.h"
 #include "engine/map/raster.h"

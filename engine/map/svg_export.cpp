@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "engine/map/atomic_file.h"
+#include "engine/io/atomic_file.h"
 #include "engine/map/number_text.h"
 
 namespace engine {

@@ -36,5 +36,5 @@ set(RENDER_SOURCES
   image.cpp
 )
 rlpr_library(engine_render SOURCES ${RENDER_SOURCES} ${render_embedded} DEPS Eigen3::Eigen)
-target_link_libraries(engine_render PRIVATE OpenGL::OpenGL OpenGL::EGL glfw PNG::PNG
+target_link_libraries(engine_render PRIVATE engine_io OpenGL::OpenGL OpenGL::EGL glfw PNG::PNG
   PkgConfig::RLPR_STB)

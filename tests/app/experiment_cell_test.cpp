@@ -10,7 +10,7 @@
 #include "app/lab/experiment/runner.h"
 #include "app/lab/experiment/spec.h"
 #include "app/lab/training.h"
-#include "engine/map/atomic_file.h"
+#include "engine/io/atomic_file.h"
 
 namespace {
 

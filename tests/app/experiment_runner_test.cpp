@@ -15,7 +15,7 @@
 #include "app/lab/experiment/cell_index.h"
 #include "app/lab/experiment/compare.h"
 #include "app/lab/version.h"
-#include "engine/map/atomic_file.h"
+#include "engine/io/atomic_file.h"
 #include "tests/app/cli_run.h"
 
 namespace {

@@ -11,7 +11,7 @@
 #include "app/lab/experiment/cell_index.h"
 #include "app/lab/experiment/spec.h"
 #include "app/lab/sha256.h"
-#include "engine/map/atomic_file.h"
+#include "engine/io/atomic_file.h"
 
 namespace {
 

@@ -1,4 +1,4 @@
-foreach(m map sim render video)
+foreach(m io map sim render video)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${m}/CMakeLists.txt)
     add_subdirectory(${m})
   endif()

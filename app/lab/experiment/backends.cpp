@@ -18,7 +18,7 @@
 #include <set>
 
 #include "app/lab/experiment/runner.h"
-#include "engine/map/atomic_file.h"
+#include "engine/io/atomic_file.h"
 
 extern char** environ;
 

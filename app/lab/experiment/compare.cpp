@@ -6,7 +6,7 @@
 #include <set>
 #include <sstream>
 
-#include "engine/map/atomic_file.h"
+#include "engine/io/atomic_file.h"
 
 namespace fs = std::filesystem;
 

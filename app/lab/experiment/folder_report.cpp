@@ -9,7 +9,7 @@
 #include "app/lab/data_dir.h"
 #include "app/lab/experiment/cell_index.h"
 #include "app/lab/experiment/suite_report.h"
-#include "engine/map/atomic_file.h"
+#include "engine/io/atomic_file.h"
 
 namespace fs = std::filesystem;
 

@@ -7,7 +7,7 @@
 
 #include "app/lab/experiment/figures.h"
 #include "app/lab/experiment/placeholders.h"
-#include "engine/map/atomic_file.h"
+#include "engine/io/atomic_file.h"
 
 namespace fs = std::filesystem;
 

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
-#include "engine/map/atomic_file.h"
+#include "engine/io/atomic_file.h"
 
 namespace fs = std::filesystem;
 

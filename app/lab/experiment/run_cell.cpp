@@ -11,7 +11,7 @@
 #include "app/lab/experiment/cell_index.h"
 #include "app/lab/training.h"
 #include "app/lab/transfer.h"
-#include "engine/map/atomic_file.h"
+#include "engine/io/atomic_file.h"
 #include "rl/apsst.h"
 
 namespace fs = std::filesystem;

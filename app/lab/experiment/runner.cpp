@@ -16,7 +16,7 @@
 #include "app/lab/data_dir.h"
 #include "app/lab/experiment/run_cell.h"
 #include "app/lab/version.h"
-#include "engine/map/atomic_file.h"
+#include "engine/io/atomic_file.h"
 
 namespace fs = std::filesystem;
 

@@ -8,7 +8,7 @@
 
 #include "app/lab/config.h"
 #include "app/lab/training.h"
-#include "engine/map/atomic_file.h"
+#include "engine/io/atomic_file.h"
 
 namespace fs = std::filesystem;
 

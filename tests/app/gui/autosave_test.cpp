@@ -7,7 +7,7 @@
 #include <filesystem>
 
 #include "app/gui/document.h"
-#include "engine/map/atomic_file.h"
+#include "engine/io/atomic_file.h"
 #include "engine/map/map_io.h"
 
 namespace gui {

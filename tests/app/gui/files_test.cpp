@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "app/gui/input_state.h"
-#include "engine/map/atomic_file.h"
+#include "engine/io/atomic_file.h"
 #include "engine/map/building_import.h"
 #include "engine/map/mesh_io.h"
 #include "engine/map/ros_map.h"

@@ -1,7 +1,6 @@
 # engine_map tests
 rlpr_test(engine_map_tests
   SOURCES
-    ${CMAKE_CURRENT_SOURCE_DIR}/atomic_file_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/auto_landmarks_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/building_import_test.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/free_space_test.cpp

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "base/random.h"
-#include "engine/map/atomic_file.h"
+#include "engine/io/atomic_file.h"
 #include "engine/map/generator.h"
 #include "engine/map/gray_image.h"
 #include "engine/map/number_text.h"

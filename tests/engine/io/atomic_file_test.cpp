@@ -1,4 +1,4 @@
-#include "engine/map/atomic_file.h"
+#include "engine/io/atomic_file.h"
 
 #include <gtest/gtest.h>
 #include <sys/resource.h>
