@@ -286,38 +286,6 @@ std::string schemaDifference(const Schema& a, const Schema& e) {
   return {};
 }
 
-bool writeFileAtomically(const std::string& path, const std::string& bytes, std::string& error) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) {
-      error = path + ": cannot create " + tmp;
-      return false;
-    }
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    out.close();
-    if (!out) {
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      error = path + ": write failed";
-      return false;
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    error = path + ": cannot replace: " + ec.message();
-    return false;
-  }
-  return true;
-}
-
-bool saveAgent(const Agent& agent, const std::string& path, const std::string& version,
-               std::string& error) {
-  return writeFileAtomically(path, serializeAgent(agent, version), error);
-}
-
 std::unique_ptr<Agent> loadAgent(const std::string& path, const Schema& expected,
                                  const std::string& expectedVersion, std::string& error) {
   std::string bytes;
@@ -378,7 +346,7 @@ void appendValues(std::string& s, const double* q, int n, uint64_t visits) {
 
 }  // namespace
 
-bool exportAgentCsv(const Agent& agent, const std::string& path, std::string& error) {
+std::string agentCsv(const Agent& agent) {
   const int na = agent.numActions();
   std::string s;
   const bool tiles = hashedTiles(agent.method());
@@ -415,7 +383,7 @@ bool exportAgentCsv(const Agent& agent, const std::string& path, std::string& er
       appendValues(s, q, na, agent.learnedVisits(i));
     }
   }
-  return writeFileAtomically(path, s, error);
+  return s;
 }
 
 }  // namespace rl

@@ -1,4 +1,4 @@
-// Learned agents on disk: a checksummed binary table file (exact round trip) and a readable
+// Learned agents as files: a checksummed binary table file (exact round trip) and a readable
 // CSV export. Layout of format version 1, all little-endian, strings as u32 length + bytes:
 //   magic "RLPRTAB\x1a" | u32 format version | u64 file size | str rlpr-lab version |
 //   schema (names + max values, taskDims, structureDims, continuous names) | agent config |
@@ -19,18 +19,14 @@ namespace rl {
 /// (version 1 has no agent.advantage and agent.structure_step: they read as off).
 inline constexpr uint32_t kTableFormatVersion = 2;
 
-/// Writes agent to `path` atomically (temp file in the same folder, then rename), recording
-/// the rlpr-lab `version`. False with `error` naming the file on failure.
-bool saveAgent(const Agent& agent, const std::string& path, const std::string& version,
-               std::string& error);
-
 /// Reads an agent from `path`. Fails (nullptr, `error` naming the file and what is wrong) on a
 /// missing, foreign, truncated or corrupted file, a schema different from `expected` (saying
 /// what differs) or, if `expectedVersion` is not empty, a file of another rlpr-lab version.
 std::unique_ptr<Agent> loadAgent(const std::string& path, const Schema& expected,
                                  const std::string& expectedVersion, std::string& error);
 
-/// The bytes saveAgent writes: the whole table file.
+/// The whole table file of `agent`, recording the rlpr-lab `version`. rl writes no files: the
+/// application saves these bytes atomically (engine::writeFileAtomic).
 std::string serializeAgent(const Agent& agent, const std::string& version);
 
 /// loadAgent on bytes in memory; errors start with `source` instead of a path.
@@ -42,14 +38,10 @@ std::unique_ptr<Agent> parseAgent(const std::string& bytes, const std::string& s
 /// 'c4', expected 'c3'").
 std::string schemaDifference(const Schema& a, const Schema& expected);
 
-/// Writes a readable CSV atomically: one row per exact observation (its dimension values,
-/// q_<a> per action, visits, greedy = lowest maximising action); tiles, acmac: one row per
-/// touched tile ("tile", q_<a>, visits, greedy); grid: one row per visited cell (x_cell,
-/// y_cell, theta_cell = floor of value / cell size, then q_<a>, visits, greedy). False with
-/// `error` on failure.
-bool exportAgentCsv(const Agent& agent, const std::string& path, std::string& error);
-
-/// Writes `bytes` to `path` via a temp file in the same folder and a rename.
-bool writeFileAtomically(const std::string& path, const std::string& bytes, std::string& error);
+/// A readable CSV of the table: one row per exact observation (its dimension values, q_<a>
+/// per action, visits, greedy = lowest maximising action); tiles, acmac: one row per touched
+/// tile ("tile", q_<a>, visits, greedy); grid: one row per visited cell (x_cell, y_cell,
+/// theta_cell = floor of value / cell size, then q_<a>, visits, greedy).
+std::string agentCsv(const Agent& agent);
 
 }  // namespace rl

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Layer check (docs/architecture.md): base/ includes the standard library only; rl/ includes no
 # simulator, GL, GUI or engine header; engine/ includes no ImGui, rl/ or app/ header; Box2D stays
-# out of engine headers; no GL call outside engine/render.
+# out of engine headers; no GL call outside engine/render; no rename or fsync outside engine/io.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 status=0
@@ -25,5 +25,10 @@ hits=$(grep -rnE '#include *[<"](GL/|GLES|EGL/)|\bgl[A-Z][A-Za-z0-9_]*\(' app 2>
 hits=$(grep -rlE '#include *"engine/render/gl_util.h"' --include='*.h' --include='*.cpp' . 2>/dev/null |
   grep -vE '^\./(engine/render|build)/')
 [ -n "$hits" ] && report "engine/render/gl_util.h is internal to engine/render" "$hits"
+# One implementation of durable writes: renames into place and fsyncs live in engine/io
+# (docs/architecture.md); every other writer calls engine/io/atomic_file.h.
+hits=$(grep -rnE '(\brename|\bfsync|\bfdatasync)\(' base rl engine app --include='*.cpp' --include='*.h' \
+  2>/dev/null | grep -v '^engine/io/')
+[ -n "$hits" ] && report "rename( and fsync( belong in engine/io only" "$hits"
 [ $status -eq 0 ] && echo "layer check: ok"
 exit $status

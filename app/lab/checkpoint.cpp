@@ -133,7 +133,9 @@ bool writeCheckpoint(const std::string& runDir, const Session& session, const Tr
   if (!createCheckpointDir(dir, error)) return false;
   const int episodes = static_cast<int>(result.episodes.size());
   const std::string table = "agent-" + std::to_string(episodes) + ".bin";
-  if (!rl::saveAgent(session.agent(), (dir / table).string(), version(), error)) return false;
+  if (!engine::writeFileAtomic((dir / table).string(),
+                               rl::serializeAgent(session.agent(), version()), error))
+    return false;
   nlohmann::json j;
   j["format"] = kFormat;
   j["rlpr_lab_version"] = version();

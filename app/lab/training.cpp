@@ -231,15 +231,18 @@ bool writeRunFolder(const std::string& dir, const Session& session, const TrainR
   fs::path d(dir);
   // summary.json last: it marks the folder complete.
   return writeRunStart(dir, session, error) && writeRunRecords(dir, result, error) &&
-         rl::saveAgent(session.agent(), (d / "agent.bin").string(), version(), error) &&
-         rl::exportAgentCsv(session.agent(), (d / "agent.csv").string(), error) &&
+         engine::writeFileAtomic((d / "agent.bin").string(),
+                                 rl::serializeAgent(session.agent(), version()), error) &&
+         engine::writeFileAtomic((d / "agent.csv").string(), rl::agentCsv(session.agent()),
+                                 error) &&
          engine::writeFileAtomic((d / "summary.json").string(),
                                  summaryJson(result, session.config(), session.heldOutShare()),
                                  error);
 }
 
 bool writeStartTable(const std::string& dir, const rl::Agent& agent, std::string& error) {
-  return rl::saveAgent(agent, (fs::path(dir) / kStartTableFile).string(), version(), error);
+  return engine::writeFileAtomic((fs::path(dir) / kStartTableFile).string(),
+                                 rl::serializeAgent(agent, version()), error);
 }
 
 bool loadConfigMap(const std::string& path, engine::Map& map, std::string& error) {

@@ -1,11 +1,14 @@
 #include "engine/render/image.h"
 
 #include <png.h>
-#include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+
+#include "engine/io/atomic_file.h"
 
 namespace engine {
 
@@ -18,10 +21,11 @@ bool writePng(const std::string& path, int width, int height, const std::vector<
             std::to_string(rgba.size());
     return false;
   }
-  const std::string tmp = path + ".tmp" + std::to_string(::getpid());
-  FILE* f = std::fopen(tmp.c_str(), "wb");
+  // libpng streams into the file; engine/io makes it appear whole or not at all.
+  AtomicFile file(path);
+  FILE* f = std::fopen(file.tempPath().c_str(), "wb");
   if (f == nullptr) {
-    error = path + ": cannot open for writing";
+    error = path + ": cannot open for writing: " + std::strerror(errno);
     return false;
   }
   png_image img{};
@@ -33,15 +37,9 @@ bool writePng(const std::string& path, int width, int height, const std::vector<
   bool closed = std::fclose(f) == 0;
   if (!ok || !closed) {
     error = path + ": cannot write PNG" + (ok ? std::string() : ": " + std::string(img.message));
-    std::remove(tmp.c_str());
-    return false;
+    return false;  // ~AtomicFile removes the temporary file
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    error = path + ": cannot rename " + tmp + " into place";
-    std::remove(tmp.c_str());
-    return false;
-  }
-  return true;
+  return file.commit(error);
 }
 
 bool readPng(const std::string& path, int& width, int& height, std::vector<uint8_t>& rgba,

@@ -8,7 +8,7 @@
 
 namespace engine {
 
-/// Writes an RGBA8 image as PNG, atomically (a temporary file renamed over path).
+/// Writes an RGBA8 image as PNG, atomically and durably (engine/io AtomicFile).
 bool writePng(const std::string& path, int width, int height, const std::vector<uint8_t>& rgba,
               std::string& error);
 /// Reads any PNG as RGBA8; false with a message naming the file on failure.

@@ -1,6 +1,7 @@
 #include "engine/video/video_encoder.h"
 
-#include <cstdio>
+#include <algorithm>
+#include <optional>
 
 extern "C" {
 #include <libavcodec/avcodec.h>
@@ -8,6 +9,8 @@ extern "C" {
 #include <libavutil/opt.h>
 #include <libswscale/swscale.h>
 }
+
+#include "engine/io/atomic_file.h"
 
 namespace engine {
 namespace {
@@ -27,7 +30,8 @@ struct VideoEncoder::Impl {
   AVFrame* frame = nullptr;
   AVPacket* packet = nullptr;
   SwsContext* sws = nullptr;
-  std::string path, tmpPath;
+  std::string path;
+  std::optional<AtomicFile> file;  ///< libav writes its temporary file; close() commits it
   int width = 0, height = 0;
   int64_t frames = 0;
   bool open = false;
@@ -68,7 +72,7 @@ void VideoEncoder::Impl::release(bool removeTemp) {
   format = nullptr;
   stream = nullptr;
   sws = nullptr;
-  if (removeTemp && !tmpPath.empty()) std::remove(tmpPath.c_str());
+  if (removeTemp) file.reset();
   open = false;
 }
 
@@ -86,7 +90,7 @@ bool VideoEncoder::open(const std::string& path, int width, int height, int fps,
     return false;
   }
   m.path = path;
-  m.tmpPath.clear();
+  m.file.reset();
   m.frames = 0;
   if (width <= 0 || height <= 0 || width % 2 != 0 || height % 2 != 0) {
     error = path + ": video size " + std::to_string(width) + "x" + std::to_string(height) +
@@ -112,8 +116,9 @@ bool VideoEncoder::open(const std::string& path, int width, int height, int fps,
   }
   m.width = width;
   m.height = height;
-  m.tmpPath = path + ".part";
-  int rc = avformat_alloc_output_context2(&m.format, container, nullptr, m.tmpPath.c_str());
+  m.file.emplace(path);
+  int rc =
+      avformat_alloc_output_context2(&m.format, container, nullptr, m.file->tempPath().c_str());
   if (rc < 0 || m.format == nullptr) return m.fail(error, "cannot create the container", rc);
   m.stream = avformat_new_stream(m.format, nullptr);
   m.codec = avcodec_alloc_context3(h264);
@@ -144,8 +149,8 @@ bool VideoEncoder::open(const std::string& path, int width, int height, int fps,
   m.stream->time_base = c->time_base;
   m.stream->avg_frame_rate = c->framerate;
 
-  rc = avio_open(&m.format->pb, m.tmpPath.c_str(), AVIO_FLAG_WRITE);
-  if (rc < 0) return m.fail(error, "cannot open " + m.tmpPath + " for writing", rc);
+  rc = avio_open(&m.format->pb, m.file->tempPath().c_str(), AVIO_FLAG_WRITE);
+  if (rc < 0) return m.fail(error, "cannot open " + m.file->tempPath() + " for writing", rc);
   rc = avformat_write_header(m.format, nullptr);
   if (rc < 0) return m.fail(error, "cannot write the header", rc);
 
@@ -191,12 +196,9 @@ bool VideoEncoder::close(std::string& error) {
   int rc = av_write_trailer(m.format);
   if (rc < 0) return m.fail(error, "cannot finish the file", rc);
   m.release(false);
-  if (std::rename(m.tmpPath.c_str(), m.path.c_str()) != 0) {
-    error = m.path + ": cannot rename " + m.tmpPath + " into place";
-    std::remove(m.tmpPath.c_str());
-    return false;
-  }
-  return true;
+  const bool committed = m.file->commit(error);
+  m.file.reset();
+  return committed;
 }
 
 bool VideoEncoder::isOpen() const { return impl_->open; }

@@ -1,6 +1,7 @@
 // H.264 video files from RGBA frames: libx264 through libavcodec, MP4 through libavformat.
 // Frames are numbered in the video's own time (frame i shows at i / fps seconds), never wall
-// time. The file is written under a temporary name and renamed into place by close().
+// time. The file is written under a temporary name and committed by close() (engine/io: fsync,
+// rename, folder fsync).
 #pragma once
 
 #include <cstdint>
@@ -32,7 +33,7 @@ class VideoEncoder {
             const VideoOptions& options = {});
   /// Encodes one frame of width * height * 4 bytes, top row first.
   bool addFrame(const uint8_t* rgbaTopRowFirst, std::string& error);
-  /// Flushes the encoder, finishes the file and renames it to the path given to open().
+  /// Flushes the encoder, finishes the file and commits it to the path given to open().
   bool close(std::string& error);
 
   /// True between a successful open() and close().

@@ -75,7 +75,7 @@ class TableIoTest : public ::testing::Test {
   std::string saved() {
     const std::string p = path("agent.bin");
     std::string error;
-    EXPECT_TRUE(saveAgent(trained("tstc"), p, "0.1.0", error)) << error;
+    write(p, serializeAgent(trained("tstc"), "0.1.0"));
     return p;
   }
   fs::path dir_;
@@ -105,14 +105,12 @@ TEST_F(TableIoTest, RoundTripEveryMethod) {
     ASSERT_GT(agent.distinctObservations(), 0u);
     const std::string p = path(method + ".bin");
     std::string error;
-    ASSERT_TRUE(saveAgent(agent, p, "0.1.0", error)) << error;
-    EXPECT_FALSE(fs::exists(p + ".tmp"));
+    write(p, serializeAgent(agent, "0.1.0"));
     auto loaded = loadAgent(p, schema(), "0.1.0", error);
     ASSERT_NE(loaded, nullptr) << error;
     expectSameAgent(agent, *loaded);
     // Saving the loaded agent gives the same bytes.
-    ASSERT_TRUE(saveAgent(*loaded, path("again.bin"), "0.1.0", error));
-    EXPECT_EQ(read(p), read(path("again.bin"))) << method;
+    EXPECT_EQ(read(p), serializeAgent(*loaded, "0.1.0")) << method;
   }
 }
 
@@ -137,7 +135,7 @@ TEST_F(TableIoTest, UpdateRuleIsStoredAndKeepsLearningTheSame) {
   const Agent agent = trained("tstc", 0.5, 0.25);
   const std::string p = path("rule.bin");
   std::string error;
-  ASSERT_TRUE(saveAgent(agent, p, "0.1.0", error)) << error;
+  write(p, serializeAgent(agent, "0.1.0"));
   auto loaded = loadAgent(p, schema(), "0.1.0", error);
   ASSERT_NE(loaded, nullptr) << error;
   EXPECT_EQ(loaded->config().advantage, 0.5);
@@ -163,10 +161,8 @@ TEST_F(TableIoTest, UpdateRuleIsStoredAndKeepsLearningTheSame) {
 TEST_F(TableIoTest, FormatVersionOneReadsWithTheRuleOff) {
   // A version-1 file is a version-2 file without the two doubles after the trace cutoff.
   const Agent agent = trained("tstc");
-  const std::string p = path("v2.bin");
   std::string error;
-  ASSERT_TRUE(saveAgent(agent, p, "0.1.0", error)) << error;
-  std::string bytes = read(p);
+  std::string bytes = serializeAgent(agent, "0.1.0");
   // The doubles 0.0 and 1.0 follow the six learning parameters after the method and learner.
   const std::string ruleBytes = [] {
     std::string b(16, '\0');
@@ -305,13 +301,6 @@ TEST_F(TableIoTest, ForgedContentFailsCleanly) {
   EXPECT_GT(failures, 0);
 }
 
-TEST_F(TableIoTest, SaveIntoMissingFolderFails) {
-  const std::string p = path("no/such/folder/agent.bin");
-  std::string error;
-  EXPECT_FALSE(saveAgent(trained("plain"), p, "0.1.0", error));
-  EXPECT_EQ(error, p + ": cannot create " + p + ".tmp");
-}
-
 TEST_F(TableIoTest, CsvExport) {
   AgentConfig c;
   c.method = Method::kPlain;
@@ -320,17 +309,12 @@ TEST_F(TableIoTest, CsvExport) {
   agent.setQValues(obs({2, 1, 0}), q, 7);
   const double r[3] = {0.0, 0.25, -1.0};
   agent.setQValues(obs({0, 0, 1}), r, 1);
-  const std::string p = path("agent.csv");
-  std::string error;
-  ASSERT_TRUE(exportAgentCsv(agent, p, error)) << error;
-  EXPECT_EQ(read(p),
+  EXPECT_EQ(agentCsv(agent),
             "c,w,u,q_0,q_1,q_2,visits,greedy\n"
             "2,1,0,1.5,-2,1.5,7,0\n"
             "0,0,1,0,0.25,-1,1,1\n");
-  ASSERT_TRUE(exportAgentCsv(trained("tiles"), p, error)) << error;
-  EXPECT_EQ(read(p).rfind("tile,q_0,q_1,q_2,visits,greedy\n", 0), 0u);
-  ASSERT_TRUE(exportAgentCsv(trained("grid"), p, error)) << error;
-  EXPECT_EQ(read(p).rfind("x_cell,y_cell,q_0,q_1,q_2,visits,greedy\n0,0,", 0), 0u);
+  EXPECT_EQ(agentCsv(trained("tiles")).rfind("tile,q_0,q_1,q_2,visits,greedy\n", 0), 0u);
+  EXPECT_EQ(agentCsv(trained("grid")).rfind("x_cell,y_cell,q_0,q_1,q_2,visits,greedy\n0,0,", 0), 0u);
 }
 
 }  // namespace

@@ -290,14 +290,15 @@ bool runCellInFolder(const std::string& dir, const std::string& key, std::string
   if (!engine::writeFileAtomic((part / "timing.json").string(), timing.dump(2) + "\n", error))
     return false;
   fs::remove(part / "progress.json", ec);
-  fs::rename(part, final, ec);
-  if (ec) {
+  // The cell is complete once its folder has the final name on disk (engine/io fsyncs cells/).
+  std::string renameError;
+  if (!engine::renameDurably(part.string(), final.string(), renameError)) {
     // Another worker finished the same cell first: its folder stands.
-    if (fs::is_directory(final)) {
+    if (fs::is_directory(final) && fs::is_directory(part)) {
       fs::remove_all(part, ec);
       return true;
     }
-    error = part.string() + ": cannot rename to " + final.string() + " (" + ec.message() + ")";
+    error = renameError;
     return false;
   }
   return true;

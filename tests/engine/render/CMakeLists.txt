@@ -11,7 +11,7 @@ rlpr_test(engine_render_tests
     layer_compositor_test.cpp
     render_target_test.cpp
     gl_test_util.cpp
-  DEPS engine_render)
+  DEPS engine_render engine_io)
 
 # The window test needs an X display: CTest runs it under xvfb-run (installed by setup.sh).
 add_executable(engine_render_window_tests window_test.cpp)

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+
+#include "engine/io/atomic_file.h"
 #include "rlpr_paths.h"
 
 namespace engine {
@@ -33,7 +35,7 @@ TEST(Png, RoundTripKeepsEveryByteAndTheRowOrder) {
   const std::string path = tempPath("roundtrip.png");
   std::string error;
   ASSERT_TRUE(writePng(path, w, h, px, error)) << error;
-  EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
+  EXPECT_FALSE(std::filesystem::exists(temporaryPath(path)));
   int rw = 0, rh = 0;
   std::vector<uint8_t> back;
   ASSERT_TRUE(readPng(path, rw, rh, back, error)) << error;
@@ -49,7 +51,7 @@ TEST(Png, ErrorsNameTheFile) {
   EXPECT_FALSE(readPng("/nonexistent/x.png", w, h, px, error));
   EXPECT_EQ(error.rfind("/nonexistent/x.png: cannot read PNG", 0), 0u) << error;
   EXPECT_FALSE(writePng("/nonexistent/dir/y.png", 2, 2, std::vector<uint8_t>(16), error));
-  EXPECT_EQ(error, "/nonexistent/dir/y.png: cannot open for writing");
+  EXPECT_EQ(error, "/nonexistent/dir/y.png: cannot open for writing: No such file or directory");
   EXPECT_FALSE(writePng(tempPath("short.png"), 2, 2, std::vector<uint8_t>(15), error));
   EXPECT_NE(error.find("short.png: image of 2x2 needs 16 bytes, got 15"), std::string::npos)
       << error;

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <map>
 
+#include "engine/io/atomic_file.h"
 #include "engine/render/image.h"
 #include "rlpr_paths.h"
 
@@ -87,7 +88,7 @@ TEST(VideoEncoder, WritesH264Mp4WithExactFramesAndDuration) {
   std::string error;
   ASSERT_TRUE(encode(path, error)) << error;
   ASSERT_TRUE(fs::exists(path));
-  EXPECT_FALSE(fs::exists(path + ".part"));
+  EXPECT_FALSE(fs::exists(temporaryPath(path)));
   auto kv = probe(path);
   EXPECT_EQ(kv["codec_name"], "h264");
   EXPECT_EQ(kv["width"], "160");
@@ -139,8 +140,8 @@ TEST(VideoEncoder, RejectsOddSizesAndBadUse) {
   EXPECT_NE(error.find("addFrame before open"), std::string::npos) << error;
   EXPECT_FALSE(enc.close(error));
   EXPECT_FALSE(enc.open("/nonexistent/dir/v.mp4", kW, kH, kFps, error));
-  EXPECT_EQ(error.rfind("/nonexistent/dir/v.mp4: cannot open /nonexistent/dir/v.mp4.part for "
-                        "writing",
+  EXPECT_EQ(error.rfind("/nonexistent/dir/v.mp4: cannot open " +
+                            temporaryPath("/nonexistent/dir/v.mp4") + " for writing",
                         0),
             0u)
       << error;
@@ -156,18 +157,18 @@ TEST(VideoEncoder, WritesATemporaryFileUntilClose) {
     VideoEncoder enc;
     ASSERT_TRUE(enc.open(path, kW, kH, kFps, error)) << error;
     ASSERT_TRUE(enc.addFrame(frame.data(), error)) << error;
-    EXPECT_TRUE(fs::exists(path + ".part"));
+    EXPECT_TRUE(fs::exists(temporaryPath(path)));
     EXPECT_FALSE(fs::exists(path));
     // Destroyed without close(): nothing is left behind.
   }
-  EXPECT_FALSE(fs::exists(path + ".part"));
+  EXPECT_FALSE(fs::exists(temporaryPath(path)));
   EXPECT_FALSE(fs::exists(path));
   VideoEncoder enc;
   ASSERT_TRUE(enc.open(path, kW, kH, kFps, error)) << error;
   ASSERT_TRUE(enc.addFrame(frame.data(), error)) << error;
   ASSERT_TRUE(enc.close(error)) << error;
   EXPECT_TRUE(fs::exists(path));
-  EXPECT_FALSE(fs::exists(path + ".part"));
+  EXPECT_FALSE(fs::exists(temporaryPath(path)));
   // The encoder can be reused for the next file.
   ASSERT_TRUE(enc.open(outPath("second.mp4"), kW, kH, kFps, error)) << error;
   ASSERT_TRUE(enc.addFrame(frame.data(), error)) << error;
