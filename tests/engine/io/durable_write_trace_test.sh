@@ -28,7 +28,7 @@ awk '
   /^openat\(.*O_DIRECTORY/ { if (renamed) dirfd = $NF; next }
   END {
     if (bad) exit 1
-    if (done != 2) { print "expected 2 writes with a folder fsync after the rename, saw " done; exit 1 }
+    if (done != 2) { print "expected 2 writes with a folder fsync after the rename, saw " done + 0; exit 1 }
     print "2 writes: file fsync, rename, folder fsync"
   }
 ' "$log"
