@@ -297,13 +297,8 @@ void runConvert(const MapArgs& args) {
   std::printf("wrote %s\n", args.out.c_str());
 }
 
-}  // namespace
-
-void addMapCommands(CLI::App& app) {
-  auto args = std::make_shared<MapArgs>();
-  CLI::App* map = app.add_subcommand("map", "Validate, summarise, export, import, convert maps");
-  map->require_subcommand(1);
-
+// `map validate FILES...` and `map info FILE`.
+void addValidateAndInfo(CLI::App* map, const std::shared_ptr<MapArgs>& args) {
   CLI::App* validate = map->add_subcommand("validate",
                                            "Check map files; non-zero exit if any "
                                            "is invalid");
@@ -318,7 +313,10 @@ void addMapCommands(CLI::App& app) {
   info->add_flag("--cap", args->cap,
                  "also the episode cap: 17 x longest shortest path to the goal / 0.25 m");
   info->callback([args] { runInfo(*args); });
+}
 
+// `map export FILE --format ros|svg --out PATH`.
+void addExport(CLI::App* map, const std::shared_ptr<MapArgs>& args) {
   CLI::App* exp = map->add_subcommand("export", "Write a map as ROS map_server YAML+image or SVG");
   exp->add_option("file", args->file, "rlpr-map JSON file")->required();
   exp->add_option("--format", args->format, "ros or svg")
@@ -329,7 +327,10 @@ void addMapCommands(CLI::App& app) {
   exp->add_option("--image", args->image, "ros: image file name (.pgm or .png)");
   exp->add_option("--title", args->title, "svg: title (default: the map's name)");
   exp->callback([args] { runExport(*args); });
+}
 
+// `map import YAML --format ros --out FILE`: ROS map_server maps, cleaned into walls.
+void addImport(CLI::App* map, const std::shared_ptr<MapArgs>& args) {
   CLI::App* imp = map->add_subcommand("import", "Read a ROS map_server map into an rlpr-map");
   imp->add_option("yaml", args->file, "map_server YAML file")->required();
   imp->add_option("--format", args->format, "input format")
@@ -368,7 +369,10 @@ void addMapCommands(CLI::App& app) {
       if (imp->count(flag) > 0) args->boundaryFlags.push_back(flag);
     runImport(*args);
   });
+}
 
+// `map generate --out FILE`: an office floor from a seed and the generator's knobs.
+void addGenerate(CLI::App* map, const std::shared_ptr<MapArgs>& args) {
   CLI::App* gen = map->add_subcommand("generate", "Generate an office floor from a seed");
   engine::GeneratorConfig& g = args->generator;
   gen->add_option("--seed", g.seed, "generator seed")->capture_default_str();
@@ -394,7 +398,10 @@ void addMapCommands(CLI::App& app) {
   gen->add_option("--name", g.name, "map name (default gen-SEED-WxH)");
   gen->add_option("--out", args->out, "rlpr-map JSON file to write")->required();
   gen->callback([args] { runGenerate(*args); });
+}
 
+// `map landmarks MAP --auto --out FILE`: walls coloured like the shipped offices'.
+void addLandmarks(CLI::App* map, const std::shared_ptr<MapArgs>& args) {
   CLI::App* marks = map->add_subcommand(
       "landmarks", "Colour the walls of a map by the scheme of the shipped offices");
   engine::AutoLandmarkConfig& l = args->landmarks;
@@ -413,11 +420,28 @@ void addMapCommands(CLI::App& app) {
                    "narrower elongated places are corridors, m")
       ->capture_default_str();
   marks->callback([args] { runLandmarks(*args); });
+}
 
+// `map convert IN OUT`: the canonical format.
+void addConvert(CLI::App* map, const std::shared_ptr<MapArgs>& args) {
   CLI::App* convert = map->add_subcommand("convert", "Rewrite a map in the canonical format");
   convert->add_option("in", args->file, "rlpr-map JSON file")->required();
   convert->add_option("out", args->out, "file to write")->required();
   convert->callback([args] { runConvert(*args); });
+}
+
+}  // namespace
+
+void addMapCommands(CLI::App& app) {
+  auto args = std::make_shared<MapArgs>();
+  CLI::App* map = app.add_subcommand("map", "Validate, summarise, export, import, convert maps");
+  map->require_subcommand(1);
+  addValidateAndInfo(map, args);
+  addExport(map, args);
+  addImport(map, args);
+  addGenerate(map, args);
+  addLandmarks(map, args);
+  addConvert(map, args);
 }
 
 }  // namespace cli
