@@ -310,146 +310,184 @@ std::vector<Played> evaluatedEpisodes(const Session& session) {
   return all;
 }
 
+// Why `config` cannot make a video of `session`, or "" if it can.
+std::string configProblem(const Session& session, const VideoExportConfig& config) {
+  if (config.episodes < 1)
+    return "episodes: " + std::to_string(config.episodes) + " is not at least 1";
+  if (session.testStarts().empty()) return "the session has no test starts (eval.starts is 0)";
+  if (config.fps < 1 || config.framesPerAction < 1 || config.actionsPerFrame < 1)
+    return "fps, frames per action and actions per frame must be at least 1";
+  if (config.actionsPerFrame > 1 && config.framesPerAction > 1)
+    return "a frame every " + std::to_string(config.actionsPerFrame) +
+           " actions needs 1 frame per action, not " + std::to_string(config.framesPerAction);
+  if (config.width < 2 || config.height < 2 || config.width % 2 || config.height % 2)
+    return "video size " + std::to_string(config.width) + "x" + std::to_string(config.height) +
+           ": width and height must be even and at least 2";
+  return {};
+}
+
+// Cuts an evaluated episode after maxActions primitive actions (at the decision that passes
+// it): it then counts as cut, neither success nor collision nor timeout.
+void cutEpisode(Played& p, int maxActions) {
+  p.record.actions = maxActions;
+  p.record.cut = true;
+  p.record.success = p.record.collision = p.record.timeout = false;
+  int kept = 0, taken = 0;
+  while (taken < maxActions) taken += p.steps[static_cast<size_t>(kept++)].actions;
+  p.steps.resize(static_cast<size_t>(kept));
+  p.record.actions = taken;
+}
+
+// The episodes first, then the pictures. With goalOnly or fitSeconds they are the evaluated
+// episodes (their outcome and length must be known before the first frame); otherwise the
+// session steps them with its own generator.
+bool chooseEpisodes(Session& session, const VideoExportConfig& config, std::vector<Played>& shown,
+                    VideoExportResult& result, std::string& error) {
+  const int n = static_cast<int>(session.testStarts().size());
+  if (!config.goalOnly && config.fitSeconds <= 0.0) {
+    for (int e = 0; e < config.episodes; ++e)
+      shown.push_back(stepwiseEpisode(session, (config.firstStart + e) % n, config.maxActions));
+    return true;
+  }
+  std::vector<Played> all = evaluatedEpisodes(session);
+  for (int i = 0; i < n && static_cast<int>(shown.size()) < config.episodes; ++i) {
+    Played& p = all[static_cast<size_t>((config.firstStart + i) % n)];
+    ++result.startsTried;
+    if (config.maxActions > 0 && p.record.actions > config.maxActions)
+      cutEpisode(p, config.maxActions);
+    if (config.goalOnly && !p.record.success) continue;
+    shown.push_back(std::move(p));
+  }
+  if (shown.empty()) {
+    error = "no test start's greedy episode reaches the goal (" + std::to_string(n) + " tried)";
+    return false;
+  }
+  return true;
+}
+
+// The playback of the chosen episodes: `config` with their number and, for fitSeconds, the
+// frames per action or actions per frame that fit them into that length.
+bool planPlayback(const VideoExportConfig& config, const std::vector<Played>& shown,
+                  VideoExportConfig& c, std::string& error) {
+  c = config;
+  c.episodes = static_cast<int>(shown.size());
+  if (c.fitSeconds <= 0.0) return true;
+  std::vector<int> lengths;
+  for (const Played& p : shown) lengths.push_back(p.record.actions);
+  if (fitPlayback(c, lengths, c.fitSeconds, c.framesPerAction, c.actionsPerFrame)) return true;
+  error = "the episodes do not fit into " + std::to_string(c.fitSeconds) +
+          " s of video even at one frame per episode";
+  return false;
+}
+
+// The offscreen target, the Q field (kept in `cache`), the camera framing the map, and the
+// encoder writing `path`.
+bool setUpExporter(Exporter& ex, views::QFieldCache& cache, const std::string& path,
+                   std::string& error) {
+  const VideoExportConfig& c = ex.config;
+  if (!ex.screen.init(c.width, c.height, error)) return false;
+  if (c.views.q || c.views.decision) ex.field = &cache.get(ex.session, c.field);
+  views::FrameContent content;
+  content.map = &ex.session.map();
+  content.scene = &ex.scene;
+  content.trail = &ex.trail;
+  content.field = ex.field;
+  views::captureScene(ex.session.perception(), ex.session.testStarts()[0], ex.scene);
+  ex.camera = views::frameCamera(content, c.views, c.width, c.height, c.style);
+  return ex.pipe.open(path, c.width, c.height, c.fps, error, c.video);
+}
+
+// The title card of episode e (0-based): which episode, map, representation, start, speed.
+std::vector<std::string> titleCard(const Session& session, const VideoExportConfig& c,
+                                   const VideoEpisode& ep, int e) {
+  const TrainConfig& tc = session.config();
+  const std::string speed =
+      c.actionsPerFrame > 1
+          ? "fast forward: a frame every " + std::to_string(c.actionsPerFrame) + " actions"
+          : std::to_string(c.framesPerAction) + " frame" + (c.framesPerAction > 1 ? "s" : "") +
+                " per action";
+  return {
+      "Episode " + std::to_string(e + 1) + " of " + std::to_string(c.episodes),
+      "map " + session.map().name + "   ·   " + rl::observerName(tc.repr) + ", " +
+          rl::methodName(tc.agent.method),
+      "greedy policy, test start " + std::to_string(ep.start + 1) + ", " + poseText(ep.startPose),
+      speed + (c.goalOnly ? "   ·   test starts whose episode reaches the goal" : "")};
+}
+
+// The frames of an episode's motion, extending the trail action by action.
+bool playSteps(Exporter& ex, const Played& p, const Color& accent, std::string& error) {
+  const VideoExportConfig& c = ex.config;
+  int done = 0;
+  for (size_t i = 0; i < p.steps.size(); ++i) {
+    const PlayedStep& st = p.steps[i];
+    const int before = done;
+    done += st.actions;
+    if (c.actionsPerFrame > 1) {
+      // A frame whenever the count passes a multiple of k, and after the last action.
+      if (done / c.actionsPerFrame > before / c.actionsPerFrame || i + 1 == p.steps.size())
+        if (!ex.frame(st.after, nullptr, accent, CardPlace::kTop, error)) return false;
+    } else {
+      // Frames k = 1..F of an action show the pose k/F of the way: the last one is the pose
+      // the next decision is taken in.
+      const int frames = c.framesPerAction * st.actions;
+      for (int k = 1; k <= frames; ++k)
+        if (!ex.frame(lerpPose(st.before, st.after, static_cast<double>(k) / frames), nullptr,
+                      accent, CardPlace::kTop, error))
+          return false;
+    }
+    ex.trail.add(Vec2(st.after.x, st.after.y));
+  }
+  return true;
+}
+
+// Episode e (0-based): its title card, its motion, its outcome card.
+bool playEpisode(Exporter& ex, const Played& p, int e, const VideoExportResult& result,
+                 std::string& error) {
+  const VideoEpisode& ep = p.record;
+  const Color accent = Color::hex(0x1F4E9A);
+  ex.trail.beginEpisode(Vec2(ep.startPose.x, ep.startPose.y));
+  const std::vector<std::string> card = titleCard(ex.session, ex.config, ep, e);
+  for (int f = 0; f < result.titleFrames; ++f)
+    if (!ex.frame(ep.startPose, &card, accent, CardPlace::kCentre, error)) return false;
+  if (!playSteps(ex, p, accent, error)) return false;
+  const std::vector<std::string> end = outcomeCard(ep, e, ex.config);
+  Color endAccent = ep.success     ? Color::hex(0x2CA02C)
+                    : ep.collision ? Color::hex(0xD62728)
+                                   : Color::hex(0x6E6E6E);
+  const engine::Pose last = p.steps.empty() ? ep.startPose : p.steps.back().after;
+  for (int f = 0; f < result.resultFrames; ++f)
+    if (!ex.frame(last, &end, endAccent, CardPlace::kTop, error)) return false;
+  return true;
+}
+
 }  // namespace
 
 bool exportVideo(Session& session, const VideoExportConfig& config, const std::string& path,
                  VideoExportResult& result, std::string& error, const VideoProgressFn& progress) {
   auto t0 = std::chrono::steady_clock::now();
   result = VideoExportResult{};
-  const std::vector<engine::Pose>& starts = session.testStarts();
-  if (config.episodes < 1) {
-    error = "episodes: " + std::to_string(config.episodes) + " is not at least 1";
+  const std::string problem = configProblem(session, config);
+  if (!problem.empty()) {
+    error = problem;
     return false;
   }
-  if (starts.empty()) {
-    error = "the session has no test starts (eval.starts is 0)";
-    return false;
-  }
-  if (config.fps < 1 || config.framesPerAction < 1 || config.actionsPerFrame < 1) {
-    error = "fps, frames per action and actions per frame must be at least 1";
-    return false;
-  }
-  if (config.actionsPerFrame > 1 && config.framesPerAction > 1) {
-    error = "a frame every " + std::to_string(config.actionsPerFrame) +
-            " actions needs 1 frame per action, not " + std::to_string(config.framesPerAction);
-    return false;
-  }
-  if (config.width < 2 || config.height < 2 || config.width % 2 || config.height % 2) {
-    error = "video size " + std::to_string(config.width) + "x" + std::to_string(config.height) +
-            ": width and height must be even and at least 2";
-    return false;
-  }
-  // The episodes first, then the pictures. With goalOnly or fitSeconds they are the evaluated
-  // episodes (their outcome and length must be known before the first frame); otherwise the
-  // session steps them with its own generator.
-  const int n = static_cast<int>(starts.size());
   std::vector<Played> shown;
-  if (config.goalOnly || config.fitSeconds > 0.0) {
-    std::vector<Played> all = evaluatedEpisodes(session);
-    for (int i = 0; i < n && static_cast<int>(shown.size()) < config.episodes; ++i) {
-      Played& p = all[static_cast<size_t>((config.firstStart + i) % n)];
-      ++result.startsTried;
-      if (config.maxActions > 0 && p.record.actions > config.maxActions) {
-        p.record.actions = config.maxActions;
-        p.record.cut = true;
-        p.record.success = p.record.collision = p.record.timeout = false;
-        int kept = 0, taken = 0;
-        while (taken < config.maxActions) taken += p.steps[static_cast<size_t>(kept++)].actions;
-        p.steps.resize(static_cast<size_t>(kept));
-        p.record.actions = taken;
-      }
-      if (config.goalOnly && !p.record.success) continue;
-      shown.push_back(std::move(p));
-    }
-    if (shown.empty()) {
-      error = "no test start's greedy episode reaches the goal (" + std::to_string(n) + " tried)";
-      return false;
-    }
-  } else {
-    for (int e = 0; e < config.episodes; ++e)
-      shown.push_back(stepwiseEpisode(session, (config.firstStart + e) % n, config.maxActions));
-  }
-  VideoExportConfig c = config;
-  c.episodes = static_cast<int>(shown.size());
-  if (c.fitSeconds > 0.0) {
-    std::vector<int> lengths;
-    for (const Played& p : shown) lengths.push_back(p.record.actions);
-    if (!fitPlayback(c, lengths, c.fitSeconds, c.framesPerAction, c.actionsPerFrame)) {
-      error = "the episodes do not fit into " + std::to_string(c.fitSeconds) +
-              " s of video even at one frame per episode";
-      return false;
-    }
-  }
+  if (!chooseEpisodes(session, config, shown, result, error)) return false;
+  VideoExportConfig c;
+  if (!planPlayback(config, shown, c, error)) return false;
   result.framesPerAction = c.framesPerAction;
   result.actionsPerFrame = c.actionsPerFrame;
 
   Exporter ex(session, c);
-  if (!ex.screen.init(c.width, c.height, error)) return false;
   views::QFieldCache cache;
-  if (c.views.q || c.views.decision) ex.field = &cache.get(session, c.field);
-  {
-    views::FrameContent content;
-    content.map = &session.map();
-    content.scene = &ex.scene;
-    content.trail = &ex.trail;
-    content.field = ex.field;
-    views::captureScene(session.perception(), starts[0], ex.scene);
-    ex.camera = views::frameCamera(content, c.views, c.width, c.height, c.style);
-  }
-  if (!ex.pipe.open(path, c.width, c.height, c.fps, error, c.video)) return false;
+  if (!setUpExporter(ex, cache, path, error)) return false;
   result.titleFrames = titleFrameCount(c);
   result.resultFrames = resultFrameCount(c);
-  const TrainConfig& tc = session.config();
-  const Color accent = Color::hex(0x1F4E9A);
-  const std::string speed =
-      c.actionsPerFrame > 1
-          ? "fast forward: a frame every " + std::to_string(c.actionsPerFrame) + " actions"
-          : std::to_string(c.framesPerAction) + " frame" + (c.framesPerAction > 1 ? "s" : "") +
-                " per action";
-
   for (int e = 0; e < c.episodes; ++e) {
     const Played& p = shown[static_cast<size_t>(e)];
-    const VideoEpisode& ep = p.record;
-    ex.trail.beginEpisode(Vec2(ep.startPose.x, ep.startPose.y));
-    std::vector<std::string> card = {
-        "Episode " + std::to_string(e + 1) + " of " + std::to_string(c.episodes),
-        "map " + session.map().name + "   ·   " + rl::observerName(tc.repr) + ", " +
-            rl::methodName(tc.agent.method),
-        "greedy policy, test start " + std::to_string(ep.start + 1) + ", " + poseText(ep.startPose),
-        speed + (c.goalOnly ? "   ·   test starts whose episode reaches the goal" : "")};
-    for (int f = 0; f < result.titleFrames; ++f)
-      if (!ex.frame(ep.startPose, &card, accent, CardPlace::kCentre, error)) return false;
-
-    int done = 0;
-    for (size_t i = 0; i < p.steps.size(); ++i) {
-      const PlayedStep& st = p.steps[i];
-      const int before = done;
-      done += st.actions;
-      if (c.actionsPerFrame > 1) {
-        // A frame whenever the count passes a multiple of k, and after the last action.
-        if (done / c.actionsPerFrame > before / c.actionsPerFrame || i + 1 == p.steps.size())
-          if (!ex.frame(st.after, nullptr, accent, CardPlace::kTop, error)) return false;
-      } else {
-        // Frames k = 1..F of an action show the pose k/F of the way: the last one is the pose
-        // the next decision is taken in.
-        const int frames = c.framesPerAction * st.actions;
-        for (int k = 1; k <= frames; ++k)
-          if (!ex.frame(lerpPose(st.before, st.after, static_cast<double>(k) / frames), nullptr,
-                        accent, CardPlace::kTop, error))
-            return false;
-      }
-      ex.trail.add(Vec2(st.after.x, st.after.y));
-    }
-
-    const std::vector<std::string> end = outcomeCard(ep, e, c);
-    Color endAccent = ep.success     ? Color::hex(0x2CA02C)
-                      : ep.collision ? Color::hex(0xD62728)
-                                     : Color::hex(0x6E6E6E);
-    const engine::Pose last = p.steps.empty() ? ep.startPose : p.steps.back().after;
-    for (int f = 0; f < result.resultFrames; ++f)
-      if (!ex.frame(last, &end, endAccent, CardPlace::kTop, error)) return false;
-    result.episodes.push_back(ep);
-    if (progress) progress(ep);
+    if (!playEpisode(ex, p, e, result, error)) return false;
+    result.episodes.push_back(p.record);
+    if (progress) progress(p.record);
   }
   if (!ex.pipe.close(error)) return false;
   result.frames = ex.frames;
