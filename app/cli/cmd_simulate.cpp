@@ -1,6 +1,8 @@
 // rlpr-lab simulate: runs episodes with a random or scripted policy (no learning) and writes one
 // CSV row per action: pose after it, action, reward, collision, goal, colour views, segments.
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <memory>
 #include <optional>
@@ -13,6 +15,7 @@
 #include "app/cli/common.h"
 #include "app/lab/data_dir.h"
 #include "base/random.h"
+#include "engine/io/atomic_file.h"
 #include "engine/map/map_io.h"
 #include "engine/sim/episode.h"
 #include "engine/sim/sensors.h"
@@ -106,8 +109,10 @@ void runSimulate(const SimulateFlags& f) {
     if (!sampler) fail(mapPath + ": " + error);
   }
 
-  std::FILE* out = std::fopen(f.out.c_str(), "w");
-  if (!out) fail(f.out + ": cannot write");
+  // Streamed into engine/io's temporary file: the CSV appears whole at the end or not at all.
+  engine::AtomicFile file(f.out);
+  std::FILE* out = std::fopen(file.tempPath().c_str(), "w");
+  if (!out) fail(f.out + ": cannot write: " + std::strerror(errno));
   std::fprintf(out, "episode,step,x,y,theta_deg,action,reward,collision,goal");
   for (int i = 1; i <= sensing.numColorRays; ++i) std::fprintf(out, ",c%d", i);
   std::fprintf(out, ",segments\n");
@@ -133,7 +138,8 @@ void runSimulate(const SimulateFlags& f) {
       ++rows;
     }
   }
-  if (std::fclose(out) != 0) fail(f.out + ": write failed");
+  if (std::fclose(out) != 0) fail(f.out + ": write failed: " + std::strerror(errno));
+  if (!file.commit(error)) fail(error);
   if (!f.quiet)
     std::printf("wrote %lld steps of %d episodes to %s\n", rows, f.episodes, f.out.c_str());
 }

@@ -355,6 +355,34 @@ TEST_F(Cli, MapGenerateIsDeterministicAndValidates) {
   EXPECT_NE(r.out.find("--size: width: 8 is outside [12, 100]"), std::string::npos) << r.out;
 }
 
+// simulate writes its CSV through engine/io: whole, repeatable, and nothing else in the folder;
+// an unwritable --out fails naming it and leaves no temporary file.
+TEST_F(Cli, SimulateWritesItsCsvWhole) {
+  const std::string a = (dir_ / "a.csv").string(), b = (dir_ / "b.csv").string();
+  const std::string args = "simulate --map tests/app/data/small_room.json --episodes 2 --seed 5 ";
+  CmdResult r = run(args + "--out " + a);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("of 2 episodes to " + a), std::string::npos) << r.out;
+  const std::string csv = readAll(a);
+  ASSERT_FALSE(csv.empty());
+  EXPECT_EQ(csv.rfind("episode,step,x,y,theta_deg,action,reward,collision,goal,c1,", 0), 0u);
+  EXPECT_EQ(csv.back(), '\n');
+  ASSERT_EQ(run(args + "--quiet --out " + b).code, 0);
+  EXPECT_EQ(readAll(b), csv);
+  std::set<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir_)) names.insert(e.path().filename().string());
+  EXPECT_EQ(names, (std::set<std::string>{"a.csv", "b.csv"}));
+  // Under a regular file: ENOTDIR, even for root.
+  const std::string bad = a + "/c.csv";
+  r = run(args + "--out " + bad);
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.out.find(bad + ": cannot write: Not a directory"), std::string::npos) << r.out;
+  EXPECT_EQ(readAll(a), csv);
+  names.clear();
+  for (const auto& e : fs::directory_iterator(dir_)) names.insert(e.path().filename().string());
+  EXPECT_EQ(names, (std::set<std::string>{"a.csv", "b.csv"}));
+}
+
 // maps/sweep: scripts/gen_sweep.sh regenerates every floor of maps/sweep/sweep.txt with the same
 // bytes, and experiments/sweep.json caps each training level at the floor's episode cap (the
 // rule of maps/README.md, printed by the script).
