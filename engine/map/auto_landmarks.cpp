@@ -121,6 +121,12 @@ class Colourer {
 
  private:
   void findPlaces();
+  // The places' cores as seeds of `queue`; returns the number of places.
+  int seedPlaces(std::vector<int>& queue);
+  // The other free cells join the place of the nearest seed.
+  void growPlaces(const std::vector<uint8_t>& blocked, std::vector<int>& queue);
+  // Area, centre, typical width and corridor flag of each place.
+  void measurePlaces(int places);
   void findDoors();
   void findStretches();
   void colourBackWalls();
@@ -183,6 +189,14 @@ void Colourer::findPlaces() {
   std::vector<uint8_t> blocked(static_cast<size_t>(n), 1);
   for (int cell : fs_->freeCells()) blocked[cell] = 0;
   clearance2_ = squaredDistance(blocked, w, h);
+  std::vector<int> queue;
+  const int places = seedPlaces(queue);
+  growPlaces(blocked, queue);
+  measurePlaces(places);
+}
+
+int Colourer::seedPlaces(std::vector<int>& queue) {
+  const int w = fs_->cols(), h = fs_->rows(), n = w * h;
   // Cores: cells farther than half a doorway from every wall, so doorways cut them apart.
   const double cell = fs_->cellSize();
   const double half = c_.doorWidth / 2.0 / cell + 0.5;
@@ -198,7 +212,6 @@ void Colourer::findPlaces() {
     if (sizes[k] >= minCells) id[k] = places++;
   }
   placeOf_.assign(static_cast<size_t>(n), -1);
-  std::vector<int> queue;
   for (int c : fs_->freeCells()) {
     if (coreOf[c] >= 0 && id[coreOf[c]] >= 0) {
       placeOf_[c] = id[coreOf[c]];
@@ -211,6 +224,11 @@ void Colourer::findPlaces() {
     placeOf_[fs_->freeCells().front()] = 0;
     queue.push_back(fs_->freeCells().front());
   }
+  return places;
+}
+
+void Colourer::growPlaces(const std::vector<uint8_t>& blocked, std::vector<int>& queue) {
+  const int w = fs_->cols(), h = fs_->rows();
   // Every other free cell joins the nearest core (breadth first, in cell order).
   for (size_t q = 0; q < queue.size(); ++q) {
     const int c = queue[q], x = c % w, y = c / w;
@@ -223,6 +241,11 @@ void Colourer::findPlaces() {
       }
     }
   }
+}
+
+void Colourer::measurePlaces(int places) {
+  const int w = fs_->cols(), h = fs_->rows();
+  const double cell = fs_->cellSize();
   places_.assign(static_cast<size_t>(places), AutoPlace{});
   std::vector<double> widest(static_cast<size_t>(places), 0.0);
   std::vector<int> count(static_cast<size_t>(places), 0);

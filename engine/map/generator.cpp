@@ -136,6 +136,11 @@ struct CrossCorridor {
   std::vector<bool> cuts;  // per band: the corridor runs through it
 };
 
+// A stretch of a band between two cross corridors (-1: the floor's end), in quarter metres.
+struct RoomStretch {
+  int band, x0, x1, left, right;
+};
+
 class Builder {
  public:
   explicit Builder(const GeneratorConfig& c)
@@ -156,6 +161,12 @@ class Builder {
   void layCorridors();
   void layCrossCorridors();
   void layRooms();
+  // The stretches of each band between the cross corridors that cut it.
+  std::vector<RoomStretch> roomStretches() const;
+  // Rooms per stretch: `rooms` shared by length (largest remainders), else one per 4.5 m.
+  std::vector<int> roomCounts(const std::vector<RoomStretch>& stretches) const;
+  // Cuts a stretch into `n` rooms, each inner cut moved by up to a metre where room widths allow.
+  void cutStretch(const RoomStretch& s, int n);
   void placeDoors();
   void buildRuns();
   void colourBackWalls();
@@ -255,10 +266,13 @@ void Builder::layCrossCorridors() {
 // `rooms` shared out by stretch length (at least one per stretch, at most one per minimum room
 // width), or one per 4.5 m; widths vary by up to 1 m.
 void Builder::layRooms() {
-  struct Stretch {
-    int band, x0, x1, left, right;
-  };
-  std::vector<Stretch> stretches;
+  const std::vector<RoomStretch> stretches = roomStretches();
+  const std::vector<int> count = roomCounts(stretches);
+  for (size_t i = 0; i < stretches.size(); ++i) cutStretch(stretches[i], count[i]);
+}
+
+std::vector<RoomStretch> Builder::roomStretches() const {
+  std::vector<RoomStretch> stretches;
   for (int b = 0; b < bands(); ++b) {
     int x = 0, left = -1;
     for (int k = 0; k <= static_cast<int>(cross_.size()); ++k) {
@@ -272,9 +286,13 @@ void Builder::layRooms() {
       }
     }
   }
+  return stretches;
+}
+
+std::vector<int> Builder::roomCounts(const std::vector<RoomStretch>& stretches) const {
   const int minW = minRoomWidth(c_);
   int total = 0;
-  for (const Stretch& s : stretches) total += s.x1 - s.x0;
+  for (const RoomStretch& s : stretches) total += s.x1 - s.x0;
   std::vector<int> count(stretches.size());
   std::vector<double> rest(stretches.size());
   int made = 0;
@@ -303,28 +321,29 @@ void Builder::layRooms() {
     rest[static_cast<size_t>(best)] -= 1.0;
     ++made;
   }
-  for (size_t i = 0; i < stretches.size(); ++i) {
-    const Stretch& s = stretches[i];
-    const int n = count[i];
-    const int len = s.x1 - s.x0;
-    std::vector<int> cut(static_cast<size_t>(n + 1));
-    for (int j = 0; j <= n; ++j) cut[static_cast<size_t>(j)] = s.x0 + len * j / n;
-    for (int j = 1; j < n; ++j) {
-      const int shift = draw_.between(-4, 4);
-      const int moved = cut[static_cast<size_t>(j)] + shift;
-      if (moved - cut[static_cast<size_t>(j - 1)] >= minW &&
-          cut[static_cast<size_t>(j + 1)] - moved >= minW)
-        cut[static_cast<size_t>(j)] = moved;
-    }
-    for (int j = 0; j < n; ++j) {
-      Room r;
-      r.x0 = cut[static_cast<size_t>(j)];
-      r.x1 = cut[static_cast<size_t>(j + 1)];
-      r.band = s.band;
-      r.leftCross = j == 0 ? s.left : -1;
-      r.rightCross = j == n - 1 ? s.right : -1;
-      rooms_.push_back(r);
-    }
+  return count;
+}
+
+void Builder::cutStretch(const RoomStretch& s, int n) {
+  const int minW = minRoomWidth(c_);
+  const int len = s.x1 - s.x0;
+  std::vector<int> cut(static_cast<size_t>(n + 1));
+  for (int j = 0; j <= n; ++j) cut[static_cast<size_t>(j)] = s.x0 + len * j / n;
+  for (int j = 1; j < n; ++j) {
+    const int shift = draw_.between(-4, 4);
+    const int moved = cut[static_cast<size_t>(j)] + shift;
+    if (moved - cut[static_cast<size_t>(j - 1)] >= minW &&
+        cut[static_cast<size_t>(j + 1)] - moved >= minW)
+      cut[static_cast<size_t>(j)] = moved;
+  }
+  for (int j = 0; j < n; ++j) {
+    Room r;
+    r.x0 = cut[static_cast<size_t>(j)];
+    r.x1 = cut[static_cast<size_t>(j + 1)];
+    r.band = s.band;
+    r.leftCross = j == 0 ? s.left : -1;
+    r.rightCross = j == n - 1 ? s.right : -1;
+    rooms_.push_back(r);
   }
 }
 
