@@ -49,58 +49,62 @@ uint8_t scaleTo8(int64_t v, int64_t maxval) {
   return static_cast<uint8_t>((v * 255 + maxval / 2) / maxval);
 }
 
-std::optional<GrayImage> decodePgm(const std::string& bytes, const std::string& name,
-                                   std::string& error) {
-  const bool binary = bytes[1] == '5';
-  PgmHeader header(bytes);
-  int64_t w = 0, h = 0, maxval = 0;
+// The width, height and maxval of a PGM header, each checked before anything is allocated.
+bool readPgmHeader(PgmHeader& header, const std::string& name, int64_t& w, int64_t& h,
+                   int64_t& maxval, std::string& error) {
   if (!header.next(w) || !header.next(h) || !header.next(maxval)) {
     error = name + ": bad PGM header (expected width, height and maxval)";
-    return std::nullopt;
+    return false;
   }
   if (w <= 0 || h <= 0 || w > kMaxImagePixels || h > kMaxImagePixels || w * h > kMaxImagePixels) {
     error = name + ": unsupported PGM size " + std::to_string(w) + " x " + std::to_string(h);
-    return std::nullopt;
+    return false;
   }
   if (maxval < 1 || maxval > 65535) {
     error = name + ": PGM maxval " + std::to_string(maxval) + " out of range 1..65535";
-    return std::nullopt;
+    return false;
   }
-  GrayImage im;
-  im.width = static_cast<int>(w);
-  im.height = static_cast<int>(h);
-  const size_t count = static_cast<size_t>(w * h);
-  // The size check comes before the allocation: a header alone must not cost kMaxImagePixels.
-  if (binary) {
-    // Exactly one whitespace byte separates the header from the samples.
-    const size_t start = header.pos() + 1;
-    const size_t bytesPer = maxval > 255 ? 2 : 1;
-    const size_t need = count * bytesPer;
-    const size_t have = bytes.size() > start ? bytes.size() - start : 0;
-    if (have < need) {
-      error = name + ": truncated PGM pixel data (" + std::to_string(have) + " of " +
-              std::to_string(need) + " bytes)";
-      return std::nullopt;
-    }
-    im.pixels.resize(count);
-    for (size_t i = 0; i < count; ++i) {
-      const auto* p = reinterpret_cast<const unsigned char*>(bytes.data() + start + i * bytesPer);
-      const int64_t v = bytesPer == 2 ? (p[0] << 8) | p[1] : p[0];
-      if (v > maxval) {
-        error = name + ": PGM sample " + std::to_string(v) + " exceeds maxval " +
-                std::to_string(maxval);
-        return std::nullopt;
-      }
-      im.pixels[i] = scaleTo8(v, maxval);
-    }
-    return im;
+  return true;
+}
+
+// The samples of a binary PGM (P5): one or two bytes each, big-endian.
+bool readBinarySamples(const std::string& bytes, const PgmHeader& header, int64_t maxval,
+                       const std::string& name, GrayImage& im, std::string& error) {
+  const size_t count = static_cast<size_t>(im.width) * static_cast<size_t>(im.height);
+  // Exactly one whitespace byte separates the header from the samples.
+  const size_t start = header.pos() + 1;
+  const size_t bytesPer = maxval > 255 ? 2 : 1;
+  const size_t need = count * bytesPer;
+  const size_t have = bytes.size() > start ? bytes.size() - start : 0;
+  if (have < need) {
+    error = name + ": truncated PGM pixel data (" + std::to_string(have) + " of " +
+            std::to_string(need) + " bytes)";
+    return false;
   }
+  im.pixels.resize(count);
+  for (size_t i = 0; i < count; ++i) {
+    const auto* p = reinterpret_cast<const unsigned char*>(bytes.data() + start + i * bytesPer);
+    const int64_t v = bytesPer == 2 ? (p[0] << 8) | p[1] : p[0];
+    if (v > maxval) {
+      error =
+          name + ": PGM sample " + std::to_string(v) + " exceeds maxval " + std::to_string(maxval);
+      return false;
+    }
+    im.pixels[i] = scaleTo8(v, maxval);
+  }
+  return true;
+}
+
+// The samples of an ASCII PGM (P2): decimal numbers after the header.
+bool readAsciiSamples(const std::string& bytes, PgmHeader& header, int64_t maxval,
+                      const std::string& name, GrayImage& im, std::string& error) {
+  const size_t count = static_cast<size_t>(im.width) * static_cast<size_t>(im.height);
   // ASCII samples take at least a digit and a separator each.
   const size_t have = bytes.size() - std::min(bytes.size(), header.pos());
   if (have < 2 * count - 1) {
     error = name + ": truncated PGM pixel data (" + std::to_string(have) + " bytes for " +
             std::to_string(count) + " samples)";
-    return std::nullopt;
+    return false;
   }
   im.pixels.resize(count);
   for (size_t i = 0; i < count; ++i) {
@@ -108,15 +112,30 @@ std::optional<GrayImage> decodePgm(const std::string& bytes, const std::string& 
     if (!header.next(v)) {
       error = name + ": truncated or bad PGM pixel data (sample " + std::to_string(i) + " of " +
               std::to_string(count) + ")";
-      return std::nullopt;
+      return false;
     }
     if (v > maxval) {
       error =
           name + ": PGM sample " + std::to_string(v) + " exceeds maxval " + std::to_string(maxval);
-      return std::nullopt;
+      return false;
     }
     im.pixels[i] = scaleTo8(v, maxval);
   }
+  return true;
+}
+
+std::optional<GrayImage> decodePgm(const std::string& bytes, const std::string& name,
+                                   std::string& error) {
+  const bool binary = bytes[1] == '5';
+  PgmHeader header(bytes);
+  int64_t w = 0, h = 0, maxval = 0;
+  if (!readPgmHeader(header, name, w, h, maxval, error)) return std::nullopt;
+  GrayImage im;
+  im.width = static_cast<int>(w);
+  im.height = static_cast<int>(h);
+  const bool ok = binary ? readBinarySamples(bytes, header, maxval, name, im, error)
+                         : readAsciiSamples(bytes, header, maxval, name, im, error);
+  if (!ok) return std::nullopt;
   return im;
 }
 
