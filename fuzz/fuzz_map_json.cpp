@@ -22,10 +22,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   std::optional<engine::Map> back = engine::parseMap(canonical, "canonical.json", again, options);
   fuzz::require(back.has_value(), "the canonical text of an accepted map parses", again);
   fuzz::require(engine::mapToJson(*back) == canonical, "the canonical text round-trips", canonical);
-  // The spatial checks rasterise the map: keep them to maps of a building's size so that one
-  // input stays fast (the loader itself has no size limit).
+  // The spatial checks rasterise the map: a small cell budget keeps one input fast whatever the
+  // map's extent (a wall end moved 9 km away once took 10 s under the sanitizers with the
+  // default budget); the grid code is the same at any budget.
   engine::MapCheckConfig check;
   check.resolution = 0.25;
+  check.maxCells = std::size_t{1} << 16;
   (void)engine::checkMap(*map, check);
   return 0;
 }

@@ -109,7 +109,7 @@ bool regionTouchesWall(const Region& r, const Wall& w) {
 // Spatial checks on the free space of the map's robot.
 void checkSpace(Problems& out, const Map& map, const MapCheckConfig& config) {
   const double radius = positiveFinite(map.robot.radius) ? map.robot.radius : RobotParams{}.radius;
-  const FreeSpace fs(map, config.resolution, radius);
+  const FreeSpace fs(map, config.resolution, radius, config.maxCells);
   for (size_t g = 0; g < map.goals.size(); ++g) {
     const Vec2 at = regionAnchor(map.goals[g]);
     const std::string path = idx("goals", g);

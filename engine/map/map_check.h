@@ -2,9 +2,11 @@
 // throws and never crashes, whatever the map holds.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
+#include "engine/map/free_space.h"
 #include "engine/map/map.h"
 
 namespace engine {
@@ -28,6 +30,9 @@ struct MapProblem {
 struct MapCheckConfig {
   double resolution = 0.05;      ///< free-space grid cell, metres
   double minIsolatedArea = 1.0;  ///< enclosed free areas (m²) cut off from every goal are reported
+  /// Most grid cells the free space may have; on a larger map the cell grows to fit (so a check
+  /// takes bounded time and memory whatever the map's extent).
+  std::size_t maxCells = kFreeSpaceMaxCells;
 };
 
 /// "path: message", or just the message when the path is empty; warnings get "warning: ".

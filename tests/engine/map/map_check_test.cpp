@@ -29,6 +29,15 @@ TEST(MapCheck, ValidRoomHasNoProblems) {
   EXPECT_TRUE(noErrors(checkMap(test::room())));
 }
 
+// The cell budget reaches the free-space grid: at 4 cells the room's grid is too coarse for
+// the goal to have a free cell, so the budget is what bounds a check of a huge map.
+TEST(MapCheck, CellBudgetBoundsTheFreeSpaceGrid) {
+  MapCheckConfig coarse;
+  coarse.maxCells = 4;
+  EXPECT_TRUE(noErrors(checkMap(test::room())));
+  EXPECT_FALSE(noErrors(checkMap(test::room(), coarse)));
+}
+
 TEST(MapCheck, NoGoal) {
   Map m = test::room();
   m.goals.clear();
