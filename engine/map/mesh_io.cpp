@@ -349,20 +349,82 @@ std::vector<Wall> sliceTriangles(std::span<const MeshTriangle> triangles, double
   return out;
 }
 
-std::optional<Map> importMeshSlice(const std::string& path, const MeshImportOptions& options,
-                                   std::string& error) {
-  // Cap what assimp is given: its parsers are not ours, and a floor plan is far below both caps.
+namespace {
+
+// The file is readable and no larger than kMaxMeshFileBytes: assimp's parsers are not ours, and
+// a floor plan is far below the cap.
+bool checkMeshFile(const std::string& path, std::string& error) {
   std::error_code ec;
   const uintmax_t fileBytes = std::filesystem::file_size(path, ec);
   if (ec) {
     error = path + ": cannot read mesh: " + ec.message();
-    return std::nullopt;
+    return false;
   }
   if (fileBytes > kMaxMeshFileBytes) {
     error = path + ": " + std::to_string(fileBytes) + " bytes, more than the " +
             std::to_string(kMaxMeshFileBytes) + " a floor plan may have";
-    return std::nullopt;
+    return false;
   }
+  return true;
+}
+
+// The landmark colour of a mesh: k for a material named "landmark_<k>" of the default palette,
+// else 0.
+int meshColor(const aiScene* s, const aiMesh* mesh, int paletteSize) {
+  int color = 0;
+  if (mesh->mMaterialIndex < s->mNumMaterials) {
+    aiString name;
+    s->mMaterials[mesh->mMaterialIndex]->Get(AI_MATKEY_NAME, name);
+    std::string n = name.C_Str();
+    if (n.rfind("landmark_", 0) == 0) {
+      int k = std::atoi(n.c_str() + 9);
+      if (k >= 1 && k <= paletteSize) color = k;
+    }
+  }
+  return color;
+}
+
+// The triangles of mesh `m` in map coordinates (up axis, scale) appended to `tris`, `floor`
+// lowered to their lowest vertex; false on a vertex index out of range or a non-finite vertex.
+bool meshTriangles(const aiScene* s, unsigned m, const MeshImportOptions& options,
+                   const std::string& path, std::vector<MeshTriangle>& tris, double& floor,
+                   std::string& error) {
+  const aiMesh* mesh = s->mMeshes[m];
+  const int color = meshColor(s, mesh, static_cast<int>(defaultPalette().size()));
+  for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+    const aiFace& face = mesh->mFaces[f];
+    if (face.mNumIndices != 3) continue;
+    MeshTriangle t;
+    t.color = color;
+    bool finite = true;
+    for (unsigned k = 0; k < 3; ++k) {
+      if (face.mIndices[k] >= mesh->mNumVertices) {
+        error = path + ": mesh " + std::to_string(m) + " face " + std::to_string(f) +
+                ": vertex index out of range";
+        return false;
+      }
+      const aiVector3D& p = mesh->mVertices[face.mIndices[k]];
+      double x = p.x, y = p.y, z = p.z;
+      Vec3 v = options.up == UpAxis::kY ? Vec3(x, -z, y) : Vec3(x, y, z);
+      t.v[k] = v * options.scale;
+      finite = finite && t.v[k].allFinite();
+    }
+    if (!finite) {
+      error = path + ": mesh " + std::to_string(m) + " face " + std::to_string(f) +
+              ": a vertex is not a finite number";
+      return false;
+    }
+    for (const Vec3& v : t.v) floor = std::min(floor, v.z());
+    tris.push_back(t);
+  }
+  return true;
+}
+
+}  // namespace
+
+std::optional<Map> importMeshSlice(const std::string& path, const MeshImportOptions& options,
+                                   std::string& error) {
+  if (!checkMeshFile(path, error)) return std::nullopt;
   Assimp::Importer importer;
   const aiScene* s =
       importer.ReadFile(path, aiProcess_Triangulate | aiProcess_PreTransformVertices |
@@ -380,46 +442,8 @@ std::optional<Map> importMeshSlice(const std::string& path, const MeshImportOpti
   }
   std::vector<MeshTriangle> tris;
   double floor = std::numeric_limits<double>::infinity();
-  const int paletteSize = static_cast<int>(defaultPalette().size());
-  for (unsigned m = 0; m < s->mNumMeshes; ++m) {
-    const aiMesh* mesh = s->mMeshes[m];
-    int color = 0;
-    if (mesh->mMaterialIndex < s->mNumMaterials) {
-      aiString name;
-      s->mMaterials[mesh->mMaterialIndex]->Get(AI_MATKEY_NAME, name);
-      std::string n = name.C_Str();
-      if (n.rfind("landmark_", 0) == 0) {
-        int k = std::atoi(n.c_str() + 9);
-        if (k >= 1 && k <= paletteSize) color = k;
-      }
-    }
-    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
-      const aiFace& face = mesh->mFaces[f];
-      if (face.mNumIndices != 3) continue;
-      MeshTriangle t;
-      t.color = color;
-      bool finite = true;
-      for (unsigned k = 0; k < 3; ++k) {
-        if (face.mIndices[k] >= mesh->mNumVertices) {
-          error = path + ": mesh " + std::to_string(m) + " face " + std::to_string(f) +
-                  ": vertex index out of range";
-          return std::nullopt;
-        }
-        const aiVector3D& p = mesh->mVertices[face.mIndices[k]];
-        double x = p.x, y = p.y, z = p.z;
-        Vec3 v = options.up == UpAxis::kY ? Vec3(x, -z, y) : Vec3(x, y, z);
-        t.v[k] = v * options.scale;
-        finite = finite && t.v[k].allFinite();
-      }
-      if (!finite) {
-        error = path + ": mesh " + std::to_string(m) + " face " + std::to_string(f) +
-                ": a vertex is not a finite number";
-        return std::nullopt;
-      }
-      for (const Vec3& v : t.v) floor = std::min(floor, v.z());
-      tris.push_back(t);
-    }
-  }
+  for (unsigned m = 0; m < s->mNumMeshes; ++m)
+    if (!meshTriangles(s, m, options, path, tris, floor, error)) return std::nullopt;
   if (tris.empty()) {
     error = path + ": the mesh has no triangles";
     return std::nullopt;
