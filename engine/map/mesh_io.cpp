@@ -277,15 +277,19 @@ void chainToWalls(const std::vector<Vec2>& pts, int color, const MeshImportOptio
 
 }  // namespace
 
-std::vector<Wall> sliceTriangles(std::span<const MeshTriangle> triangles, double height,
-                                 const MeshImportOptions& options) {
-  // Cut each triangle: a vertex counts as above when z >= height (half-open, so a vertex on the
-  // plane never yields two cuts), giving one segment per triangle that straddles the plane.
-  PointWelder welder(std::max(options.weldTolerance, 1e-12));
-  struct Edge {
-    int a, b, color;
-  };
-  std::vector<Edge> edges;
+namespace {
+
+// A cut segment between two welded points, with its wall's colour.
+struct SliceEdge {
+  int a, b, color;
+};
+
+// Cut each triangle: a vertex counts as above when z >= height (half-open, so a vertex on the
+// plane never yields two cuts), giving one segment per triangle that straddles the plane; each
+// segment once per colour.
+std::vector<SliceEdge> cutEdges(std::span<const MeshTriangle> triangles, double height,
+                                PointWelder& welder) {
+  std::vector<SliceEdge> edges;
   std::map<std::tuple<int, int, int>, bool> seen;
   for (const MeshTriangle& t : triangles) {
     // A triangle with a non-finite vertex has no meaningful cut.
@@ -310,42 +314,55 @@ std::vector<Wall> sliceTriangles(std::span<const MeshTriangle> triangles, double
     auto key = std::make_tuple(std::min(a, b), std::max(a, b), t.color);
     if (seen.emplace(key, true).second) edges.push_back({a, b, t.color});
   }
+  return edges;
+}
 
-  // Join edges of the same colour into chains; junctions (degree != 2) end chains.
+// Joins the edges `ids` (all of colour `color`) into chains, as walls appended to `out`;
+// junctions (degree != 2) end chains.
+void joinEdges(const std::vector<SliceEdge>& edges, const std::vector<size_t>& ids, int color,
+               const PointWelder& welder, const MeshImportOptions& options,
+               std::vector<Wall>& out) {
+  std::unordered_map<int, std::vector<size_t>> adj;
+  for (size_t e : ids) {
+    adj[edges[e].a].push_back(e);
+    adj[edges[e].b].push_back(e);
+  }
+  std::vector<bool> used(edges.size(), false);
+  auto walk = [&](int start, size_t firstEdge) {
+    std::vector<Vec2> pts{welder.point(start)};
+    int node = start;
+    size_t e = firstEdge;
+    for (;;) {
+      used[e] = true;
+      node = edges[e].a == node ? edges[e].b : edges[e].a;
+      pts.push_back(welder.point(node));
+      const std::vector<size_t>& next = adj[node];
+      if (next.size() != 2 || node == start) break;
+      e = used[next[0]] ? next[1] : next[0];
+      if (used[e]) break;
+    }
+    chainToWalls(pts, color, options, out);
+  };
+  // Open chains first (from ends and junctions), then the remaining closed loops.
+  for (size_t e : ids) {
+    for (int end : {edges[e].a, edges[e].b})
+      if (!used[e] && adj[end].size() != 2) walk(end, e);
+  }
+  for (size_t e : ids)
+    if (!used[e]) walk(edges[e].a, e);
+}
+
+}  // namespace
+
+std::vector<Wall> sliceTriangles(std::span<const MeshTriangle> triangles, double height,
+                                 const MeshImportOptions& options) {
+  PointWelder welder(std::max(options.weldTolerance, 1e-12));
+  const std::vector<SliceEdge> edges = cutEdges(triangles, height, welder);
+  // Edges of the same colour are joined into chains, colour by colour.
   std::vector<Wall> out;
   std::map<int, std::vector<size_t>> byColor;
   for (size_t i = 0; i < edges.size(); ++i) byColor[edges[i].color].push_back(i);
-  for (const auto& [colorKey, ids] : byColor) {
-    const int color = colorKey;  // a copy: lambdas may not capture structured bindings (clang 14)
-    std::unordered_map<int, std::vector<size_t>> adj;
-    for (size_t e : ids) {
-      adj[edges[e].a].push_back(e);
-      adj[edges[e].b].push_back(e);
-    }
-    std::vector<bool> used(edges.size(), false);
-    auto walk = [&](int start, size_t firstEdge) {
-      std::vector<Vec2> pts{welder.point(start)};
-      int node = start;
-      size_t e = firstEdge;
-      for (;;) {
-        used[e] = true;
-        node = edges[e].a == node ? edges[e].b : edges[e].a;
-        pts.push_back(welder.point(node));
-        const std::vector<size_t>& next = adj[node];
-        if (next.size() != 2 || node == start) break;
-        e = used[next[0]] ? next[1] : next[0];
-        if (used[e]) break;
-      }
-      chainToWalls(pts, color, options, out);
-    };
-    // Open chains first (from ends and junctions), then the remaining closed loops.
-    for (size_t e : ids) {
-      for (int end : {edges[e].a, edges[e].b})
-        if (!used[e] && adj[end].size() != 2) walk(end, e);
-    }
-    for (size_t e : ids)
-      if (!used[e]) walk(edges[e].a, e);
-  }
+  for (const auto& [color, ids] : byColor) joinEdges(edges, ids, color, welder, options, out);
   return out;
 }
 
