@@ -45,8 +45,16 @@ class PgmHeader {
   size_t pos_;
 };
 
-uint8_t scaleTo8(int64_t v, int64_t maxval) {
-  return static_cast<uint8_t>((v * 255 + maxval / 2) / maxval);
+// Stores sample `v` as pixel i, scaled from 0..maxval to 0..255; false if v exceeds maxval.
+bool storeSample(int64_t v, int64_t maxval, size_t i, const std::string& name, GrayImage& im,
+                 std::string& error) {
+  if (v > maxval) {
+    error =
+        name + ": PGM sample " + std::to_string(v) + " exceeds maxval " + std::to_string(maxval);
+    return false;
+  }
+  im.pixels[i] = static_cast<uint8_t>((v * 255 + maxval / 2) / maxval);
+  return true;
 }
 
 // The width, height and maxval of a PGM header, each checked before anything is allocated.
@@ -85,12 +93,7 @@ bool readBinarySamples(const std::string& bytes, const PgmHeader& header, int64_
   for (size_t i = 0; i < count; ++i) {
     const auto* p = reinterpret_cast<const unsigned char*>(bytes.data() + start + i * bytesPer);
     const int64_t v = bytesPer == 2 ? (p[0] << 8) | p[1] : p[0];
-    if (v > maxval) {
-      error =
-          name + ": PGM sample " + std::to_string(v) + " exceeds maxval " + std::to_string(maxval);
-      return false;
-    }
-    im.pixels[i] = scaleTo8(v, maxval);
+    if (!storeSample(v, maxval, i, name, im, error)) return false;
   }
   return true;
 }
@@ -114,12 +117,7 @@ bool readAsciiSamples(const std::string& bytes, PgmHeader& header, int64_t maxva
               std::to_string(count) + ")";
       return false;
     }
-    if (v > maxval) {
-      error =
-          name + ": PGM sample " + std::to_string(v) + " exceeds maxval " + std::to_string(maxval);
-      return false;
-    }
-    im.pixels[i] = scaleTo8(v, maxval);
+    if (!storeSample(v, maxval, i, name, im, error)) return false;
   }
   return true;
 }
