@@ -333,8 +333,11 @@ double colorRayAngle(const SensorConfig& config, int i) {
   return wrapAngle(first + degToRad(config.colorStepDeg) * i);
 }
 
-void senseAt(const World& world, const Pose& pose, const SensorConfig& config,
-             std::mt19937_64& rng, Percept& out) {
+namespace {
+
+// senseAt with the heading's cosine and sine given.
+void senseWith(const World& world, const Pose& pose, double ct, double st,
+               const SensorConfig& config, std::mt19937_64& rng, Percept& out) {
   out.clear();
   const Map& map = world.map();
   const Vec2 p(pose.x, pose.y);
@@ -342,7 +345,6 @@ void senseAt(const World& world, const Pose& pose, const SensorConfig& config,
 
   // Wall segments.
   const bool truth = config.source == SensorSource::kGroundTruth;
-  const double ct = std::cos(pose.theta), st = std::sin(pose.theta);
   if (truth) groundTruthSegments(world, pose, ct, st, config, out.segments);
   else laserSegments(world, pose, config, rng, out);
 
@@ -383,8 +385,17 @@ void senseAt(const World& world, const Pose& pose, const SensorConfig& config,
     for (LandmarkSighting& s : out.landmarks) perturb(s.color, 1, numColors, config.sigma, rng);
 }
 
+}  // namespace
+
+void senseAt(const World& world, const Pose& pose, const SensorConfig& config, std::mt19937_64& rng,
+             Percept& out) {
+  senseWith(world, pose, std::cos(pose.theta), std::sin(pose.theta), config, rng, out);
+}
+
 void sense(const World& world, const SensorConfig& config, std::mt19937_64& rng, Percept& out) {
-  senseAt(world, world.pose(), config, rng, out);
+  // The world keeps its heading's cosine and sine from the move (the same values).
+  const Vec2& dir = world.headingDir();
+  senseWith(world, world.pose(), dir.x(), dir.y(), config, rng, out);
 }
 
 }  // namespace engine

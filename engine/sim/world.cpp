@@ -7,6 +7,10 @@
 // slop (1.5 cm), which would miss grazes; the exact test never does. On a free path the pose
 // advances exactly in double precision (Box2D's float position differs by rounding only); on a
 // collision it is where Box2D's CCD stopped the disc.
+// After a free move only the disc's proxy in Box2D's broad phase is moved (what SetTransform
+// does to the tree, without its sine and cosine and the second bounding box); the body itself
+// is placed when Box2D steps it. Box2D's tree, and with it the order in which contacts are made,
+// has the same history as with the body placed after every move.
 #include "engine/sim/world.h"
 
 #include <box2d/box2d.h>
@@ -91,10 +95,35 @@ struct World::Impl {
   b2World physics{b2Vec2(0.0f, 0.0f)};
   b2Body* robot = nullptr;
   Pose pose;
+  Vec2 headingDir = Vec2(1.0, 0.0);  // (cos, sin) of pose.theta
   SpatialGrid walls;
   WallRays rays;
   SpatialGrid landmarks;
+  float discRadius = 0.0f;  // the Box2D disc's radius (robot radius less the edges' skin)
+  int robotProxy = -1;      // the disc's proxy id in the broad phase
 };
+
+namespace {
+
+// Finds the broad-phase proxy of a fixture (Box2D keeps the ids private to the fixture).
+struct ProxyFinder {
+  const b2BroadPhase* broadPhase = nullptr;
+  const b2Fixture* fixture = nullptr;
+  int proxy = -1;
+  bool QueryCallback(int32 id) {
+    const auto* p = static_cast<const b2FixtureProxy*>(broadPhase->GetUserData(id));
+    if (p->fixture == fixture) proxy = id;
+    return true;
+  }
+};
+
+// The broad phase of the world (a member of the non-const world, reached through Box2D's
+// read-only accessor).
+b2BroadPhase& broadPhaseOf(b2World& world) {
+  return const_cast<b2BroadPhase&>(world.GetContactManager().m_broadPhase);
+}
+
+}  // namespace
 
 World::World(const Map& map, const MotionConfig& motion) : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
@@ -142,7 +171,17 @@ World::World(const Map& map, const MotionConfig& motion) : impl_(std::make_uniqu
   fd.shape = &disc;
   fd.density = 1.0f;
   fd.userData.pointer = kRobotTag;
-  m.robot->CreateFixture(&fd);
+  const b2Fixture* robotFixture = m.robot->CreateFixture(&fd);
+  m.discRadius = disc.m_radius;
+  ProxyFinder finder;
+  finder.broadPhase = &broadPhaseOf(m.physics);
+  finder.fixture = robotFixture;
+  b2AABB all;
+  all.lowerBound = b2Vec2(-b2_maxFloat, -b2_maxFloat);
+  all.upperBound = b2Vec2(b2_maxFloat, b2_maxFloat);
+  finder.broadPhase->Query(&finder, all);
+  assert(finder.proxy >= 0);
+  m.robotProxy = finder.proxy;
 }
 
 World::~World() = default;
@@ -152,12 +191,15 @@ World& World::operator=(World&&) noexcept = default;
 void World::setPose(const Pose& pose) {
   Impl& m = *impl_;
   m.pose = {pose.x, pose.y, wrapAngle(pose.theta)};
+  m.headingDir = Vec2(std::cos(m.pose.theta), std::sin(m.pose.theta));
   m.robot->SetTransform(b2Vec2(static_cast<float>(pose.x), static_cast<float>(pose.y)),
                         static_cast<float>(m.pose.theta));
   m.robot->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
 }
 
 Pose World::pose() const { return impl_->pose; }
+
+const Vec2& World::headingDir() const { return impl_->headingDir; }
 
 bool World::poseCollides(const Pose& pose) const {
   const Impl& m = *impl_;
@@ -213,6 +255,7 @@ StepResult World::move(double turn, double distance) {
   Vec2 dir(std::cos(heading), std::sin(heading));
   Vec2 from(m.pose.x, m.pose.y);
   Vec2 to = from + distance * dir;
+  m.headingDir = dir;
   result.collision = pathCollides(from, to);
 
   if (result.collision) {
@@ -229,10 +272,20 @@ StepResult World::move(double turn, double distance) {
     m.robot->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
     b2Vec2 p = m.robot->GetPosition();
     m.pose = {static_cast<double>(p.x), static_cast<double>(p.y), heading};
+    m.robot->SetTransform(p, static_cast<float>(heading));
   } else {
     m.pose = {to.x(), to.y(), heading};
+    // What SetTransform would do to the tree: the disc's box at the new position (the disc's
+    // centre is the body's origin, so the rotation adds zeros), moved with no displacement.
+    // The tree is left as it was when the box still lies in the proxy's fattened box, else the
+    // proxy is re-inserted and queued for the next step's pair search, as before.
+    const b2Vec2 c = toB2(to);
+    const float r = m.discRadius;
+    b2AABB box;
+    box.lowerBound = b2Vec2(c.x - r, c.y - r);
+    box.upperBound = b2Vec2(c.x + r, c.y + r);
+    broadPhaseOf(m.physics).MoveProxy(m.robotProxy, box, b2Vec2(0.0f, 0.0f));
   }
-  m.robot->SetTransform(toB2(Vec2(m.pose.x, m.pose.y)), static_cast<float>(heading));
   result.after = m.pose;
   return result;
 }
@@ -282,7 +335,9 @@ uint64_t World::stateHash() const {
   uint64_t h = 0xcbf29ce484222325ull;
   double pose[3] = {m.pose.x, m.pose.y, m.pose.theta};
   hashBytes(h, pose, sizeof(pose));
-  b2Vec2 p = m.robot->GetPosition();
+  // The disc's position in Box2D: the body's after a collision or a placement, the proxy's
+  // after a free move (the body is placed there when it is next stepped).
+  b2Vec2 p = toB2(Vec2(m.pose.x, m.pose.y));
   float body[2] = {p.x, p.y};
   hashBytes(h, body, sizeof(body));
   return h;

@@ -62,6 +62,8 @@ class World {
   void setPose(const Pose& pose);
   /// Current robot pose.
   Pose pose() const;
+  /// The unit vector (std::cos, std::sin) of pose().theta, kept with the pose.
+  const Vec2& headingDir() const;
   /// True iff the robot disc at `pose` overlaps a wall (distance to a wall < radius).
   bool poseCollides(const Pose& pose) const;
   /// True iff the disc moving straight from `from` to `to` touches a wall anywhere on the way.
