@@ -15,6 +15,7 @@
 #include "engine/map/map_io.h"
 #include "engine/sim/sensors.h"
 #include "engine/sim/world.h"
+#include "tests/engine/sim/test_maps.h"
 
 namespace {
 
@@ -192,11 +193,8 @@ void compareOn(const std::string& path, uint64_t seed, int poses) {
   const Map map = shipped(path);
   ASSERT_FALSE(map.walls.empty());
   const World world(map, engine::MotionConfig{});
-  Vec2 lo = map.walls[0].a, hi = lo;
-  for (const engine::Wall& w : map.walls) {
-    lo = lo.cwiseMin(w.a).cwiseMin(w.b);
-    hi = hi.cwiseMax(w.a).cwiseMax(w.b);
-  }
+  Vec2 lo, hi;
+  simtest::wallExtent(map, lo, hi);
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   long pieces = 0;

@@ -11,6 +11,15 @@ using engine::Region;
 using engine::Vec2;
 using engine::Wall;
 
+/// The box around every wall end of `map` (which has at least one wall).
+inline void wallExtent(const Map& map, Vec2& lo, Vec2& hi) {
+  lo = hi = map.walls[0].a;
+  for (const Wall& w : map.walls) {
+    lo = lo.cwiseMin(w.a).cwiseMin(w.b);
+    hi = hi.cwiseMax(w.a).cwiseMax(w.b);
+  }
+}
+
 /// Adds the wall a->b with a colour.
 inline void addWall(Map& map, Vec2 a, Vec2 b, int color = 0) { map.walls.push_back({a, b, color}); }
 

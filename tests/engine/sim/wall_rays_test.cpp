@@ -13,6 +13,7 @@
 
 #include "engine/map/map_io.h"
 #include "engine/sim/world.h"
+#include "tests/engine/sim/box2d_reference.h"
 #include "tests/engine/sim/test_maps.h"
 
 namespace {
@@ -22,7 +23,7 @@ using engine::RayHit;
 using engine::Vec2;
 using engine::WallRays;
 
-b2Vec2 toB2(const Vec2& v) { return b2Vec2(static_cast<float>(v.x()), static_cast<float>(v.y())); }
+using simtest::toB2;
 
 // Box2D's ray cast of the walls, the nearest reported wall by its exact double distance to the
 // wall's line (as World::castRay refines it).
@@ -30,24 +31,14 @@ class Reference {
  public:
   explicit Reference(const Map& map) : map_(map) {
     b2BodyDef def;
-    b2Body* body = physics_.CreateBody(&def);
-    for (size_t i = 0; i < map.walls.size(); ++i) {
-      const engine::Wall& w = map.walls[i];
-      if ((w.b - w.a).squaredNorm() <= 0.0) continue;
-      b2EdgeShape edge;
-      edge.SetTwoSided(toB2(w.a), toB2(w.b));
-      b2FixtureDef fd;
-      fd.shape = &edge;
-      fd.userData.pointer = static_cast<uintptr_t>(i) + 1;
-      body->CreateFixture(&fd);
-    }
+    simtest::addWallEdges(map, *physics_.CreateBody(&def));
   }
 
   RayHit cast(const Vec2& origin, const Vec2& dir, double range) const {
     RayHit hit;
     hit.distance = range;
     if (!(range > 0.0)) return hit;
-    Nearest cb(map_, origin, dir, range);
+    simtest::NearestWall cb(map_, origin, dir, range);
     physics_.RayCast(&cb, toB2(origin), toB2(origin + range * dir));
     if (cb.wall < 0 || cb.distance > range) return hit;
     hit.hit = true;
@@ -58,31 +49,6 @@ class Reference {
   }
 
  private:
-  struct Nearest : b2RayCastCallback {
-    Nearest(const Map& m, const Vec2& o, const Vec2& d, double r)
-        : map(m), origin(o), dir(d), range(r) {}
-    float ReportFixture(b2Fixture* f, const b2Vec2&, const b2Vec2&, float fraction) override {
-      const int i = static_cast<int>(f->GetUserData().pointer - 1);
-      const engine::Wall& w = map.walls[static_cast<size_t>(i)];
-      const Vec2 e = w.b - w.a;
-      const double denom = engine::cross(dir, e);
-      double t = static_cast<double>(fraction) * range;
-      if (std::abs(denom) >= 1e-15 * e.norm()) {
-        const double exact = engine::cross(w.a - origin, e) / denom;
-        if (exact >= 0.0) t = exact;
-      }
-      if (wall < 0 || t < distance) {
-        distance = t;
-        wall = i;
-      }
-      return fraction;
-    }
-    const Map& map;
-    Vec2 origin, dir;
-    double range;
-    int wall = -1;
-    double distance = 0.0;
-  };
   const Map& map_;
   mutable b2World physics_{b2Vec2(0.0f, 0.0f)};
 };
@@ -130,11 +96,8 @@ Vec2 unit(double angle) { return {std::cos(angle), std::sin(angle)}; }
 
 void randomRays(const Map& map, uint64_t seed, int n) {
   Checker c(map);
-  Vec2 lo = map.walls[0].a, hi = lo;
-  for (const engine::Wall& w : map.walls) {
-    lo = lo.cwiseMin(w.a).cwiseMin(w.b);
-    hi = hi.cwiseMax(w.a).cwiseMax(w.b);
-  }
+  Vec2 lo, hi;
+  simtest::wallExtent(map, lo, hi);
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   for (int k = 0; k < n; ++k) {

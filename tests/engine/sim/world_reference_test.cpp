@@ -16,6 +16,8 @@
 
 #include "engine/map/map_io.h"
 #include "engine/sim/world.h"
+#include "tests/engine/sim/box2d_reference.h"
+#include "tests/engine/sim/test_maps.h"
 
 namespace {
 
@@ -25,7 +27,7 @@ using engine::Pose;
 using engine::Vec2;
 using engine::World;
 
-b2Vec2 toB2(const Vec2& v) { return b2Vec2(static_cast<float>(v.x()), static_cast<float>(v.y())); }
+using simtest::toB2;
 
 // The reference: Box2D set up as World sets it up, the body moved after every action.
 class PlainWorld {
@@ -33,17 +35,7 @@ class PlainWorld {
   PlainWorld(const Map& map, const MotionConfig& motion, const World& world)
       : motion_(motion), world_(world) {
     b2BodyDef wallDef;
-    b2Body* wallBody = physics_.CreateBody(&wallDef);
-    for (size_t i = 0; i < map.walls.size(); ++i) {
-      const engine::Wall& w = map.walls[i];
-      if ((w.b - w.a).squaredNorm() <= 0.0) continue;
-      b2EdgeShape edge;
-      edge.SetTwoSided(toB2(w.a), toB2(w.b));
-      b2FixtureDef fd;
-      fd.shape = &edge;
-      fd.userData.pointer = static_cast<uintptr_t>(i) + 1;
-      wallBody->CreateFixture(&fd);
-    }
+    simtest::addWallEdges(map, *physics_.CreateBody(&wallDef));
     b2BodyDef rd;
     rd.type = b2_dynamicBody;
     rd.bullet = true;
@@ -96,35 +88,9 @@ class PlainWorld {
   // World::castRay's answer by Box2D's ray cast alone: the nearest wall by the exact distance
   // along the ray, the first reported of equal ones (the robot's disc ignored).
   int castRay(const Map& map, const Vec2& origin, const Vec2& dir, double range) const {
-    struct Nearest : b2RayCastCallback {
-      const Map* map = nullptr;
-      Vec2 origin, dir;
-      double range = 0.0, best = 0.0;
-      int wall = -1;
-      float ReportFixture(b2Fixture* f, const b2Vec2&, const b2Vec2&, float fraction) override {
-        if (f->GetUserData().pointer == 0) return -1.0f;
-        const int i = static_cast<int>(f->GetUserData().pointer) - 1;
-        const engine::Wall& w = map->walls[static_cast<size_t>(i)];
-        const Vec2 e = w.b - w.a;
-        const double denom = engine::cross(dir, e);
-        double t = static_cast<double>(fraction) * range;
-        if (std::abs(denom) >= 1e-15 * e.norm()) {
-          const double s = engine::cross(w.a - origin, e) / denom;
-          if (s >= 0.0) t = s;
-        }
-        if (wall < 0 || t < best) {
-          best = t;
-          wall = i;
-        }
-        return fraction;
-      }
-    } cb;
-    cb.map = &map;
-    cb.origin = origin;
-    cb.dir = dir;
-    cb.range = range;
+    simtest::NearestWall cb(map, origin, dir, range);
     physics_.RayCast(&cb, toB2(origin), toB2(origin + range * dir));
-    return cb.wall >= 0 && cb.best <= range ? cb.wall : -1;
+    return cb.wall >= 0 && cb.distance <= range ? cb.wall : -1;
   }
 
  private:
@@ -153,11 +119,8 @@ void compareWalks(const Map& map, uint64_t seed, int walks, int maxSteps, bool t
   const MotionConfig motion;
   World world(map, motion);
   PlainWorld plain(map, motion, world);
-  Vec2 lo = map.walls[0].a, hi = lo;
-  for (const engine::Wall& w : map.walls) {
-    lo = lo.cwiseMin(w.a).cwiseMin(w.b);
-    hi = hi.cwiseMax(w.a).cwiseMax(w.b);
-  }
+  Vec2 lo, hi;
+  simtest::wallExtent(map, lo, hi);
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   for (int walk = 0; walk < walks; ++walk) {
