@@ -125,8 +125,7 @@ bool loadResults(const Spec& spec, const std::vector<Cell>& cells, const std::st
   out.spec = spec;
   out.dir = dir;
   for (const Group& g : spec.groups) addConditions(g, out.conditions);
-  std::set<std::string> keys, doneKeys;
-  double first = std::numeric_limits<double>::infinity(), last = 0.0;
+  CellTimes times;
   for (const Cell& cell : cells) {
     if (cell.experiment != spec.name) continue;
     Condition* cond = conditionOf(out.conditions, cell);
@@ -141,36 +140,47 @@ bool loadResults(const Spec& spec, const std::vector<Cell>& cells, const std::st
     fs::path file = cellDir / "measures.json";
     std::error_code ec;
     s.done = fs::exists(file, ec);
-    bool counted = keys.insert(cell.key).second;
     if (s.done) {
       auto text = engine::readFile(file.string(), error);
       if (!text || !parseMeasures(*text, file.string(), s.measures, error)) return false;
       s.finishedAt = modifiedAt(file);
       s.seconds = cellSeconds(cellDir);
-      // A cell two conditions share is counted once.
-      if (counted) {
-        doneKeys.insert(cell.key);
-        auto cpu = s.measures.find("cpu_seconds");
-        double cpuSeconds = 0.0;
-        if (cpu != s.measures.end() && cpu->second.kind == stats::Value::Kind::kNumber)
-          cpuSeconds = cpu->second.x;
-        out.cpuSeconds += cpuSeconds;
-        double ran = s.seconds > 0.0 ? s.seconds : cpuSeconds;
-        if (s.finishedAt > 0.0) {
-          first = std::min(first, s.finishedAt - ran);
-          last = std::max(last, s.finishedAt);
-        }
-      }
     }
+    times.add(s);  // a cell two conditions share is counted once
     cond->seeds.push_back(std::move(s));
   }
   for (Condition& c : out.conditions)
     std::sort(c.seeds.begin(), c.seeds.end(),
               [](const SeedResult& a, const SeedResult& b) { return a.seed < b.seed; });
-  out.cellsTotal = static_cast<int>(keys.size());
-  out.cellsDone = static_cast<int>(doneKeys.size());
-  if (last > 0.0) out.wallSeconds = last - first;
+  const FolderTime t = times.total();
+  out.cellsTotal = t.cellsTotal;
+  out.cellsDone = t.cellsDone;
+  out.cpuSeconds = t.cpuSeconds;
+  out.wallSeconds = t.wallSeconds;
   return true;
+}
+
+void CellTimes::add(const SeedResult& s) {
+  all_.insert(s.key);
+  if (!s.done || !done_.insert(s.key).second) return;
+  auto cpu = s.measures.find("cpu_seconds");
+  const double cpuSeconds =
+      cpu != s.measures.end() && cpu->second.kind == stats::Value::Kind::kNumber ? cpu->second.x
+                                                                                 : 0.0;
+  cpuSeconds_ += cpuSeconds;
+  if (s.finishedAt > 0.0) {
+    first_ = std::min(first_, s.finishedAt - (s.seconds > 0.0 ? s.seconds : cpuSeconds));
+    last_ = std::max(last_, s.finishedAt);
+  }
+}
+
+FolderTime CellTimes::total() const {
+  FolderTime t;
+  t.cellsTotal = static_cast<int>(all_.size());
+  t.cellsDone = static_cast<int>(done_.size());
+  t.cpuSeconds = cpuSeconds_;
+  if (last_ > 0.0) t.wallSeconds = last_ - first_;
+  return t;
 }
 
 bool selectConditions(const ExperimentResults& results, const Selector& selector,

@@ -4,7 +4,9 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -36,6 +38,29 @@ struct Condition {
   std::string name() const;
   /// The level of `axis`, or nullptr if the group has no such axis.
   const std::string* level(const std::string& axis) const;
+};
+
+/// What a set of cells cost: the distinct cells (a cell that several conditions or experiments
+/// share counts once), their CPU time summed, and the wall time from the first cell's start to
+/// the last's end.
+struct FolderTime {
+  int cellsDone = 0, cellsTotal = 0;
+  double cpuSeconds = 0.0;   ///< sum of cpu_seconds over the distinct finished cells
+  double wallSeconds = 0.0;  ///< 0 if unknown
+};
+
+/// Adds up cells into a FolderTime, each key once.
+class CellTimes {
+ public:
+  /// Counts cell `s` unless its key was counted before.
+  void add(const SeedResult& s);
+  /// The cells added so far.
+  FolderTime total() const;
+
+ private:
+  std::set<std::string> all_, done_;
+  double cpuSeconds_ = 0.0;
+  double first_ = std::numeric_limits<double>::infinity(), last_ = 0.0;
 };
 
 /// All conditions of one experiment with what its folder holds.

@@ -1,9 +1,6 @@
 #include "app/lab/experiment/suite_report.h"
 
-#include <algorithm>
 #include <filesystem>
-#include <limits>
-#include <set>
 #include <sstream>
 
 #include "engine/io/atomic_file.h"
@@ -48,29 +45,11 @@ std::string timeRows(const FolderTime& t) {
 }  // namespace
 
 FolderTime folderTime(const std::vector<ExperimentResults>& results) {
-  FolderTime t;
-  std::set<std::string> all, done;
-  double first = std::numeric_limits<double>::infinity(), last = 0.0;
+  CellTimes times;
   for (const ExperimentResults& r : results)
     for (const Condition& c : r.conditions)
-      for (const SeedResult& s : c.seeds) {
-        all.insert(s.key);
-        if (!s.done || !done.insert(s.key).second) continue;
-        auto cpu = s.measures.find("cpu_seconds");
-        const double cpuSeconds =
-            cpu != s.measures.end() && cpu->second.kind == stats::Value::Kind::kNumber
-                ? cpu->second.x
-                : 0.0;
-        t.cpuSeconds += cpuSeconds;
-        if (s.finishedAt > 0.0) {
-          first = std::min(first, s.finishedAt - (s.seconds > 0.0 ? s.seconds : cpuSeconds));
-          last = std::max(last, s.finishedAt);
-        }
-      }
-  t.cellsTotal = static_cast<int>(all.size());
-  t.cellsDone = static_cast<int>(done.size());
-  if (last > 0.0) t.wallSeconds = last - first;
-  return t;
+      for (const SeedResult& s : c.seeds) times.add(s);
+  return times.total();
 }
 
 std::string suiteIndex(const std::vector<ExperimentReport>& reports,
@@ -96,8 +75,7 @@ std::string suiteIndex(const std::vector<ExperimentReport>& reports,
 }
 
 bool writeResultsPage(const std::vector<ExperimentReport>& reports, const FolderTime& time,
-                      const std::string& docsFile, const std::string& command,
-                      std::string& error) {
+                      const std::string& docsFile, const std::string& command, std::string& error) {
   fs::path docs(docsFile);
   fs::path figures = docs.parent_path() / "figures";
   std::error_code ec;

@@ -10,14 +10,6 @@
 
 namespace lab::experiment {
 
-/// What a whole folder cost: its distinct cells (a cell that several experiments share counts
-/// once), their CPU time summed, and the wall time from the first cell's start to the last's end.
-struct FolderTime {
-  int cellsDone = 0, cellsTotal = 0;
-  double cpuSeconds = 0.0;   ///< sum of cpu_seconds over the distinct finished cells
-  double wallSeconds = 0.0;  ///< 0 if unknown
-};
-
 /// The FolderTime of the experiments of one folder (their cells matched by key).
 FolderTime folderTime(const std::vector<ExperimentResults>& results);
 
@@ -33,7 +25,6 @@ std::string suiteIndex(const std::vector<ExperimentReport>& reports,
 /// page, `time` what the whole folder cost. Written atomically; false with a message naming the
 /// file that failed.
 bool writeResultsPage(const std::vector<ExperimentReport>& reports, const FolderTime& time,
-                      const std::string& docsFile, const std::string& command,
-                      std::string& error);
+                      const std::string& docsFile, const std::string& command, std::string& error);
 
 }  // namespace lab::experiment
