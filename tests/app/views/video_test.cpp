@@ -23,6 +23,18 @@ namespace fs = std::filesystem;
 namespace lab {
 namespace {
 
+// The path of FILE in a folder of this test's own, made fresh: ctest runs the tests of this binary
+// in parallel, and the golden-image tests write (through temporary files) into test-output/views,
+// so a check of what is left in a shared folder would see another test's half-written file.
+fs::path ownOutput(const std::string& file) {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  fs::path dir = fs::path(RLPR_BINARY_DIR) / "test-output" / "video" /
+                 (std::string(info->test_suite_name()) + "." + info->name());
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir / file;
+}
+
 // `ffprobe` key=value lines of the first video stream and the format.
 std::map<std::string, std::string> probe(const std::string& path) {
   std::string cmd =
@@ -77,9 +89,7 @@ TEST(VideoExport, FramesFollowSimulationTime) {
   vc.height = 192;
   vc.style.scale = 0.5f;
   vc.views.q = true;  // exercises the cached Q field in every frame
-  fs::path out = fs::path(RLPR_BINARY_DIR) / "test-output" / "views" / "episodes.mp4";
-  fs::create_directories(out.parent_path());
-  fs::remove(out);
+  fs::path out = ownOutput("episodes.mp4");
   VideoExportResult result;
   std::string error;
   ASSERT_TRUE(exportVideo(*session, vc, out.string(), result, error)) << error;
@@ -127,8 +137,7 @@ TEST(VideoExport, MaxActionsCutsLongEpisodesAndSaysSo) {
   vc.style.scale = 0.25f;
   vc.maxActions = 4;
   ASSERT_GT(full[0], vc.maxActions);  // the test needs at least one episode longer than the cut
-  fs::path out = fs::path(RLPR_BINARY_DIR) / "test-output" / "views" / "cut.mp4";
-  fs::create_directories(out.parent_path());
+  fs::path out = ownOutput("cut.mp4");
   VideoExportResult result;
   std::string error;
   ASSERT_TRUE(exportVideo(*session, vc, out.string(), result, error)) << error;
@@ -211,8 +220,7 @@ TEST(VideoExport, GoalOnlyShowsWholeEvaluatedEpisodesThatReachTheGoal) {
   vc.width = 160;
   vc.height = 96;
   vc.style.scale = 0.25f;
-  fs::path out = fs::path(RLPR_BINARY_DIR) / "test-output" / "views" / "goal-only.mp4";
-  fs::create_directories(out.parent_path());
+  fs::path out = ownOutput("goal-only.mp4");
   VideoExportResult result;
   std::string error;
   ASSERT_TRUE(exportVideo(*session, vc, out.string(), result, error)) << error;
@@ -353,9 +361,7 @@ TEST(CompareVideo, TwoRunsLearnSideBySideWithTheirCurvesGrowing) {
   vc.height = 360;
   vc.window = 5;
   vc.style.scale = 0.6f;
-  fs::path out = fs::path(RLPR_BINARY_DIR) / "test-output" / "views" / "compare.mp4";
-  fs::create_directories(out.parent_path());
-  fs::remove(out);
+  fs::path out = ownOutput("compare.mp4");
   CompareVideoResult result;
   std::string error;
   int frames = 0;
@@ -436,7 +442,7 @@ TEST(CompareVideo, RefusesBadSizesAndSidesThatCannotStart) {
   other.steps = 99999;
   sides[0].expected = {other};
   sides[0].expectedSource = "runs/x/episodes.csv";
-  const fs::path out = fs::path(RLPR_BINARY_DIR) / "test-output" / "views" / "refused.mp4";
+  const fs::path out = ownOutput("refused.mp4");
   EXPECT_FALSE(exportCompareVideo(sides, vc, out.string(), result, error));
   EXPECT_EQ(error.rfind("runs/x/episodes.csv: episode 1 took 99999 steps (no goal) but replays "
                         "with ",

@@ -8,6 +8,9 @@ bin=$1
 command -v strace >/dev/null || { echo "strace not found (scripts/setup.sh installs it)"; exit 1; }
 # A container may forbid ptrace: then nothing can be traced, and the test is skipped (exit 77).
 strace -o /dev/null true 2>/dev/null || { echo "strace cannot trace here (ptrace denied): skipped"; exit 77; }
+# LeakSanitizer cannot run under ptrace and aborts the traced binary at exit; under the sanitizer
+# build the leak check is left to the untraced run of the same tests (later flags win).
+export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
 log=$(mktemp)
 trap 'rm -f "$log"' EXIT
 strace -o "$log" -e trace=openat,fsync,rename,renameat,renameat2 "$bin" \
