@@ -29,6 +29,7 @@ set(LAB_SOURCES
   app/lab/checkpoint.cpp
   app/lab/compare_video.cpp
   app/lab/ablations.cpp
+  app/lab/experiment/archive.cpp
   app/lab/experiment/backends.cpp
   app/lab/experiment/cell_index.cpp
   app/lab/experiment/compare.cpp

@@ -10,6 +10,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/common.h"
+#include "app/lab/experiment/archive.h"
 #include "app/lab/experiment/compare.h"
 #include "app/lab/experiment/folder_report.h"
 #include "app/lab/experiment/runner.h"
@@ -33,6 +34,7 @@ struct RunFlags {
   bool quiet = false;
   bool dryRun = false;
   std::vector<std::string> calibrateFrom;
+  std::vector<std::string> only;
 };
 
 // This program, for the workers (an absolute path, so Slurm tasks find it too).
@@ -61,9 +63,12 @@ void runExperiment(const RunFlags& f) {
   o.worker = selfPath();
   o.dryRun = f.dryRun;
   o.calibrateFrom = f.calibrateFrom;
+  // The folder keeps every cell (cells.json); the backends run the selected ones.
+  ex::CellIndex selected;
+  if (!ex::selectCells(index, f.only, selected, error)) fail(error);
   if (f.dryRun) {
     // The count and the estimate (calibrated on the folder's finished cells, if it exists).
-    if (!ex::runLocal(o, index, error)) fail(error);
+    if (!ex::runLocal(o, selected, error)) fail(error);
     return;
   }
   int removed = 0;
@@ -73,10 +78,10 @@ void runExperiment(const RunFlags& f) {
                 removed);
   if (f.backend == "slurm") {
     std::vector<std::string> jobs;
-    if (!ex::submitSlurm(o, index, jobs, error)) fail(error);
+    if (!ex::submitSlurm(o, selected, jobs, error)) fail(error);
     return;
   }
-  if (!ex::runLocal(o, index, error)) fail(error);
+  if (!ex::runLocal(o, selected, error)) fail(error);
   if (!f.quiet)
     std::printf("cells in %s/cells (rlpr-lab experiment status %s)\n", o.dir.c_str(),
                 o.dir.c_str());
@@ -99,6 +104,22 @@ void writeReports(const std::string& dir, const std::string& docs, bool figures)
   for (const ex::ExperimentReport& r : reports)
     for (const ex::Verdict& v : r.verdicts) std::printf("%s\n", v.line.c_str());
   std::printf("report: %s/report.md%s%s\n", dir.c_str(), docs.empty() ? "" : ", ", docs.c_str());
+}
+
+void archiveExperiment(const std::string& dir, const std::string& out) {
+  ex::ArchiveStats stats;
+  std::string error;
+  if (!ex::archiveFolder(dir, out, stats, error)) fail(error);
+  std::printf(
+      "archived %zu finished cells of %s to %s: %zu files, %.1f MB; left out %zu files (learned "
+      "tables, per-episode logs, map copies)%s\n",
+      stats.cells, dir.c_str(), out.c_str(), stats.files, static_cast<double>(stats.bytes) / 1e6,
+      stats.dropped,
+      stats.skipped ? (", and " + std::to_string(stats.skipped) + " unfinished cell folders").c_str()
+                    : "");
+  std::printf("report: rlpr-lab experiment report %s; resume: copy it to a run folder and run "
+              "the experiment with --out there\n",
+              out.c_str());
 }
 
 void listExperiments() {
@@ -150,6 +171,9 @@ void addExperimentCommands(CLI::App& app) {
   run->add_option("--calibrate-from", f->calibrateFrom,
                   "estimate with the CPU times of these folders' finished cells too (e.g. the "
                   "--quick run)");
+  run->add_option("--only", f->only,
+                  "run only these conditions: GROUP[/LEVEL...] ('*' for any name; "
+                  "EXPERIMENT:GROUP... with all), and the cells they read");
   run->add_flag("--dry-run", f->dryRun,
                 "print the number of cells and the estimated CPU and wall time, run nothing");
   run->callback([f] { runExperiment(*f); });
@@ -168,6 +192,16 @@ void addExperimentCommands(CLI::App& app) {
   report->add_option("--docs", *docs, "also write the results page (e.g. docs/results.md)");
   report->add_flag("--no-figures", *noFigures, "tables and verdicts only (no EGL needed)");
   report->callback([reportDir, docs, noFigures] { writeReports(*reportDir, *docs, !*noFigures); });
+
+  auto archiveDir = std::make_shared<std::string>();
+  auto archiveOut = std::make_shared<std::string>();
+  CLI::App* archive = exp->add_subcommand(
+      "archive",
+      "copy a folder's finished cells without learned tables and per-episode logs (to commit)");
+  archive->add_option("dir", *archiveDir, "experiment folder")->required();
+  archive->add_option("out", *archiveOut, "the archive folder (replaced when complete)")
+      ->required();
+  archive->callback([archiveDir, archiveOut] { archiveExperiment(*archiveDir, *archiveOut); });
 
   CLI::App* list = exp->add_subcommand("list", "the shipped experiments with their cell counts");
   list->callback([] { listExperiments(); });

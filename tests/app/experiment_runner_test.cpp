@@ -257,6 +257,104 @@ TEST_F(ExperimentRunner, RefusesAnotherFileOrVersionButTakesMoreSeeds) {
   EXPECT_EQ(index.seeds, 3);
 }
 
+// --only runs the conditions it names and the cells they read; the folder still holds every
+// cell, so status counts the others as left and a run without --only finishes them, with the
+// same cells as one uninterrupted run.
+TEST_F(ExperimentRunner, OnlyRunsTheNamedConditionsAndTheCellsTheyRead) {
+  const std::string dir = *root_ + "/only";
+  fs::remove_all(dir);
+  const std::string base = "experiment run " + *spec_ + " --out " + dir;
+  clitest::CmdResult r = clitest::run(base + " --only noisy/plain --dry-run");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("4 cells (0 done, 4 to run)"), std::string::npos) << r.out;
+  r = clitest::run(base + " --only noisy/plain --jobs 2 --quiet");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(finishedCells(dir), 4u);
+  ex::CellIndex index;
+  std::string error;
+  ASSERT_TRUE(ex::loadCellIndex(dir, index, error)) << error;
+  EXPECT_EQ(index.cells.size(), 8u);
+  for (const ex::Cell& c : index.cells)
+    EXPECT_EQ(fs::is_directory(ex::cellDir(dir, c.key)), c.levels.at(0).second == "plain")
+        << c.group << " " << c.levels.at(0).second << " seed " << c.seed;
+  clitest::CmdResult s = clitest::run("experiment status " + dir);
+  EXPECT_NE(s.out.find("8 cells: 4 done, 0 running, 0 killed, 0 failed, 4 left"), std::string::npos)
+      << s.out;
+  // '*' stands for any group; the experiment's name may lead.
+  r = clitest::run(base + " --only 'runner-test:*/tstc' --dry-run");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("4 cells (0 done, 4 to run)"), std::string::npos) << r.out;
+  // Filters that select nothing, or are malformed, are refused before anything runs.
+  r = clitest::run(base + " --only noisy/other");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.out, "rlpr-lab: --only noisy/other selects no cell (the groups: runner-test:learn, "
+                   "runner-test:noisy)\n");
+  r = clitest::run(base + " --only learn//plain");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.out.find("--only learn//plain: a filter is GROUP[/LEVEL...]"), std::string::npos)
+      << r.out;
+  r = clitest::run(base + " --only learn/plain/extra/more");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.out.find("selects no cell"), std::string::npos) << r.out;
+  // The rest, and the same cells as the reference.
+  r = clitest::run(base + " --jobs 2");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("8 cells (4 done, 4 to run)"), std::string::npos) << r.out;
+  EXPECT_EQ(differences(reference(), dir), std::vector<std::string>{});
+}
+
+// An archive keeps each finished cell's measures and curves, not its table: the report and the
+// status read it like the folder; a run into a copy of it runs only what is missing, and runs
+// again the archived cells whose tables a missing cell reads, with the same results as the
+// uninterrupted run.
+TEST_F(ExperimentRunner, AnArchiveKeepsNoTablesAndResumesWhereTheFolderStopped) {
+  const std::string dir = *root_ + "/archive-source", out = *root_ + "/archive";
+  fs::remove_all(dir);
+  fs::remove_all(out);
+  clitest::CmdResult r = clitest::run("experiment run " + *spec_ + " --only learn --jobs 2 --quiet --out " + dir);
+  ASSERT_EQ(r.code, 0) << r.out;
+  r = clitest::run("experiment archive " + dir + " " + out);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("archived 4 finished cells of " + dir + " to " + out), std::string::npos)
+      << r.out;
+  EXPECT_EQ(finishedCells(out), 4u);
+  for (const auto& e : fs::directory_iterator(out + "/cells")) {
+    EXPECT_TRUE(fs::exists(e.path() / "measures.json")) << e.path();
+    EXPECT_TRUE(fs::exists(e.path() / "eval.csv")) << e.path();
+    EXPECT_TRUE(fs::exists(e.path() / "archived.json")) << e.path();
+    for (const char* gone : {"agent.bin", "agent.csv", "episodes.csv", "map.json"})
+      EXPECT_FALSE(fs::exists(e.path() / gone)) << e.path() << " " << gone;
+  }
+  EXPECT_FALSE(fs::exists(out + ".tmp-" + std::to_string(getpid())));
+  clitest::CmdResult s = clitest::run("experiment status " + out);
+  EXPECT_NE(s.out.find("8 cells: 4 done, 0 running, 0 killed, 0 failed, 4 left"), std::string::npos)
+      << s.out;
+  EXPECT_EQ(clitest::run("experiment report " + out + " --no-figures").code, 0);
+  // Resumed where it stopped: nothing of `learn` runs again for itself ...
+  const std::string resumed = *root_ + "/resumed";
+  fs::remove_all(resumed);
+  fs::copy(out, resumed, fs::copy_options::recursive);
+  r = clitest::run("experiment run " + *spec_ + " --only learn --out " + resumed);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("4 cells (4 done, 0 to run)"), std::string::npos) << r.out;
+  // ... but `noisy` reads learn's tables, so those cells run again, with the same results.
+  r = clitest::run("experiment run " + *spec_ + " --jobs 2 --out " + resumed);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("8 cells (0 done, 8 to run)"), std::string::npos) << r.out;
+  EXPECT_EQ(differences(reference(), resumed), std::vector<std::string>{});
+  // A newer archive replaces the older one whole; an archive onto its source is refused.
+  r = clitest::run("experiment archive " + resumed + " " + out);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(finishedCells(out), 8u);
+  r = clitest::run("experiment archive " + out + " " + out);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.out.find("is the folder being archived"), std::string::npos) << r.out;
+  r = clitest::run("experiment archive " + *root_ + "/nothing-here " + out);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.out.find("nothing-here/cells.json"), std::string::npos) << r.out;
+  EXPECT_EQ(finishedCells(out), 8u);
+}
+
 TEST(ExperimentCommand, AFailedCellIsReportedAndItsDependentsSkipped) {
   const std::string dir = tempDir("failing");
   const std::string spec = writeSpec(dir, R"({

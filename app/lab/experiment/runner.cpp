@@ -14,6 +14,7 @@
 #include <set>
 
 #include "app/lab/data_dir.h"
+#include "app/lab/experiment/archive.h"
 #include "app/lab/experiment/run_cell.h"
 #include "app/lab/version.h"
 #include "engine/io/atomic_file.h"
@@ -256,7 +257,9 @@ bool runCellInFolder(const std::string& dir, const std::string& key, std::string
   }
   const fs::path final = cellDir(dir, key);
   std::error_code ec;
-  if (fs::is_directory(final, ec)) return true;  // done already (a retried task)
+  // Done already (a retried task), unless archived: then a reader needs its table again.
+  const bool archived = isArchivedCell(final.string());
+  if (fs::is_directory(final, ec) && !archived) return true;
   const fs::path part =
       final.string() + kPartTag + hostName() + "-" + std::to_string(static_cast<long>(getpid()));
   fs::remove_all(part, ec);
@@ -291,6 +294,8 @@ bool runCellInFolder(const std::string& dir, const std::string& key, std::string
     return false;
   fs::remove(part / "progress.json", ec);
   // The cell is complete once its folder has the final name on disk (engine/io fsyncs cells/).
+  // An archived folder of the same cell (the same results, no table) makes way.
+  if (archived) fs::remove_all(final, ec);
   std::string renameError;
   if (!engine::renameDurably(part.string(), final.string(), renameError)) {
     // Another worker finished the same cell first: its folder stands.
@@ -304,13 +309,99 @@ bool runCellInFolder(const std::string& dir, const std::string& key, std::string
   return true;
 }
 
+namespace {
+
+// The parts of a --only filter ("EXPERIMENT:" split off into `experiment`), or false if one is
+// empty.
+bool splitFilter(const std::string& filter, std::string& experiment,
+                 std::vector<std::string>& parts) {
+  std::string rest = filter;
+  const size_t colon = rest.find(':');
+  experiment = colon == std::string::npos ? "" : rest.substr(0, colon);
+  if (colon != std::string::npos) rest = rest.substr(colon + 1);
+  parts.clear();
+  size_t start = 0;
+  while (true) {
+    const size_t slash = rest.find('/', start);
+    parts.push_back(rest.substr(start, slash == std::string::npos ? slash : slash - start));
+    if (parts.back().empty()) return false;
+    if (slash == std::string::npos) break;
+    start = slash + 1;
+  }
+  return colon == std::string::npos || !experiment.empty();
+}
+
+bool filterMatches(const std::string& experiment, const std::vector<std::string>& parts,
+                   const Cell& c) {
+  if (!experiment.empty() && experiment != c.experiment) return false;
+  if (parts.size() > c.levels.size() + 1) return false;
+  auto match = [](const std::string& part, const std::string& name) {
+    return part == "*" || part == name;
+  };
+  if (!match(parts[0], c.group)) return false;
+  for (size_t i = 1; i < parts.size(); ++i)
+    if (!match(parts[i], c.levels[i - 1].second)) return false;
+  return true;
+}
+
+}  // namespace
+
+bool selectCells(const CellIndex& index, const std::vector<std::string>& only,
+                 CellIndex& selected, std::string& error) {
+  selected = index;
+  if (only.empty()) return true;
+  std::set<std::string> keys;
+  for (const std::string& filter : only) {
+    std::string experiment;
+    std::vector<std::string> parts;
+    if (!splitFilter(filter, experiment, parts)) {
+      error = "--only " + filter +
+              ": a filter is GROUP[/LEVEL...] or EXPERIMENT:GROUP[/LEVEL...], with no empty part";
+      return false;
+    }
+    size_t matched = 0;
+    for (const Cell& c : index.cells)
+      if (filterMatches(experiment, parts, c)) {
+        keys.insert(c.key);
+        ++matched;
+      }
+    if (matched == 0) {
+      std::set<std::string> groups;
+      for (const Cell& c : index.cells) groups.insert(c.experiment + ":" + c.group);
+      std::string names;
+      for (const std::string& g : groups) names += (names.empty() ? "" : ", ") + g;
+      error = "--only " + filter + " selects no cell (the groups: " + names + ")";
+      return false;
+    }
+  }
+  // The sources of the selected cells, and theirs.
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (const Cell& c : index.cells)
+      if (keys.count(c.key) && !c.fromKey.empty()) grew |= keys.insert(c.fromKey).second;
+  }
+  selected.cells.clear();
+  for (const Cell& c : index.cells)
+    if (keys.count(c.key)) selected.cells.push_back(c);
+  return true;
+}
+
 std::vector<const Cell*> pendingCells(const std::string& dir, const CellIndex& index) {
+  std::set<std::string> pending;
+  for (const Cell& c : index.cells)
+    if (!fs::is_directory(cellDir(dir, c.key))) pending.insert(c.key);
+  // An archived cell keeps no table: a cell still to run that reads one runs it again.
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (const Cell& c : index.cells)
+      if (pending.count(c.key) && !c.fromKey.empty() && !pending.count(c.fromKey) &&
+          isArchivedCell(cellDir(dir, c.fromKey)))
+        grew |= pending.insert(c.fromKey).second;
+  }
   std::vector<const Cell*> out;
   std::set<std::string> seen;
-  for (const Cell& c : index.cells) {
-    if (!seen.insert(c.key).second) continue;
-    if (!fs::is_directory(cellDir(dir, c.key))) out.push_back(&c);
-  }
+  for (const Cell& c : index.cells)
+    if (seen.insert(c.key).second && pending.count(c.key)) out.push_back(&c);
   return out;
 }
 

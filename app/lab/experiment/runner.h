@@ -24,6 +24,7 @@ struct RunOptions {
   bool quiet = false;                      ///< no estimate, progress or summary
   bool dryRun = false;                     ///< local: print the cells and the estimate, run nothing
   std::vector<std::string> calibrateFrom;  ///< more folders whose finished cells calibrate
+  std::vector<std::string> only;           ///< condition filters (selectCells); empty: all
   std::string worker;  ///< the rlpr-lab executable workers run (`experiment cell`)
 };
 
@@ -76,7 +77,17 @@ class CostModel {
   int samples_ = 0;
 };
 
-/// The cells still to run: one per key, not finished in `dir`, in index order.
+/// The part of `index` that `only` selects (every cell when it is empty). A filter
+/// GROUP[/LEVEL...] selects the cells whose group and levels, in axis order, begin with its parts;
+/// `*` stands for any name, and with several experiment files EXPERIMENT:GROUP[/LEVEL...] names
+/// the experiment (without it, the filter looks in each). The cells a selected cell reads are
+/// selected with it. False with a message naming a filter that selects nothing, or a malformed
+/// one.
+bool selectCells(const CellIndex& index, const std::vector<std::string>& only,
+                 CellIndex& selected, std::string& error);
+
+/// The cells still to run: one per key, not finished in `dir`, in index order; with them the
+/// archived cells (archive.h, no table kept) that a cell still to run reads.
 std::vector<const Cell*> pendingCells(const std::string& dir, const CellIndex& index);
 
 /// An experiment's share of the cells to run.
