@@ -248,6 +248,12 @@ TEST_F(ExperimentRunner, RefusesAnotherFileOrVersionButTakesMoreSeeds) {
       << r.out;
   stamp["program_version"] = lab::version();
   ASSERT_TRUE(engine::writeFileAtomic(dir + "/experiment.json", stamp.dump(2), error));
+  // A file that differs only in its discussion (written after the run) is the same experiment.
+  std::string discussed = specText();
+  discussed.insert(discussed.rfind('}'), R"(, "discussion": ["Written after the run."])");
+  r = clitest::run("experiment run " + writeSpec(tempDir("discussed"), discussed) + " --out " + dir);
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("8 cells (8 done, 0 to run)"), std::string::npos) << r.out;
   // More seeds add cells; the finished ones stay.
   r = clitest::run("experiment run " + *spec_ + " --seeds 3 --quiet --out " + dir);
   ASSERT_EQ(r.code, 0) << r.out;

@@ -23,14 +23,7 @@ void takeNewerDiscussion(const std::string& ranText, Spec& spec) {
   const std::string file = resolveDataPath(spec.source);
   std::string error;
   const std::optional<std::string> now = engine::readFile(file, error);
-  if (!now || *now == ranText) return;
-  const auto withoutDiscussion = [](const std::string& text) {
-    nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
-    if (j.is_object()) j.erase("discussion");
-    return j;
-  };
-  const nlohmann::json current = withoutDiscussion(*now);
-  if (current.is_discarded() || current != withoutDiscussion(ranText)) return;
+  if (!now || *now == ranText || !differOnlyInDiscussion(*now, ranText)) return;
   Spec newer;
   if (!parseSpec(*now, spec.source, newer, error)) return;
   spec.discussion = std::move(newer.discussion);

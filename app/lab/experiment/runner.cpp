@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 
@@ -109,11 +110,21 @@ std::string describeFiles(const ordered_json& experiments) {
   return s;
 }
 
-// The (name, hash) pairs that identify the experiments of a folder.
-std::set<std::pair<std::string, std::string>> identity(const ordered_json& experiments) {
-  std::set<std::pair<std::string, std::string>> id;
-  for (const auto& e : experiments) id.insert({e.value("name", ""), e.value("hash", "")});
-  return id;
+// Whether the experiments of a folder (`theirs`, from its experiment.json) are this run's: the
+// same names, and files with the same hash or differing only in their discussion.
+bool sameExperiments(const ordered_json& theirs, const ordered_json& mine) {
+  std::map<std::string, const ordered_json*> byName;
+  for (const auto& e : theirs) byName[e.value("name", "")] = &e;
+  if (byName.size() != mine.size()) return false;
+  for (const auto& e : mine) {
+    auto it = byName.find(e.value("name", ""));
+    if (it == byName.end()) return false;
+    const ordered_json& t = *it->second;
+    if (t.value("hash", "") != e.value("hash", "") &&
+        !differOnlyInDiscussion(t.value("text", ""), e.value("text", "")))
+      return false;
+  }
+  return true;
 }
 
 }  // namespace
@@ -217,7 +228,7 @@ bool prepareFolder(const std::string& dir, const std::vector<std::string>& files
       return false;
     }
     const std::string theirVersion = theirs.value("program_version", "?");
-    if (identity(theirs["experiments"]) != identity(mine["experiments"]) ||
+    if (!sameExperiments(theirs["experiments"], mine["experiments"]) ||
         theirVersion != index.programVersion) {
       error = dir + " was made by " + describeFiles(theirs["experiments"]) + " with rlpr-lab " +
               theirVersion + "; this run is " + describeFiles(mine["experiments"]) +

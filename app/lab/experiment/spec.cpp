@@ -806,6 +806,17 @@ const char* policyName(EvalPolicy p) {
   return "?";
 }
 
+bool differOnlyInDiscussion(const std::string& a, const std::string& b) {
+  // nlohmann::json compares objects whatever the order of their keys.
+  const auto withoutDiscussion = [](const std::string& text) {
+    nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+    if (j.is_object()) j.erase("discussion");
+    return j;
+  };
+  const nlohmann::json ja = withoutDiscussion(a);
+  return !ja.is_discarded() && ja == withoutDiscussion(b);
+}
+
 std::vector<std::string> measureNames(CellKind kind) { return measuresOf(kind); }
 
 bool parseSpec(const std::string& text, const std::string& source, Spec& out, std::string& error) {

@@ -174,6 +174,10 @@ std::string cellDefinitionJson(const Cell& cell);
 /// 64-bit FNV-1a of `bytes` as 16 lower-case hex digits (cell keys, experiment file hashes).
 std::string fnv1aHex(const std::string& bytes);
 
+/// Whether two experiment file texts are the same JSON apart from their `discussion`, the one
+/// part that computes nothing (so a folder may be resumed and reported with a newer one).
+bool differOnlyInDiscussion(const std::string& a, const std::string& b);
+
 /// "group/level/level" of a cell, the condition's name in messages and reports.
 std::string conditionName(const Cell& cell);
 
