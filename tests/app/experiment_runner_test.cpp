@@ -319,10 +319,30 @@ TEST_F(ExperimentRunner, AnArchiveKeepsNoTablesAndResumesWhereTheFolderStopped) 
   fs::remove_all(out);
   clitest::CmdResult r = clitest::run("experiment run " + *spec_ + " --only learn --jobs 2 --quiet --out " + dir);
   ASSERT_EQ(r.code, 0) << r.out;
+  // A cell written before the runner kept its finish time in timing.json.
+  std::string error;
+  const fs::path oldCell = *fs::directory_iterator(dir + "/cells");
+  json timing = json::parse(*engine::readFile((oldCell / "timing.json").string(), error));
+  ASSERT_TRUE(timing.contains("finished_at"));
+  timing.erase("finished_at");
+  ASSERT_TRUE(engine::writeFileAtomic((oldCell / "timing.json").string(), timing.dump(2), error));
   r = clitest::run("experiment archive " + dir + " " + out);
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("archived 4 finished cells of " + dir + " to " + out), std::string::npos)
       << r.out;
+  // The wall time survives a checkout, which does not keep file times: the archive has each
+  // cell's finish time in timing.json (from measures.json's time where the cell lacked it).
+  const auto wallTime = [](const std::string& folder) {
+    EXPECT_EQ(clitest::run("experiment report " + folder + " --no-figures").code, 0);
+    std::string e;
+    const std::string md = *engine::readFile(folder + "/report.md", e);
+    const size_t at = md.find("| wall time |");
+    return at == std::string::npos ? std::string("none") : md.substr(at, md.find('\n', at) - at);
+  };
+  const auto now = fs::file_time_type::clock::now();
+  for (const auto& e : fs::recursive_directory_iterator(out)) fs::last_write_time(e.path(), now);
+  EXPECT_EQ(wallTime(out), wallTime(dir));
+  EXPECT_EQ(wallTime(out).find("| wall time | 0"), std::string::npos) << wallTime(out);
   EXPECT_EQ(finishedCells(out), 4u);
   for (const auto& e : fs::directory_iterator(out + "/cells")) {
     EXPECT_TRUE(fs::exists(e.path() / "measures.json")) << e.path();
@@ -332,6 +352,10 @@ TEST_F(ExperimentRunner, AnArchiveKeepsNoTablesAndResumesWhereTheFolderStopped) 
       EXPECT_FALSE(fs::exists(e.path() / gone)) << e.path() << " " << gone;
   }
   EXPECT_FALSE(fs::exists(out + ".tmp-" + std::to_string(getpid())));
+  for (const auto& e : fs::directory_iterator(out + "/cells"))
+    EXPECT_TRUE(json::parse(*engine::readFile((e.path() / "timing.json").string(), error))
+                    .contains("finished_at"))
+        << e.path();
   clitest::CmdResult s = clitest::run("experiment status " + out);
   EXPECT_NE(s.out.find("8 cells: 4 done, 0 running, 0 killed, 0 failed, 4 left"), std::string::npos)
       << s.out;

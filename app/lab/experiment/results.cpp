@@ -143,7 +143,10 @@ bool loadResults(const Spec& spec, const std::vector<Cell>& cells, const std::st
     if (s.done) {
       auto text = engine::readFile(file.string(), error);
       if (!text || !parseMeasures(*text, file.string(), s.measures, error)) return false;
-      s.finishedAt = modifiedAt(file);
+      // timing.json's finish time; a cell written before it was kept there: measures.json's
+      // modification time.
+      s.finishedAt = jsonNumber(cellDir / "timing.json", "finished_at");
+      if (s.finishedAt <= 0.0) s.finishedAt = modifiedAt(file);
       s.seconds = cellSeconds(cellDir);
     }
     times.add(s);  // a cell two conditions share is counted once

@@ -301,6 +301,10 @@ bool runCellInFolder(const std::string& dir, const std::string& key, std::string
                           1e-9 * static_cast<double>(cpu1.tv_nsec - cpu0.tv_nsec);
   timing["cell_seconds"] = std::chrono::duration<double>(t2 - t1).count();
   timing["setup_seconds"] = std::chrono::duration<double>(t1 - t0).count();
+  // When it finished, in seconds since 1970 (UTC): the folder's wall time, which file times
+  // cannot give once the folder was archived and checked out elsewhere.
+  timing["finished_at"] =
+      std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
   if (!engine::writeFileAtomic((part / "timing.json").string(), timing.dump(2) + "\n", error))
     return false;
   fs::remove(part / "progress.json", ec);
