@@ -63,12 +63,14 @@ void runExperiment(const RunFlags& f) {
   o.worker = selfPath();
   o.dryRun = f.dryRun;
   o.calibrateFrom = f.calibrateFrom;
-  // The folder keeps every cell (cells.json); the backends run the selected ones.
+  // The folder keeps every cell (cells.json); the backends run the selected ones. A filter
+  // that selects nothing is refused before the folder is made.
+  o.only = f.only;
   ex::CellIndex selected;
   if (!ex::selectCells(index, f.only, selected, error)) fail(error);
   if (f.dryRun) {
     // The count and the estimate (calibrated on the folder's finished cells, if it exists).
-    if (!ex::runLocal(o, selected, error)) fail(error);
+    if (!ex::runLocal(o, index, error)) fail(error);
     return;
   }
   int removed = 0;
@@ -78,10 +80,10 @@ void runExperiment(const RunFlags& f) {
                 removed);
   if (f.backend == "slurm") {
     std::vector<std::string> jobs;
-    if (!ex::submitSlurm(o, selected, jobs, error)) fail(error);
+    if (!ex::submitSlurm(o, index, jobs, error)) fail(error);
     return;
   }
-  if (!ex::runLocal(o, selected, error)) fail(error);
+  if (!ex::runLocal(o, index, error)) fail(error);
   if (!f.quiet)
     std::printf("cells in %s/cells (rlpr-lab experiment status %s)\n", o.dir.c_str(),
                 o.dir.c_str());

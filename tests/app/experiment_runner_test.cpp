@@ -286,10 +286,12 @@ TEST_F(ExperimentRunner, OnlyRunsTheNamedConditionsAndTheCellsTheyRead) {
   clitest::CmdResult s = clitest::run("experiment status " + dir);
   EXPECT_NE(s.out.find("8 cells: 4 done, 0 running, 0 killed, 0 failed, 4 left"), std::string::npos)
       << s.out;
-  // '*' stands for any group; the experiment's name may lead.
+  // '*' stands for any group; the experiment's name may lead. The estimate of the selected
+  // cells is calibrated on every finished cell of the folder.
   r = clitest::run(base + " --only 'runner-test:*/tstc' --dry-run");
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("4 cells (0 done, 4 to run)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("(calibrated on 4 cells)"), std::string::npos) << r.out;
   // Filters that select nothing, or are malformed, are refused before anything runs.
   r = clitest::run(base + " --only noisy/other");
   EXPECT_EQ(r.code, 1);

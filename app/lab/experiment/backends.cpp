@@ -479,11 +479,15 @@ class LocalPool {
 }  // namespace
 
 bool runLocal(const RunOptions& o, const CellIndex& index, std::string& error) {
+  // Every finished cell calibrates the estimate; the selected ones (--only) are run.
+  CellIndex selected;
+  if (!selectCells(index, o.only, selected, error)) return false;
   CostModel model;
   if (!model.calibrate(o.dir, index, o.calibrateFrom, error)) return false;
-  const std::vector<const Cell*> pending = scheduleOrder(pendingCells(o.dir, index), index, model);
+  const std::vector<const Cell*> pending =
+      scheduleOrder(pendingCells(o.dir, selected), selected, model);
   std::set<std::string> distinct;
-  for (const Cell& c : index.cells) distinct.insert(c.key);
+  for (const Cell& c : selected.cells) distinct.insert(c.key);
   const size_t total = distinct.size(), already = total - pending.size();
   const int jobs = std::max(1, o.jobs);
   if (!o.quiet) printPlan(index, model, pending, total, already, jobs);
@@ -583,7 +587,9 @@ bool submitSlurm(const RunOptions& o, const CellIndex& index, std::vector<std::s
         "the cluster, or use --backend local";
     return false;
   }
-  std::vector<const Cell*> pending = pendingCells(o.dir, index);
+  CellIndex selected;
+  if (!selectCells(index, o.only, selected, error)) return false;
+  std::vector<const Cell*> pending = pendingCells(o.dir, selected);
   std::map<int, std::vector<const Cell*>> stages;
   for (const Cell* c : pending) stages[c->stage].push_back(c);
   const fs::path dir = fs::absolute(o.dir);

@@ -112,12 +112,13 @@ std::vector<const Cell*> scheduleOrder(const std::vector<const Cell*>& cells,
 /// cell, in the order given, whose source is done (list scheduling with the model's estimates).
 double estimateWall(const std::vector<const Cell*>& cells, const CostModel& model, int jobs);
 
-/// Local backend: `options.jobs` worker processes. False if a cell failed (the others still run,
-/// except those that read a failed cell).
+/// Local backend: `options.jobs` worker processes run the cells of `index` that `options.only`
+/// selects (selectCells); every finished cell of the folder calibrates the estimate. False if
+/// a cell failed (the others still run, except those that read a failed cell).
 bool runLocal(const RunOptions& options, const CellIndex& index, std::string& error);
 
-/// Slurm backend: one sbatch job array per stage of the pending cells, each after the last, then
-/// a job that runs `experiment status`. `submitted` receives the job ids.
+/// Slurm backend: one sbatch job array per stage of the pending cells (those `options.only`
+/// selects), each after the last, then a job that runs `experiment status`. `submitted` receives the job ids.
 bool submitSlurm(const RunOptions& options, const CellIndex& index,
                  std::vector<std::string>& submitted, std::string& error);
 
