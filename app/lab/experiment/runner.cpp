@@ -257,6 +257,24 @@ bool prepareFolder(const std::string& dir, const std::vector<std::string>& files
   return writeCellIndex(dir, index, error);
 }
 
+namespace {
+
+// timing.json: wall-clock and CPU times only (the cost model's calibration, the overhead
+// measurement) and when the cell finished, in seconds since 1970 (UTC): the folder's wall time,
+// which file times cannot give once the folder was archived and checked out elsewhere.
+bool writeTiming(const fs::path& part, double cpuSeconds, double cellSeconds, double setupSeconds,
+                 std::string& error) {
+  ordered_json timing;
+  timing["cpu_seconds"] = cpuSeconds;
+  timing["cell_seconds"] = cellSeconds;
+  timing["setup_seconds"] = setupSeconds;
+  timing["finished_at"] =
+      std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+  return engine::writeFileAtomic((part / "timing.json").string(), timing.dump(2) + "\n", error);
+}
+
+}  // namespace
+
 bool runCellInFolder(const std::string& dir, const std::string& key, std::string& error) {
   const auto t0 = std::chrono::steady_clock::now();
   CellIndex index;
@@ -295,17 +313,10 @@ bool runCellInFolder(const std::string& dir, const std::string& key, std::string
   }
   const auto t2 = std::chrono::steady_clock::now();
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &cpu1);
-  // Wall-clock and CPU times only: the cost model's calibration and the overhead measurement.
-  ordered_json timing;
-  timing["cpu_seconds"] = static_cast<double>(cpu1.tv_sec - cpu0.tv_sec) +
-                          1e-9 * static_cast<double>(cpu1.tv_nsec - cpu0.tv_nsec);
-  timing["cell_seconds"] = std::chrono::duration<double>(t2 - t1).count();
-  timing["setup_seconds"] = std::chrono::duration<double>(t1 - t0).count();
-  // When it finished, in seconds since 1970 (UTC): the folder's wall time, which file times
-  // cannot give once the folder was archived and checked out elsewhere.
-  timing["finished_at"] =
-      std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-  if (!engine::writeFileAtomic((part / "timing.json").string(), timing.dump(2) + "\n", error))
+  const double cpuSeconds = static_cast<double>(cpu1.tv_sec - cpu0.tv_sec) +
+                            1e-9 * static_cast<double>(cpu1.tv_nsec - cpu0.tv_nsec);
+  if (!writeTiming(part, cpuSeconds, std::chrono::duration<double>(t2 - t1).count(),
+                   std::chrono::duration<double>(t1 - t0).count(), error))
     return false;
   fs::remove(part / "progress.json", ec);
   // The cell is complete once its folder has the final name on disk (engine/io fsyncs cells/).
