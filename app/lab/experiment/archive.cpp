@@ -4,12 +4,12 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <set>
 
 #include "app/lab/experiment/cell_index.h"
+#include "app/lab/experiment/results.h"
 #include "engine/io/atomic_file.h"
 
 namespace lab::experiment {
@@ -23,36 +23,22 @@ bool endsWith(const std::string& s, const std::string& tail) {
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
 
+// FROM's bytes to TO; timing.json gains the cell's finish time (`finished_at`, cellFinishedAt)
+// if the cell was written before the runner kept it there: a checkout keeps no file times.
 bool copyFile(const fs::path& from, const fs::path& to, ArchiveStats& stats, std::string& error) {
   auto bytes = engine::readFile(from.string(), error);
-  if (!bytes || !engine::writeFileAtomic(to.string(), *bytes, error)) return false;
-  ++stats.files;
-  stats.bytes += bytes->size();
-  return true;
-}
-
-// timing.json with the cell's finish time (`finished_at`), which a cell written before the
-// runner kept it there gets from its measures.json's modification time: a checkout does not
-// keep file times.
-bool copyTiming(const fs::path& from, const fs::path& measures, const fs::path& to,
-                ArchiveStats& stats, std::string& error) {
-  auto text = engine::readFile(from.string(), error);
-  if (!text) return false;
-  ordered_json j = ordered_json::parse(*text, nullptr, false);
-  std::string out = *text;
-  if (j.is_object() && !j.contains("finished_at")) {
-    std::error_code ec;
-    const auto t = fs::last_write_time(measures, ec);
-    if (!ec) {
-      j["finished_at"] = std::chrono::duration<double>(
-                             std::chrono::file_clock::to_sys(t).time_since_epoch())
-                             .count();
-      out = j.dump(2) + "\n";
+  if (!bytes) return false;
+  if (from.filename() == "timing.json") {
+    ordered_json j = ordered_json::parse(*bytes, nullptr, false);
+    const double finishedAt = cellFinishedAt(from.parent_path().string());
+    if (j.is_object() && !j.contains("finished_at") && finishedAt > 0.0) {
+      j["finished_at"] = finishedAt;
+      *bytes = j.dump(2) + "\n";
     }
   }
-  if (!engine::writeFileAtomic(to.string(), out, error)) return false;
+  if (!engine::writeFileAtomic(to.string(), *bytes, error)) return false;
   ++stats.files;
-  stats.bytes += out.size();
+  stats.bytes += bytes->size();
   return true;
 }
 
@@ -92,10 +78,6 @@ bool archiveCell(const fs::path& from, const fs::path& to, ArchiveStats& stats,
     if (!fs::is_regular_file(p) || leftOutOfArchive(name)) {
       dropped.insert(fs::is_directory(p) ? name + "/" : name);
       ++stats.dropped;
-      continue;
-    }
-    if (name == "timing.json") {
-      if (!copyTiming(p, from / "measures.json", to / name, stats, error)) return false;
       continue;
     }
     if (!copyFile(p, to / name, stats, error)) return false;

@@ -119,6 +119,12 @@ Condition* conditionOf(std::vector<Condition>& conditions, const Cell& cell) {
 
 }  // namespace
 
+double cellFinishedAt(const std::string& cellDir) {
+  const fs::path d(cellDir);
+  const double t = jsonNumber(d / "timing.json", "finished_at");
+  return t > 0.0 ? t : modifiedAt(d / "measures.json");
+}
+
 bool loadResults(const Spec& spec, const std::vector<Cell>& cells, const std::string& dir,
                  ExperimentResults& out, std::string& error) {
   out = ExperimentResults{};
@@ -143,10 +149,7 @@ bool loadResults(const Spec& spec, const std::vector<Cell>& cells, const std::st
     if (s.done) {
       auto text = engine::readFile(file.string(), error);
       if (!text || !parseMeasures(*text, file.string(), s.measures, error)) return false;
-      // timing.json's finish time; a cell written before it was kept there: measures.json's
-      // modification time.
-      s.finishedAt = jsonNumber(cellDir / "timing.json", "finished_at");
-      if (s.finishedAt <= 0.0) s.finishedAt = modifiedAt(file);
+      s.finishedAt = cellFinishedAt(cellDir.string());
       s.seconds = cellSeconds(cellDir);
     }
     times.add(s);  // a cell two conditions share is counted once

@@ -79,6 +79,11 @@ struct ExperimentResults {
 bool parseMeasures(const std::string& text, const std::string& source,
                    std::map<std::string, stats::Value>& out, std::string& error);
 
+/// When the finished cell in CELL_DIR finished, in seconds since 1970: timing.json's
+/// `finished_at`, else (a cell written before the runner kept it) its measures.json's
+/// modification time; 0 if neither can be read.
+double cellFinishedAt(const std::string& cellDir);
+
 /// Builds the conditions of `spec` and reads DIR/cells/KEY/measures.json of each of `cells`
 /// (the experiment's cells, as cells.json lists them; absent folders are unfinished cells).
 /// False with a message naming the file.

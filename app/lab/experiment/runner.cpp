@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -370,6 +371,20 @@ bool filterMatches(const std::string& experiment, const std::vector<std::string>
   return true;
 }
 
+// Adds to `keys` the cells that cells in it read (their `from`), and the ones those read, as far
+// as `take` accepts them.
+void addSources(const CellIndex& index, std::set<std::string>& keys,
+                const std::function<bool(const std::string&)>& take) {
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (const Cell& c : index.cells)
+      if (keys.count(c.key) && !c.fromKey.empty() && !keys.count(c.fromKey) && take(c.fromKey)) {
+        keys.insert(c.fromKey);
+        grew = true;
+      }
+  }
+}
+
 }  // namespace
 
 bool selectCells(const CellIndex& index, const std::vector<std::string>& only,
@@ -400,12 +415,7 @@ bool selectCells(const CellIndex& index, const std::vector<std::string>& only,
       return false;
     }
   }
-  // The sources of the selected cells, and theirs.
-  for (bool grew = true; grew;) {
-    grew = false;
-    for (const Cell& c : index.cells)
-      if (keys.count(c.key) && !c.fromKey.empty()) grew |= keys.insert(c.fromKey).second;
-  }
+  addSources(index, keys, [](const std::string&) { return true; });
   selected.cells.clear();
   for (const Cell& c : index.cells)
     if (keys.count(c.key)) selected.cells.push_back(c);
@@ -417,13 +427,8 @@ std::vector<const Cell*> pendingCells(const std::string& dir, const CellIndex& i
   for (const Cell& c : index.cells)
     if (!fs::is_directory(cellDir(dir, c.key))) pending.insert(c.key);
   // An archived cell keeps no table: a cell still to run that reads one runs it again.
-  for (bool grew = true; grew;) {
-    grew = false;
-    for (const Cell& c : index.cells)
-      if (pending.count(c.key) && !c.fromKey.empty() && !pending.count(c.fromKey) &&
-          isArchivedCell(cellDir(dir, c.fromKey)))
-        grew |= pending.insert(c.fromKey).second;
-  }
+  addSources(index, pending,
+             [&](const std::string& source) { return isArchivedCell(cellDir(dir, source)); });
   std::vector<const Cell*> out;
   std::set<std::string> seen;
   for (const Cell& c : index.cells)
