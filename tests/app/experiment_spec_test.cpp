@@ -85,6 +85,19 @@ TEST(ExperimentSpec, ReadsTheBaseSpec) {
   EXPECT_EQ(s.figures[1].x, "noise");
 }
 
+TEST(ExperimentSpec, ALevelFigureDrawsFurtherGroupsWithItsLevels) {
+  ordered_json j = baseSpec();
+  ordered_json other = j["groups"][1];
+  other["name"] = "noisy2";
+  j["groups"].push_back(other);
+  j["figures"][1]["with"] = {"noisy2"};
+  ex::Spec s;
+  std::string error;
+  ASSERT_TRUE(ex::parseSpec(j.dump(), "x.json", s, error)) << error;
+  EXPECT_EQ(s.figures[1].with, (std::vector<std::string>{"noisy2"}));
+  EXPECT_TRUE(s.figures[0].with.empty());
+}
+
 struct BadSpec {
   const char* name;
   std::function<void(ordered_json&)> edit;
@@ -327,6 +340,32 @@ INSTANTIATE_TEST_SUITE_P(
                 "x.json: figures[1].measure: no measure \"mean_success\" in eval group noisy "
                 "(measures: final_success, final_collisions, final_path_ratio, final_steps, "
                 "final_successes)"},
+        BadSpec{"figure_with_not_an_array", [](ordered_json& j) {
+                  j["figures"][1]["with"] = "learn";
+                },
+                "x.json: figures[1].with: expected an array"},
+        BadSpec{"figure_with_no_x", [](ordered_json& j) {
+                  j["figures"][1]["with"] = {"learn"};
+                },
+                "x.json: figures[1].with[0]: group learn has no axis \"noise\" (the figure's x)"},
+        BadSpec{"figure_with_itself", [](ordered_json& j) {
+                  j["figures"][1]["with"] = {"noisy"};
+                },
+                "x.json: figures[1].with[0]: group noisy is in the figure already"},
+        BadSpec{"figure_with_other_values", [](ordered_json& j) {
+                  ordered_json other = j["groups"][1];
+                  other["name"] = "noisy2";
+                  other["axes"][1]["levels"][1]["value"] = 0.5;
+                  j["groups"].push_back(other);
+                  j["figures"][1]["with"] = {"noisy2"};
+                },
+                "x.json: figures[1].with[0]: axis noise of group noisy2 has other levels or "
+                "values than in group noisy"},
+        BadSpec{"figure_with_on_a_curve", [](ordered_json& j) {
+                  j["figures"][0]["with"] = {"learn"};
+                },
+                "x.json: figures[0].with: unknown key (allowed: name, kind, group, panels, "
+                "series, metric)"},
         BadSpec{"selector_no_level", [](ordered_json& j) {
                   j["claims"][0]["checks"][0]["a"]["method"] = "tsc";
                 },
@@ -773,7 +812,7 @@ TEST(ShippedExperiments, CellKeysArePinned) {
     }
   }
   EXPECT_EQ(lab::sha256Hex(keys),
-            "b41c15f78e0c0310112783524011c78f923ad241bb149000f2aa5d8f0c948f02");
+            "afab0aa5be59b20da832409162365817d4211624b0808b9654ebabdb0cc62ff1");
 }
 
 }  // namespace

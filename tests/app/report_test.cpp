@@ -482,6 +482,40 @@ TEST(Figures, LevelAndBarPlotsShowIqmsWithIntervals) {
   EXPECT_EQ(error, "experiments/tiny.json: figure curves: group learn has no axis \"noise\"");
 }
 
+TEST(Figures, ALevelPlotDrawsTheSeriesOfItsFurtherGroups) {
+  // A group "again" over the same maps (no method axis) whose cells are learn's TSTC cells.
+  Spec spec = tinySpec();
+  Group again;
+  again.name = "again";
+  again.axes = {spec.groups[0].axes[0]};
+  spec.groups.push_back(again);
+  std::vector<Cell> cells = tinyCells();
+  for (const Cell& c : tinyCells())
+    if (c.group == "learn" && c.levels[1].second == "tstc") {
+      Cell copy = c;
+      copy.group = "again";
+      copy.levels.pop_back();  // the map only
+      cells.push_back(copy);
+    }
+  Figure f = spec.figures[1];
+  f.with = {"again"};
+  ExperimentResults r;
+  std::string error;
+  ASSERT_TRUE(loadResults(spec, cells, tinyFolder("with").string(), r, error)) << error;
+  std::vector<views::Plot> panels;
+  ASSERT_TRUE(figurePlots(r, f, panels, error)) << error;
+  ASSERT_EQ(panels.size(), 1u);
+  ASSERT_EQ(panels[0].series.size(), 3u);  // learn's two methods, then again
+  EXPECT_EQ(panels[0].series[1].label, "metric");
+  EXPECT_EQ(panels[0].series[2].label, "again");
+  EXPECT_EQ(panels[0].series[2].x, panels[0].series[0].x);
+  EXPECT_EQ(panels[0].series[2].y, panels[0].series[0].y);
+  EXPECT_NEAR(panels[0].series[2].y[0], 0.95, 1e-12);
+  f.with = {"nowhere"};
+  EXPECT_FALSE(figurePlots(r, f, panels, error));
+  EXPECT_EQ(error, "experiments/tiny.json: figure by-map: no group \"nowhere\" (with)");
+}
+
 }  // namespace
 }  // namespace lab::experiment
 

@@ -112,22 +112,20 @@ bool curvePlots(const ExperimentResults& r, const Figure& f, const Group& g,
   return true;
 }
 
-bool levelPlot(const ExperimentResults& r, const Figure& f, const Group& g,
-               std::vector<views::Plot>& panels, std::string& error) {
-  std::string where = r.spec.source + ": figure " + f.name;
+// Appends to `plot` one series of IQMs against x's level values per level of f.series in group
+// g (one series named by the group if g has no such axis).
+bool appendLevelSeries(const ExperimentResults& r, const Figure& f, const Group& g,
+                       const std::string& where, views::Plot& plot, std::string& error) {
   std::vector<std::string> xLevels, seriesLevels;
   const Axis *xAxis = nullptr, *seriesAxis = nullptr;
+  const std::string seriesName = g.name == f.group || findAxis(g, f.series) ? f.series : "";
   if (!axisLevels(g, f.x, where, xLevels, xAxis, error) ||
-      !axisLevels(g, f.series, where, seriesLevels, seriesAxis, error))
+      !axisLevels(g, seriesName, where, seriesLevels, seriesAxis, error))
     return false;
   if (!xAxis) {
     error = where + ": a level figure needs x";
     return false;
   }
-  views::Plot plot;
-  plot.title = f.name;
-  plot.xLabel = f.x;
-  plot.yLabel = f.measure + " (IQM, 95 % CI)";
   for (const std::string& s : seriesLevels) {
     views::Series series;
     series.style = views::SeriesStyle::kPoints;
@@ -139,7 +137,7 @@ bool levelPlot(const ExperimentResults& r, const Figure& f, const Group& g,
       }
       std::vector<const Condition*> conds;
       stats::Sample sample;
-      if (!conditionsAt(r, g, {{f.x, l.name}, {f.series, s}}, conds, error) ||
+      if (!conditionsAt(r, g, {{f.x, l.name}, {seriesName, s}}, conds, error) ||
           !sampleOf(r, conds, f.measure, sample, error))
         return false;
       stats::Estimate e = stats::estimateIqm(sample, kVerdictBootstrap);
@@ -150,6 +148,25 @@ bool levelPlot(const ExperimentResults& r, const Figure& f, const Group& g,
       series.hi.push_back(e.defined ? e.hi : nan);
     }
     plot.series.push_back(std::move(series));
+  }
+  return true;
+}
+
+bool levelPlot(const ExperimentResults& r, const Figure& f, const Group& g,
+               std::vector<views::Plot>& panels, std::string& error) {
+  std::string where = r.spec.source + ": figure " + f.name;
+  views::Plot plot;
+  plot.title = f.name;
+  plot.xLabel = f.x;
+  plot.yLabel = f.measure + " (IQM, 95 % CI)";
+  if (!appendLevelSeries(r, f, g, where, plot, error)) return false;
+  for (const std::string& name : f.with) {
+    const Group* other = findGroup(r.spec, name);
+    if (!other) {
+      error = where + ": no group \"" + name + "\" (with)";
+      return false;
+    }
+    if (!appendLevelSeries(r, f, *other, where, plot, error)) return false;
   }
   panels.push_back(std::move(plot));
   return true;

@@ -586,6 +586,33 @@ bool readClaim(const Spec& s, const ordered_json& j, const std::string& path, Cl
 const std::vector<std::string> kFigureKinds = {"curve", "level", "bars"};
 const std::vector<std::string> kCurveMetrics = {"success", "collision", "steps", "path_ratio"};
 
+// A level figure's optional `with`: other groups with the figure's x levels (names and values)
+// and its measure, each once and not the figure's own group.
+bool readFigureWith(const Spec& s, Object& o, Figure& f, Errors& e) {
+  const ordered_json* with = o.array("with", false);
+  if (!with) return !o.has("with");  // absent, or not an array (reported)
+  const Axis& x = *findAxis(*findGroup(s, f.group), f.x);
+  for (size_t i = 0; i < with->size(); ++i) {
+    const std::string path = indexPath(o.at("with"), i);
+    if (!(*with)[i].is_string()) return e.fail(path, "expected a group name");
+    const std::string name = (*with)[i].get<std::string>();
+    if (!checkGroupName(s, name, path, e)) return false;
+    if (name == f.group || std::find(f.with.begin(), f.with.end(), name) != f.with.end())
+      return e.fail(path, "group " + name + " is in the figure already");
+    const Group& g = *findGroup(s, name);
+    const Axis* gx = findAxis(g, f.x);
+    if (!gx) return e.fail(path, "group " + name + " has no axis \"" + f.x + "\" (the figure's x)");
+    bool same = levelNames(*gx) == levelNames(x);
+    for (size_t k = 0; same && k < x.levels.size(); ++k) same = gx->levels[k].value == x.levels[k].value;
+    if (!same)
+      return e.fail(path, "axis " + f.x + " of group " + name +
+                              " has other levels or values than in group " + f.group);
+    if (!checkMeasure(g, f.measure, path, e)) return false;
+    f.with.push_back(name);
+  }
+  return true;
+}
+
 bool readFigure(const Spec& s, const ordered_json& j, const std::string& path, Figure& f,
                 Errors& e) {
   Object o(j, path, e);
@@ -619,6 +646,7 @@ bool readFigure(const Spec& s, const ordered_json& j, const std::string& path, F
         return e.fail(o.at("x"), "level \"" + l.name + "\" of axis " + f.x +
                                      " has no value (a level figure plots against it)");
     if (f.series == f.x) return e.fail(o.at("series"), "series and x are the same axis");
+    if (!readFigureWith(s, o, f, e)) return false;
   }
   if (!f.panels.empty() && f.panels == f.series)
     return e.fail(o.at("series"), "series and panels are the same axis");

@@ -114,6 +114,9 @@ struct Figure {
   std::string x;        ///< level: axis whose levels have values
   std::string metric;   ///< curve: success | collision | steps | path_ratio
   std::string measure;  ///< level, bars: a measures.json name
+  /// level: further groups drawn in the same plot after `group`'s series (their `series` axis
+  /// levels, or one series named by the group), each with `x`'s levels and values
+  std::vector<std::string> with;
 };
 
 /// A parsed experiment file.
