@@ -61,11 +61,52 @@ function(rlpr_test_timeout out labels)
   set(${out} ${t} PARENT_SCOPE)
 endfunction()
 
+# How a test program's own sources compile. They mostly call the libraries under test, which keep
+# their build type's optimisation: in Release the test sources take -O1 instead of -O3, and
+# GoogleTest with the standard headers most tests include is precompiled once for all test
+# programs (RLPR_TEST_PCH; the header is built by rlpr_test_pch, whose flags the tests share).
+# Together they cut the CPU of compiling the tests by about a third (docs/reliability.md, "Build
+# time of the tests").
+option(RLPR_TEST_PCH "Precompile GoogleTest and common standard headers for the test programs" ON)
+function(rlpr_test_compile_settings name)
+  # GCC 12 at -O1 reports false -Warray-bounds, -Wstringop-overflow and -Wstringop-overread
+  # inside std::string's inlined copies (the family of the -Wrestrict false positives above);
+  # the sanitizer pass checks bounds at run time.
+  set(release_flags -O1)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    list(APPEND release_flags -Wno-array-bounds -Wno-stringop-overflow -Wno-stringop-overread)
+  endif()
+  target_compile_options(${name} PRIVATE "$<$<CONFIG:Release>:${release_flags}>")
+  if(NOT RLPR_TEST_PCH)
+    return()
+  endif()
+  if(name STREQUAL "rlpr_test_pch")
+    target_precompile_headers(${name} PRIVATE <gtest/gtest.h> <algorithm> <array> <cmath>
+      <cstdlib> <filesystem> <fstream> <map> <random> <sstream> <string> <vector>)
+  else()
+    target_precompile_headers(${name} REUSE_FROM rlpr_test_pch)
+  endif()
+endfunction()
+
+# The target that builds the tests' precompiled header (an object library of one empty source).
+function(rlpr_test_pch_target)
+  if(NOT RLPR_TEST_PCH OR TARGET rlpr_test_pch)
+    return()
+  endif()
+  set(src ${CMAKE_BINARY_DIR}/generated/rlpr_test_pch.cpp)
+  file(WRITE ${src} "// The tests' precompiled header is built with this empty source.\n")
+  add_library(rlpr_test_pch OBJECT ${src})
+  target_link_libraries(rlpr_test_pch PRIVATE GTest::gtest rlpr_warnings)
+  rlpr_test_compile_settings(rlpr_test_pch)
+endfunction()
+
 # rlpr_test(NAME SOURCES ... DEPS ... [LABELS ...]): a GoogleTest binary, discovered by CTest.
 function(rlpr_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
+  rlpr_test_pch_target()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest_main rlpr_warnings)
+  rlpr_test_compile_settings(${name})
   set(labels ${ARG_LABELS})
   if(NOT labels)
     set(labels unit)

@@ -603,7 +603,8 @@ bool readFigureWith(const Spec& s, Object& o, Figure& f, Errors& e) {
     const Axis* gx = findAxis(g, f.x);
     if (!gx) return e.fail(path, "group " + name + " has no axis \"" + f.x + "\" (the figure's x)");
     bool same = levelNames(*gx) == levelNames(x);
-    for (size_t k = 0; same && k < x.levels.size(); ++k) same = gx->levels[k].value == x.levels[k].value;
+    for (size_t k = 0; same && k < x.levels.size(); ++k)
+      same = gx->levels[k].value == x.levels[k].value;
     if (!same)
       return e.fail(path, "axis " + f.x + " of group " + name +
                               " has other levels or values than in group " + f.group);
