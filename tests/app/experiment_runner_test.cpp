@@ -344,7 +344,11 @@ TEST_F(ExperimentRunner, AnArchiveKeepsNoTablesAndResumesWhereTheFolderStopped) 
   const auto now = fs::file_time_type::clock::now();
   for (const auto& e : fs::recursive_directory_iterator(out)) fs::last_write_time(e.path(), now);
   EXPECT_EQ(wallTime(out), wallTime(dir));
-  EXPECT_EQ(wallTime(out).find("| wall time | 0"), std::string::npos) << wallTime(out);
+  // Not the span of the reset file times (0): the cells took a few tenths of a second or more.
+  const std::string wall = wallTime(out);
+  const std::string lead = "| wall time | ";
+  ASSERT_EQ(wall.rfind(lead, 0), 0u) << wall;
+  EXPECT_GT(std::stod(wall.substr(lead.size())), 0.0) << wall;
   EXPECT_EQ(finishedCells(out), 4u);
   for (const auto& e : fs::directory_iterator(out + "/cells")) {
     EXPECT_TRUE(fs::exists(e.path() / "measures.json")) << e.path();
