@@ -812,7 +812,7 @@ TEST(ShippedExperiments, CellKeysArePinned) {
     }
   }
   EXPECT_EQ(lab::sha256Hex(keys),
-            "afab0aa5be59b20da832409162365817d4211624b0808b9654ebabdb0cc62ff1");
+            "2ebfef23a01fea60814bfa4de806d48d525c043aded2f015ea4bbe8024dc0509");
 }
 
 }  // namespace
