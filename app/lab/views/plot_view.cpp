@@ -104,7 +104,10 @@ int pointsIn(const Plot& plot, const PlotAxes& ax, const Vec2& p0, const Vec2& p
       for (size_t i = 0; i < s.y.size(); ++i) {
         double x = static_cast<double>(i) - 0.4 + barWidth * (static_cast<double>(k) + 0.5);
         double top = i < s.hi.size() ? std::max(s.y[i], s.hi[i]) : s.y[i];
-        segment(screen(x, 0.0), screen(x, top));
+        // The whole bar, not only its middle: both sides, the middle and the top edge.
+        double half = 0.5 * barWidth;
+        for (double dx : {-half, 0.0, half}) segment(screen(x + dx, 0.0), screen(x + dx, top));
+        segment(screen(x - half, top), screen(x + half, top));
         n += inside(screen(x, top)) ? 1 : 0;  // the whisker's cap
       }
       continue;
@@ -191,6 +194,7 @@ PlotFrame plotFrame(const Plot& plot, const Vec2& min, const Vec2& max, const Vi
     if (c.x() >= f.p0.x() && c.y() >= f.p0.y() &&
         pointsIn(plot, f.axes, f.p0, f.p1, c, c + sz) == 0) {
       f.legendAt = c;
+      f.legendSize = sz;
       return f;
     }
   }

@@ -32,6 +32,7 @@ struct PlotFrame {
   /// legend would hide part of a line, band, bar or interval.
   bool legendAbove = false;
   Vec2 legendAt;       ///< top-left corner of the legend, pixels
+  Vec2 legendSize;     ///< its width and height when in a corner (legendAbove false), pixels
   /// Screen x (pixels) of data x.
   double sx(double x) const {
     return p0.x() + (x - axes.xMin) / (axes.xMax - axes.xMin) * (p1.x() - p0.x());

@@ -166,5 +166,36 @@ TEST(PlotRender, LegendGoesAboveWhenEveryCornerHidesData) {
   EXPECT_GE(free.frame.legendAt.y(), free.frame.p0.y());
 }
 
+// A legend in a corner covers no part of any bar, not only no bar's middle: the zero-shot
+// figure of experiments/transfer.json, whose legend in the top-left corner covered the left
+// half of the tallest bar at 800 px when only bar middles were checked.
+TEST(PlotRender, LegendInACornerCoversNoPartOfABar) {
+  Plot plot;
+  plot.title = "zero-shot-success";
+  plot.yLabel = "final_success (IQM, 95 % CI)";
+  plot.xLabel = "";
+  plot.categories = {"office-modified", "office-unseen"};
+  plot.series = {Series{"untrained agent", {0, 1}, {0.013, 0.023}, {0.013, 0.023}, {0.013, 0.023}, 1},
+                 Series{"structure part θ_S (TSTC)", {0, 1}, {0.563, 0.127}, {0.384, 0.101}, {0.717, 0.176}, 1},
+                 Series{"APSST structure policy π_S", {0, 1}, {0.579, 0.123}, {0.369, 0.100}, {0.777, 0.162}, 1},
+                 Series{"the whole learned policy", {0, 1}, {0.804, 0.143}, {0.718, 0.113}, {0.885, 0.174}, 1}};
+  for (double width : {640.0, 800.0, 1000.0}) {
+    PlotFrame f = plotFrame(plot, Vec2(0, 0), Vec2(width, 0.625 * width), ViewStyle{});
+    ASSERT_TRUE(f.valid);
+    if (f.legendAbove) continue;
+    const Vec2 a = f.legendAt, b = f.legendAt + f.legendSize;
+    ASSERT_GT(f.legendSize.x(), 0.0);
+    double half = 0.5 * (f.sx(0.8 / 4.0) - f.sx(0.0));
+    for (size_t k = 0; k < plot.series.size(); ++k)
+      for (size_t i = 0; i < 2; ++i) {
+        double x = barCenter(plot, f, i, k);
+        double top = f.sy(plot.series[k].hi[i]);
+        bool overlaps = x + half > a.x() && x - half < b.x() && f.sy(0.0) > a.y() && top < b.y();
+        EXPECT_FALSE(overlaps) << "width " << width << ": the legend covers bar " << k
+                               << " of category " << i;
+      }
+  }
+}
+
 }  // namespace
 }  // namespace lab::views
