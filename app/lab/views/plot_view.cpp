@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
+#include <vector>
 
 namespace lab::views {
 
@@ -157,6 +159,93 @@ std::vector<Vec2> legendRows(const std::vector<LegendEntry>& entries, double lef
   return at;
 }
 
+// The pieces a category label may be broken between: its words, except that a part in
+// parentheses stays whole up to its commas ("(20 × 12 m, goal in S1)" gives "(20 × 12 m," and
+// "goal in S1)"), unless such a piece is wider than `width`, which then breaks at its spaces.
+std::vector<std::string> labelPieces(const std::string& label, double width, float sizePx) {
+  std::vector<std::string> pieces;
+  std::string piece;
+  int depth = 0;
+  for (size_t i = 0; i < label.size(); ++i) {
+    char c = label[i];
+    depth += c == '(' ? 1 : c == ')' ? -1 : 0;
+    bool breakHere = c == ' ' && (depth == 0 || (i > 0 && label[i - 1] == ','));
+    if (!breakHere) {
+      piece += c;
+      continue;
+    }
+    if (!piece.empty()) pieces.push_back(piece);
+    piece.clear();
+  }
+  if (!piece.empty()) pieces.push_back(piece);
+  std::vector<std::string> out;
+  for (const std::string& p : pieces) {
+    if (DrawList::measureText(p, sizePx).x() <= width || p.find(' ') == std::string::npos) {
+      out.push_back(p);
+      continue;
+    }
+    for (size_t i = 0; i <= p.size();) {
+      size_t j = std::min(p.find(' ', i), p.size());
+      if (j > i) out.push_back(p.substr(i, j - i));
+      i = j + 1;
+    }
+  }
+  return out;
+}
+
+// A bar category's label in lines no wider than `width` pixels, broken between its pieces (a
+// single word wider than that keeps a line of its own).
+std::vector<std::string> wrapLabel(const std::string& label, double width, float sizePx) {
+  std::vector<std::string> lines;
+  std::string line;
+  for (const std::string& piece : labelPieces(label, width, sizePx)) {
+    const std::string longer = line.empty() ? piece : line + " " + piece;
+    if (!line.empty() && DrawList::measureText(longer, sizePx).x() > width) {
+      lines.push_back(line);
+      line = piece;
+    } else {
+      line = longer;
+    }
+  }
+  if (!line.empty() || lines.empty()) lines.push_back(line);
+  return lines;
+}
+
+// The labels of a bar plot's categories laid out under their bars: each broken at spaces into
+// lines no wider than its share of the data area's width, in the tick label size, or smaller
+// (down to 60 %) if a single word would not fit.
+struct CategoryLabels {
+  float size = 0.0f;
+  std::vector<std::vector<std::string>> lines;
+  size_t rows() const {
+    size_t n = 1;
+    for (const auto& l : lines) n = std::max(n, l.size());
+    return n;
+  }
+};
+
+CategoryLabels categoryLabels(const Plot& plot, const Vec2& p0, const Vec2& p1, float sizePx) {
+  const double width =
+      0.92 * (p1.x() - p0.x()) / static_cast<double>(std::max<size_t>(1, plot.categories.size()));
+  CategoryLabels out;
+  out.size = sizePx;
+  auto widestWord = [&](float s) {
+    double w = 0.0;
+    for (const std::string& c : plot.categories)
+      for (size_t i = 0; i <= c.size();) {
+        size_t j = std::min(c.find(' ', i), c.size());
+        w = std::max(w, DrawList::measureText(c.substr(i, j - i), s).x());
+        i = j + 1;
+      }
+    return w;
+  };
+  while (out.size > 0.6f * sizePx && widestWord(out.size) > width) out.size *= 0.9f;
+  for (const std::string& c : plot.categories) out.lines.push_back(wrapLabel(c, width, out.size));
+  return out;
+}
+
+constexpr double kLabelLine = 1.2;  // line height of wrapped category labels, in text sizes
+
 }  // namespace
 
 PlotFrame plotFrame(const Plot& plot, const Vec2& min, const Vec2& max, const ViewStyle& style) {
@@ -177,6 +266,11 @@ PlotFrame plotFrame(const Plot& plot, const Vec2& min, const Vec2& max, const Vi
                      : 0.0;
   f.p0 = Vec2(min.x() + m + 1.4 * t + yTickW + 0.6 * t, min.y() + m + 1.6 * title);
   f.p1 = Vec2(max.x() - m - right, max.y() - m - 2.8 * t);
+  // Bar categories whose labels do not fit their share of the width wrap onto more lines.
+  if (!plot.categories.empty()) {
+    const CategoryLabels labels = categoryLabels(plot, f.p0, f.p1, t);
+    f.p1.y() -= static_cast<double>(labels.rows() - 1) * kLabelLine * labels.size;
+  }
   f.valid = f.p1.x() > f.p0.x() + 10 && f.p1.y() > f.p0.y() + 10;
   const std::vector<LegendEntry> entries = legendEntries(plot);
   if (!f.valid || entries.empty()) return f;
@@ -327,9 +421,12 @@ void drawPlot(const Plot& plot, const Vec2& min, const Vec2& max, const ViewStyl
     list.line(Vec2(x, p1.y()), Vec2(x, p1.y() + 0.4 * t), style.ink, thin);
     list.text(Vec2(x, p1.y() + 0.5 * t), formatNumber(v, xStep), style.ink, t, Align::kTop);
   }
-  for (size_t i = 0; i < plot.categories.size(); ++i)
-    list.text(Vec2(sx(static_cast<double>(i)), p1.y() + 0.5 * t), plot.categories[i], style.ink, t,
-              Align::kTop);
+  const CategoryLabels labels = categoryLabels(plot, p0, p1, t);
+  for (size_t i = 0; i < labels.lines.size(); ++i)
+    for (size_t k = 0; k < labels.lines[i].size(); ++k)
+      list.text(Vec2(sx(static_cast<double>(i)),
+                     p1.y() + 0.5 * t + kLabelLine * labels.size * static_cast<double>(k)),
+                labels.lines[i][k], style.ink, labels.size, Align::kTop);
   list.text(Vec2(0.5 * (p0.x() + p1.x()), max.y() - m), plot.xLabel, style.ink, t, Align::kBottom);
   list.text(Vec2(min.x() + m, 0.5 * (p0.y() + p1.y())), plot.yLabel, style.ink, t, Align::kTop,
             FontStyle::kRegular, static_cast<float>(engine::kPi / 2.0));

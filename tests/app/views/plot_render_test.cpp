@@ -175,10 +175,15 @@ TEST(PlotRender, LegendInACornerCoversNoPartOfABar) {
   plot.yLabel = "final_success (IQM, 95 % CI)";
   plot.xLabel = "";
   plot.categories = {"office-modified", "office-unseen"};
-  plot.series = {Series{"untrained agent", {0, 1}, {0.013, 0.023}, {0.013, 0.023}, {0.013, 0.023}, 1},
-                 Series{"structure part θ_S (TSTC)", {0, 1}, {0.563, 0.127}, {0.384, 0.101}, {0.717, 0.176}, 1},
-                 Series{"APSST structure policy π_S", {0, 1}, {0.579, 0.123}, {0.369, 0.100}, {0.777, 0.162}, 1},
-                 Series{"the whole learned policy", {0, 1}, {0.804, 0.143}, {0.718, 0.113}, {0.885, 0.174}, 1}};
+  // Success of each policy on the two maps: value, interval low, interval high.
+  plot.series = {
+      Series{"untrained agent", {0, 1}, {0.013, 0.023}, {0.013, 0.023}, {0.013, 0.023}, 1},
+      Series{"structure part θ_S (TSTC)", {0, 1}, {0.563, 0.127}, {0.384, 0.101}, {0.717, 0.176},
+             1},
+      Series{"APSST structure policy π_S", {0, 1}, {0.579, 0.123}, {0.369, 0.100}, {0.777, 0.162},
+             1},
+      Series{"the whole learned policy", {0, 1}, {0.804, 0.143}, {0.718, 0.113}, {0.885, 0.174},
+             1}};
   for (double width : {640.0, 800.0, 1000.0}) {
     PlotFrame f = plotFrame(plot, Vec2(0, 0), Vec2(width, 0.625 * width), ViewStyle{});
     ASSERT_TRUE(f.valid);
@@ -195,6 +200,39 @@ TEST(PlotRender, LegendInACornerCoversNoPartOfABar) {
                                << " of category " << i;
       }
   }
+}
+
+// Long category labels wrap (and shrink if a word would not fit) so that neighbours never run
+// into each other: the columns halfway between two categories stay background over the whole
+// label band under the data area (the quality-offices figure, five maps with their sizes).
+TEST(PlotRender, LongCategoryLabelsDoNotRunIntoEachOther) {
+  Plot plot;
+  plot.categories = {"office (20 × 12 m)", "office-modified (20 × 12 m)",
+                     "office-goal-s1 (20 × 12 m, goal in S1)", "office-unseen (20 × 12 m)",
+                     "real-office (48 × 24 m)"};
+  plot.series = {Series{"a", {0, 1, 2, 3, 4}, {3, 3.7, 3.9, 3.4, 9.2}, {}, {}, 1}};
+  plot.xLabel = "";
+  Image img = render(plot);
+  const PlotFrame& f = img.frame;
+  ASSERT_TRUE(f.valid);
+  // The labels take more than one line, so the data area ends higher than with one-word labels.
+  Plot shortLabels = plot;
+  shortLabels.categories = {"a", "b", "c", "d", "e"};
+  EXPECT_LT(f.p1.y(), render(shortLabels).frame.p1.y() - 5.0);
+  int ink = 0;
+  for (int i = 0; i + 1 < 5; ++i) {
+    double mid = 0.5 * (f.sx(i) + f.sx(i + 1));
+    for (double y = f.p1.y() + 3.0; y < kH - 2.0; y += 1.0)
+      for (double dx : {-1.0, 0.0, 1.0})
+        if (img.at(mid + dx, y) != kWhite) ++ink;
+  }
+  EXPECT_EQ(ink, 0) << "pixels of label ink between two categories";
+  // And the labels are there: ink under the first category's bar.
+  int under = 0;
+  for (double y = f.p1.y() + 3.0; y < f.p1.y() + 30.0; y += 1.0)
+    for (double dx = -20.0; dx <= 20.0; dx += 1.0)
+      if (img.at(f.sx(0) + dx, y) != kWhite) ++under;
+  EXPECT_GT(under, 10);
 }
 
 }  // namespace
