@@ -19,16 +19,38 @@ lab::TrainResult trainOn(const std::string& mapPath, lab::TrainConfig c) {
   return lab::train(*s);
 }
 
-// The default office with every default (le-RLPR, TSTC, 20 000 episodes, seed 1): the greedy
-// policy reaches the goal from at least 90 % of the fixed test starts.
+// The default office with every default (le-RLPR, TSTC, 20 000 episodes, seed 1) and the 300
+// test starts of the experiments: the greedy policy reaches the goal from at least 90 % of them.
 TEST(Learning, LeRlprTstcLearnsTheDefaultOffice) {
   lab::TrainConfig c;
   c.eval.every = 5000;
+  c.eval.starts = 300;
   lab::TrainResult r = trainOn("maps/office.json", c);
   ASSERT_FALSE(r.evals.empty());
   EXPECT_LT(r.evals.front().successRate, 0.2) << "untrained agent should rarely succeed";
   EXPECT_GE(r.evals.back().successRate, 0.9);
   EXPECT_LE(r.evals.back().collisionRate, 0.1);
+  // The greedy paths are long (3.16 times the shortest at this seed, 2.75 to 4.32 over the 10
+  // seeds of experiments/quality-offices.json); a regression that makes them longer fails here.
+  ASSERT_TRUE(r.evals.back().meanPathRatio.has_value());
+  EXPECT_LE(*r.evals.back().meanPathRatio, 4.5);
+}
+
+// The one method option that shortens the greedy paths (docs/learning.md,
+// experiments/quality-offices.json): ε falling linearly from 0.15 to 0.01 over the 20 000
+// episodes. Seed 1 there: 97.7 % success at 2.59 times the shortest path (2.03 to 2.59 over the
+// 10 seeds, the defaults 2.75 to 4.32); asserted with a margin, below every defaults' seed.
+TEST(Learning, FallingEpsilonShortensTheGreedyPathsOnTheDefaultOffice) {
+  lab::TrainConfig c;
+  c.eval.every = 5000;
+  c.eval.starts = 300;
+  c.agent.epsilonSchedule.kind = rl::EpsilonKind::kLinear;
+  lab::TrainResult r = trainOn("maps/office.json", c);
+  ASSERT_FALSE(r.evals.empty());
+  EXPECT_GE(r.evals.back().successRate, 0.9);
+  EXPECT_LE(r.evals.back().collisionRate, 0.1);
+  ASSERT_TRUE(r.evals.back().meanPathRatio.has_value());
+  EXPECT_LE(*r.evals.back().meanPathRatio, 2.7);
 }
 
 // A small room: within 1 500 episodes success rises from near zero to most test starts, and the
