@@ -13,6 +13,7 @@
 #include "app/lab/experiment/figures.h"
 #include "app/lab/experiment/placeholders.h"
 #include "app/lab/experiment/suite_report.h"
+#include "app/lab/views/view_common.h"
 #include "rlpr_paths.h"
 
 namespace fs = std::filesystem;
@@ -480,6 +481,35 @@ TEST(Figures, LevelAndBarPlotsShowIqmsWithIntervals) {
   bad.series = "noise";
   EXPECT_FALSE(figurePlots(r, bad, panels, error));
   EXPECT_EQ(error, "experiments/tiny.json: figure curves: group learn has no axis \"noise\"");
+}
+
+// A bar plot with one category and more series than colours (13 ablations) becomes one bar per
+// level, named under it; with as many series as colours, or two categories, it stays.
+TEST(Figures, ManyLevelsInOneCategoryBecomeOneBarEach) {
+  views::Plot plot;
+  plot.categories = {"learn"};
+  std::vector<std::string> levels;
+  for (size_t k = 0; k < views::kSeriesColors + 1; ++k) {
+    levels.push_back("level-" + std::to_string(k));
+    double v = 100.0 * static_cast<double>(k);
+    plot.series.push_back(
+        views::Series{"label " + std::to_string(k), {0}, {v}, {v - 1}, {v + 1}, 1});
+  }
+  views::Plot kept = plot;
+  kept.series.pop_back();
+  oneBarPerLevel(plot, levels, "ablation");
+  EXPECT_EQ(plot.categories, levels);
+  ASSERT_EQ(plot.series.size(), 1u);
+  EXPECT_EQ(plot.series[0].label, "");
+  EXPECT_EQ(plot.series[0].x, (std::vector<double>{0, 1, 2, 3, 4, 5, 6, 7, 8}));
+  EXPECT_DOUBLE_EQ(plot.series[0].y[8], 800.0);
+  EXPECT_DOUBLE_EQ(plot.series[0].lo[3], 299.0);
+  EXPECT_DOUBLE_EQ(plot.series[0].hi[3], 301.0);
+  EXPECT_EQ(plot.xLabel, "ablation");
+  std::vector<std::string> fewer(levels.begin(), levels.end() - 1);
+  oneBarPerLevel(kept, fewer, "ablation");
+  EXPECT_EQ(kept.categories, (std::vector<std::string>{"learn"}));
+  EXPECT_EQ(kept.series.size(), views::kSeriesColors);
 }
 
 TEST(Figures, ALevelPlotDrawsTheSeriesOfItsFurtherGroups) {

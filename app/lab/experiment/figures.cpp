@@ -7,6 +7,7 @@
 #include "app/lab/experiment/verdict.h"
 #include "app/lab/views/offscreen.h"
 #include "app/lab/views/plot_view.h"
+#include "app/lab/views/view_common.h"
 
 namespace fs = std::filesystem;
 
@@ -217,11 +218,29 @@ bool barPlot(const ExperimentResults& r, const Figure& f, const Group& g,
     }
     plot.series.push_back(std::move(series));
   }
+  if (seriesAxis) oneBarPerLevel(plot, seriesLevels, f.series);
   panels.push_back(std::move(plot));
   return true;
 }
 
 }  // namespace
+
+void oneBarPerLevel(views::Plot& plot, const std::vector<std::string>& levels,
+                    const std::string& axis) {
+  if (plot.categories.size() != 1 || plot.series.size() <= views::kSeriesColors ||
+      levels.size() != plot.series.size())
+    return;
+  views::Series bars;
+  for (size_t k = 0; k < plot.series.size(); ++k) {
+    bars.x.push_back(static_cast<double>(k));
+    bars.y.push_back(plot.series[k].y[0]);
+    bars.lo.push_back(plot.series[k].lo[0]);
+    bars.hi.push_back(plot.series[k].hi[0]);
+  }
+  plot.categories = levels;
+  plot.series = {bars};
+  plot.xLabel = axis;
+}
 
 bool loadCellCurve(const std::string& cellDir, const std::string& metric, std::vector<double>& x,
                    std::vector<double>& y, std::string& error) {

@@ -18,6 +18,13 @@ namespace lab::experiment {
 bool loadCellCurve(const std::string& cellDir, const std::string& metric, std::vector<double>& x,
                    std::vector<double>& y, std::string& error);
 
+/// A bar plot of one category whose series outnumber the palette's colours (an axis of many
+/// levels, like the ablations) becomes one unnamed series with a bar per level, the level names
+/// under the bars and `axis` as the x title, instead of a legend of repeated colours; any other
+/// plot is left as it is. `levels` are the series' level names, in order.
+void oneBarPerLevel(views::Plot& plot, const std::vector<std::string>& levels,
+                    const std::string& axis);
+
 /// The panels of one figure (curve: one per level of `panels`, else one). False with a
 /// message naming the figure if an axis does not exist or a file cannot be read.
 bool figurePlots(const ExperimentResults& results, const Figure& figure,

@@ -136,6 +136,7 @@ std::vector<LegendEntry> legendEntries(const Plot& plot) {
                                                   : Swatch::kLine;
     bool band = !s.lo.empty() && s.style == SeriesStyle::kLine && plot.categories.empty() &&
                 !plot.bandLegend.empty();
+    if (s.label.empty()) continue;  // an unnamed series needs no legend entry
     out.emplace_back(sw, seriesColor(static_cast<int>(k)),
                      band ? s.label + " (" + plot.bandLegend + ")" : s.label);
   }
@@ -216,11 +217,20 @@ std::vector<std::string> wrapLabel(const std::string& label, double width, float
 // (down to 60 %) if a single word would not fit.
 struct CategoryLabels {
   float size = 0.0f;
+  bool vertical = false;  ///< too narrow even at 60 %: each label whole, turned upright
   std::vector<std::vector<std::string>> lines;
   size_t rows() const {
     size_t n = 1;
     for (const auto& l : lines) n = std::max(n, l.size());
     return n;
+  }
+  /// The height the labels take below the first line, pixels.
+  double extraHeight(double lineHeight) const {
+    if (!vertical) return static_cast<double>(rows() - 1) * lineHeight * size;
+    double w = 0.0;
+    for (const auto& l : lines)
+      for (const std::string& s : l) w = std::max(w, DrawList::measureText(s, size).x());
+    return std::max(0.0, w - lineHeight * size);
   }
 };
 
@@ -240,6 +250,13 @@ CategoryLabels categoryLabels(const Plot& plot, const Vec2& p0, const Vec2& p1, 
     return w;
   };
   while (out.size > 0.6f * sizePx && widestWord(out.size) > width) out.size *= 0.9f;
+  if (widestWord(out.size) > width) {
+    // Even the smallest size does not fit beside its neighbours: upright labels, one line each.
+    out.vertical = true;
+    out.size = 0.8f * sizePx;
+    for (const std::string& c : plot.categories) out.lines.push_back({c});
+    return out;
+  }
   for (const std::string& c : plot.categories) out.lines.push_back(wrapLabel(c, width, out.size));
   return out;
 }
@@ -269,7 +286,7 @@ PlotFrame plotFrame(const Plot& plot, const Vec2& min, const Vec2& max, const Vi
   // Bar categories whose labels do not fit their share of the width wrap onto more lines.
   if (!plot.categories.empty()) {
     const CategoryLabels labels = categoryLabels(plot, f.p0, f.p1, t);
-    f.p1.y() -= static_cast<double>(labels.rows() - 1) * kLabelLine * labels.size;
+    f.p1.y() -= labels.extraHeight(kLabelLine);
   }
   f.valid = f.p1.x() > f.p0.x() + 10 && f.p1.y() > f.p0.y() + 10;
   const std::vector<LegendEntry> entries = legendEntries(plot);
@@ -422,7 +439,12 @@ void drawPlot(const Plot& plot, const Vec2& min, const Vec2& max, const ViewStyl
     list.text(Vec2(x, p1.y() + 0.5 * t), formatNumber(v, xStep), style.ink, t, Align::kTop);
   }
   const CategoryLabels labels = categoryLabels(plot, p0, p1, t);
-  for (size_t i = 0; i < labels.lines.size(); ++i)
+  if (labels.vertical)
+    for (size_t i = 0; i < labels.lines.size(); ++i)  // read bottom to top, ending at the axis
+      list.text(Vec2(sx(static_cast<double>(i)), p1.y() + 0.5 * t), labels.lines[i][0],
+                style.ink, labels.size, Align::kRight, FontStyle::kRegular,
+                static_cast<float>(engine::kPi / 2.0));
+  for (size_t i = 0; i < labels.lines.size() && !labels.vertical; ++i)
     for (size_t k = 0; k < labels.lines[i].size(); ++k)
       list.text(Vec2(sx(static_cast<double>(i)),
                      p1.y() + 0.5 * t + kLabelLine * labels.size * static_cast<double>(k)),

@@ -69,6 +69,8 @@ Color viridis(double t);
 
 /// The colours of plot series and compared runs (Okabe-Ito, colour-blind safe); i wraps around.
 Color seriesColor(int i);
+/// How many distinct colours seriesColor gives before it repeats.
+inline constexpr size_t kSeriesColors = 8;
 
 /// The "nice" number (1, 2 or 5 times a power of ten) nearest to x > 0 (round) or not below it.
 double niceNumber(double x, bool round);

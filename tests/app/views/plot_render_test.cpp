@@ -235,5 +235,40 @@ TEST(PlotRender, LongCategoryLabelsDoNotRunIntoEachOther) {
   EXPECT_GT(under, 10);
 }
 
+// Category names too long for their bars even at 60 % stand upright, each whole: the data area
+// ends higher, the columns between two categories stay background and every bar has ink below.
+TEST(PlotRender, CategoryNamesTooWideEvenSmallerStandUpright) {
+  Plot plot;
+  for (int i = 0; i < 13; ++i) plot.categories.push_back("views-7-round-" + std::to_string(i));
+  Series s{"", {}, {}, {}, {}, 1};
+  for (int i = 0; i < 13; ++i) {
+    s.x.push_back(i);
+    s.y.push_back(1.0 + i);
+  }
+  plot.series = {s};
+  plot.xLabel = "ablation";
+  Image img = render(plot);
+  const PlotFrame& f = img.frame;
+  ASSERT_TRUE(f.valid);
+  Plot shortNames = plot;
+  for (auto& c : shortNames.categories) c = "a";
+  EXPECT_LT(f.p1.y(), render(shortNames).frame.p1.y() - 40.0);
+  EXPECT_FALSE(f.legendAbove);
+  int between = 0;
+  for (int i = 0; i + 1 < 13; ++i) {
+    double mid = 0.5 * (f.sx(i) + f.sx(i + 1));
+    for (double y = f.p1.y() + 3.0; y < f.p1.y() + 60.0; y += 1.0)
+      if (img.at(mid, y) != kWhite) ++between;
+  }
+  EXPECT_EQ(between, 0);
+  for (int i = 0; i < 13; ++i) {
+    int under = 0;
+    for (double y = f.p1.y() + 3.0; y < f.p1.y() + 60.0; y += 1.0)
+      for (double dx = -4.0; dx <= 4.0; dx += 1.0)
+        if (img.at(f.sx(i) + dx, y) != kWhite) ++under;
+    EXPECT_GT(under, 20) << "category " << i;
+  }
+}
+
 }  // namespace
 }  // namespace lab::views
