@@ -134,9 +134,9 @@ std::vector<LegendEntry> legendEntries(const Plot& plot) {
     Swatch sw = !plot.categories.empty()          ? Swatch::kFill
                 : s.style == SeriesStyle::kPoints ? Swatch::kDisc
                                                   : Swatch::kLine;
+    if (s.label.empty()) continue;  // an unnamed series needs no legend entry
     bool band = !s.lo.empty() && s.style == SeriesStyle::kLine && plot.categories.empty() &&
                 !plot.bandLegend.empty();
-    if (s.label.empty()) continue;  // an unnamed series needs no legend entry
     out.emplace_back(sw, seriesColor(static_cast<int>(k)),
                      band ? s.label + " (" + plot.bandLegend + ")" : s.label);
   }
@@ -160,6 +160,17 @@ std::vector<Vec2> legendRows(const std::vector<LegendEntry>& entries, double lef
   return at;
 }
 
+// The words of a label (split at spaces, empty ones dropped).
+std::vector<std::string> words(const std::string& text) {
+  std::vector<std::string> out;
+  for (size_t i = 0; i <= text.size();) {
+    size_t j = std::min(text.find(' ', i), text.size());
+    if (j > i) out.push_back(text.substr(i, j - i));
+    i = j + 1;
+  }
+  return out;
+}
+
 // The pieces a category label may be broken between: its words, except that a part in
 // parentheses stays whole up to its commas ("(20 × 12 m, goal in S1)" gives "(20 × 12 m," and
 // "goal in S1)"), unless such a piece is wider than `width`, which then breaks at its spaces.
@@ -181,15 +192,11 @@ std::vector<std::string> labelPieces(const std::string& label, double width, flo
   if (!piece.empty()) pieces.push_back(piece);
   std::vector<std::string> out;
   for (const std::string& p : pieces) {
-    if (DrawList::measureText(p, sizePx).x() <= width || p.find(' ') == std::string::npos) {
+    if (DrawList::measureText(p, sizePx).x() <= width) {
       out.push_back(p);
       continue;
     }
-    for (size_t i = 0; i <= p.size();) {
-      size_t j = std::min(p.find(' ', i), p.size());
-      if (j > i) out.push_back(p.substr(i, j - i));
-      i = j + 1;
-    }
+    for (const std::string& w : words(p)) out.push_back(w);
   }
   return out;
 }
@@ -212,56 +219,41 @@ std::vector<std::string> wrapLabel(const std::string& label, double width, float
   return lines;
 }
 
-// The labels of a bar plot's categories laid out under their bars: each broken at spaces into
-// lines no wider than its share of the data area's width, in the tick label size, or smaller
-// (down to 60 %) if a single word would not fit.
-struct CategoryLabels {
-  float size = 0.0f;
-  bool vertical = false;  ///< too narrow even at 60 %: each label whole, turned upright
-  std::vector<std::vector<std::string>> lines;
-  size_t rows() const {
-    size_t n = 1;
-    for (const auto& l : lines) n = std::max(n, l.size());
-    return n;
-  }
-  /// The height the labels take below the first line, pixels.
-  double extraHeight(double lineHeight) const {
-    if (!vertical) return static_cast<double>(rows() - 1) * lineHeight * size;
-    double w = 0.0;
-    for (const auto& l : lines)
-      for (const std::string& s : l) w = std::max(w, DrawList::measureText(s, size).x());
-    return std::max(0.0, w - lineHeight * size);
-  }
-};
+constexpr double kLabelLine = 1.2;  // line height of wrapped category labels, in text sizes
 
-CategoryLabels categoryLabels(const Plot& plot, const Vec2& p0, const Vec2& p1, float sizePx) {
-  const double width =
-      0.92 * (p1.x() - p0.x()) / static_cast<double>(std::max<size_t>(1, plot.categories.size()));
-  CategoryLabels out;
-  out.size = sizePx;
+// Lays out the bar categories' labels under the data area [f.p0, f.p1] (PlotFrame::categoryLines)
+// in the tick label size, or smaller down to 60 % if a single word would not fit its share of
+// the width, else upright; returns the height they take below the first line, pixels.
+double layOutCategories(const Plot& plot, float sizePx, PlotFrame& f) {
+  if (plot.categories.empty()) return 0.0;
+  const double width = 0.92 * (f.p1.x() - f.p0.x()) / static_cast<double>(plot.categories.size());
   auto widestWord = [&](float s) {
     double w = 0.0;
     for (const std::string& c : plot.categories)
-      for (size_t i = 0; i <= c.size();) {
-        size_t j = std::min(c.find(' ', i), c.size());
-        w = std::max(w, DrawList::measureText(c.substr(i, j - i), s).x());
-        i = j + 1;
-      }
+      for (const std::string& word : words(c)) w = std::max(w, DrawList::measureText(word, s).x());
     return w;
   };
-  while (out.size > 0.6f * sizePx && widestWord(out.size) > width) out.size *= 0.9f;
-  if (widestWord(out.size) > width) {
-    // Even the smallest size does not fit beside its neighbours: upright labels, one line each.
-    out.vertical = true;
-    out.size = 0.8f * sizePx;
-    for (const std::string& c : plot.categories) out.lines.push_back({c});
-    return out;
+  float size = sizePx;
+  while (size > 0.6f * sizePx && widestWord(size) > width) size *= 0.9f;
+  f.categoriesUpright = widestWord(size) > width;
+  f.categoryLines.clear();
+  if (f.categoriesUpright) {
+    f.categorySize = 0.8f * sizePx;
+    double longest = 0.0;
+    for (const std::string& c : plot.categories) {
+      f.categoryLines.push_back({c});
+      longest = std::max(longest, DrawList::measureText(c, f.categorySize).x());
+    }
+    return std::max(0.0, longest - kLabelLine * f.categorySize);
   }
-  for (const std::string& c : plot.categories) out.lines.push_back(wrapLabel(c, width, out.size));
-  return out;
+  f.categorySize = size;
+  size_t rows = 1;
+  for (const std::string& c : plot.categories) {
+    f.categoryLines.push_back(wrapLabel(c, width, size));
+    rows = std::max(rows, f.categoryLines.back().size());
+  }
+  return static_cast<double>(rows - 1) * kLabelLine * size;
 }
-
-constexpr double kLabelLine = 1.2;  // line height of wrapped category labels, in text sizes
 
 }  // namespace
 
@@ -284,10 +276,7 @@ PlotFrame plotFrame(const Plot& plot, const Vec2& min, const Vec2& max, const Vi
   f.p0 = Vec2(min.x() + m + 1.4 * t + yTickW + 0.6 * t, min.y() + m + 1.6 * title);
   f.p1 = Vec2(max.x() - m - right, max.y() - m - 2.8 * t);
   // Bar categories whose labels do not fit their share of the width wrap onto more lines.
-  if (!plot.categories.empty()) {
-    const CategoryLabels labels = categoryLabels(plot, f.p0, f.p1, t);
-    f.p1.y() -= labels.extraHeight(kLabelLine);
-  }
+  f.p1.y() -= layOutCategories(plot, t, f);
   f.valid = f.p1.x() > f.p0.x() + 10 && f.p1.y() > f.p0.y() + 10;
   const std::vector<LegendEntry> entries = legendEntries(plot);
   if (!f.valid || entries.empty()) return f;
@@ -438,17 +427,18 @@ void drawPlot(const Plot& plot, const Vec2& min, const Vec2& max, const ViewStyl
     list.line(Vec2(x, p1.y()), Vec2(x, p1.y() + 0.4 * t), style.ink, thin);
     list.text(Vec2(x, p1.y() + 0.5 * t), formatNumber(v, xStep), style.ink, t, Align::kTop);
   }
-  const CategoryLabels labels = categoryLabels(plot, p0, p1, t);
-  if (labels.vertical)
-    for (size_t i = 0; i < labels.lines.size(); ++i)  // read bottom to top, ending at the axis
-      list.text(Vec2(sx(static_cast<double>(i)), p1.y() + 0.5 * t), labels.lines[i][0],
-                style.ink, labels.size, Align::kRight, FontStyle::kRegular,
-                static_cast<float>(engine::kPi / 2.0));
-  for (size_t i = 0; i < labels.lines.size() && !labels.vertical; ++i)
-    for (size_t k = 0; k < labels.lines[i].size(); ++k)
-      list.text(Vec2(sx(static_cast<double>(i)),
-                     p1.y() + 0.5 * t + kLabelLine * labels.size * static_cast<double>(k)),
-                labels.lines[i][k], style.ink, labels.size, Align::kTop);
+  for (size_t i = 0; i < f.categoryLines.size(); ++i) {
+    const std::vector<std::string>& lines = f.categoryLines[i];
+    const double x = sx(static_cast<double>(i));
+    if (f.categoriesUpright) {  // read bottom to top, ending at the axis
+      list.text(Vec2(x, p1.y() + 0.5 * t), lines[0], style.ink, f.categorySize, Align::kRight,
+                FontStyle::kRegular, static_cast<float>(engine::kPi / 2.0));
+      continue;
+    }
+    for (size_t k = 0; k < lines.size(); ++k)
+      list.text(Vec2(x, p1.y() + 0.5 * t + kLabelLine * f.categorySize * static_cast<double>(k)),
+                lines[k], style.ink, f.categorySize, Align::kTop);
+  }
   list.text(Vec2(0.5 * (p0.x() + p1.x()), max.y() - m), plot.xLabel, style.ink, t, Align::kBottom);
   list.text(Vec2(min.x() + m, 0.5 * (p0.y() + p1.y())), plot.yLabel, style.ink, t, Align::kTop,
             FontStyle::kRegular, static_cast<float>(engine::kPi / 2.0));

@@ -3,6 +3,7 @@
 // headless as PNG too.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "app/lab/views/plot_data.h"
@@ -33,6 +34,12 @@ struct PlotFrame {
   bool legendAbove = false;
   Vec2 legendAt;       ///< top-left corner of the legend, pixels
   Vec2 legendSize;     ///< its width and height when in a corner (legendAbove false), pixels
+  /// Bar plots: each category's label in lines that fit its share of the width (one whole line
+  /// when upright), in text size categorySize; upright (read bottom to top) when a single word
+  /// would not fit beside its neighbours even at 60 % of the tick label size.
+  std::vector<std::vector<std::string>> categoryLines;
+  float categorySize = 0.0f;
+  bool categoriesUpright = false;
   /// Screen x (pixels) of data x.
   double sx(double x) const {
     return p0.x() + (x - axes.xMin) / (axes.xMax - axes.xMin) * (p1.x() - p0.x());

@@ -31,8 +31,8 @@ Color viridis(double t) {
 
 Color seriesColor(int i) {
   // Okabe & Ito's qualitative palette, yellow last (weak on white).
-  static constexpr std::array<uint32_t, kSeriesColors> kColors = {0x0072B2, 0xD55E00, 0x009E73, 0xCC79A7,
-                                                      0xE69F00, 0x56B4E9, 0x000000, 0xF0E442};
+  static constexpr std::array<uint32_t, kSeriesColors> kColors = {
+      0x0072B2, 0xD55E00, 0x009E73, 0xCC79A7, 0xE69F00, 0x56B4E9, 0x000000, 0xF0E442};
   int n = static_cast<int>(kColors.size());
   return Color::hex(kColors[static_cast<size_t>(((i % n) + n) % n)]);
 }
